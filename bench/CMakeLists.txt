@@ -17,3 +17,4 @@ mien_add_benchmark(bench_deform SOURCES bench_deform.cpp ${MIEN_SOURCE_ROOT}/tes
 target_include_directories(bench_deform PRIVATE ${MIEN_SOURCE_ROOT}/tests)
 mien_add_benchmark(bench_parse SOURCES bench_parse.cpp LIBS mien_script)
 mien_add_benchmark(bench_schedule SOURCES bench_schedule.cpp LIBS mien_blend)
+mien_add_benchmark(bench_speech SOURCES bench_speech.cpp LIBS mien_blend)

@@ -7,7 +7,7 @@ packages=(
   # build
   cmake g++ make pkg-config clang-format git
   # libraries
-  libglfw3-dev libglm-dev libimgui-dev libeigen3-dev libceres-dev tao-pegtl-dev libassimp-dev
+  libglfw3-dev libglm-dev libimgui-dev libasound2-dev libeigen3-dev libceres-dev tao-pegtl-dev libassimp-dev
   libespeak-ng-dev espeak-ng-data libegl-dev libgl-dev libgles-dev
   libstb-dev  # PNG writing and reading for the renderer (stb_image_write, stb_image)
   # tests and benchmarks

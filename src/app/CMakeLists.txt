@@ -29,8 +29,11 @@ add_library(mien_player_session STATIC
 target_include_directories(mien_player_session PUBLIC ${MIEN_SOURCE_ROOT}/src)
 target_link_libraries(mien_player_session PUBLIC mien_core PRIVATE mien_warnings)
 
+find_package(ALSA REQUIRED)
+
 add_library(mien_app STATIC
   au_panel.cpp
+  audio_player.cpp
   dictionary_panel.cpp
   help_overlay.cpp
   light_panel.cpp
@@ -45,7 +48,7 @@ add_library(mien_app STATIC
 target_include_directories(mien_app PUBLIC ${MIEN_SOURCE_ROOT}/src)
 target_link_libraries(mien_app
   PUBLIC mien_player_session mien_render
-  PRIVATE mien_imgui_backends mien_warnings)
+  PRIVATE mien_imgui_backends ALSA::ALSA mien_warnings)
 
 target_link_libraries(mien_player INTERFACE mien_app)
 target_compile_definitions(mien_player INTERFACE MIEN_HAVE_PLAYER=1)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "app/player_state.h"
@@ -21,8 +22,16 @@ struct ScriptPanel {
     void draw(PlayerState& state);
 };
 
+class PictureShelf;  // dictionary_panel.cpp: the entries' pictures as textures
+
+// Holds GL textures: destroy it while the window's context is current.
 struct DictionaryPanel {
+    DictionaryPanel();
+    ~DictionaryPanel();
     std::string query;
+    std::unique_ptr<PictureShelf> pictures;  // made at the first draw
+    // True while pictures are still being read or uploaded (a screenshot may wait for them).
+    bool pictures_pending() const;
     void draw(PlayerState& state);
 };
 
@@ -38,6 +47,7 @@ struct LightPanel {
 };
 
 struct MixerPanel {
+    PlayerSession::MixerOrder working;  // this frame's order, as the rows rearrange it
     void draw(PlayerState& state);
 };
 

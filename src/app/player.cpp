@@ -11,11 +11,13 @@
 #include <ostream>
 #include <vector>
 
+#include "app/audio_player.h"
 #include "app/panels.h"
 #include "app/player_state.h"
 #include "app/viewport.h"
 #include "render/gl.h"
 #include "render/image.h"
+#include "render/render_target.h"
 #include "render/renderer.h"
 
 namespace mien {
@@ -123,6 +125,37 @@ struct FrameStatistics {
     }
 };
 
+// The speech of a loaded performance, for the sound device.
+std::shared_ptr<const PlaybackAudio> playback_audio(const PerformanceFile* file) {
+    if (!file || !file->speech || file->speech->speech.samples.empty())
+        return nullptr;
+    auto audio = std::make_shared<PlaybackAudio>();
+    audio->sample_rate = file->speech->speech.sample_rate;
+    audio->samples = file->speech->speech.samples;
+    return audio;
+}
+
+// While the performance plays at normal speed inside its speech, the sound is the clock: the
+// playhead is where the sound is, so the face cannot drift from it. A playhead moved by the user
+// (a seek, a loop) moves the sound; anything else (paused, another speed, a preview) silences it.
+void follow_audio(AudioPlayer& audio, PlayerState& state) {
+    const double t = state.time.count();
+    const bool audible = state.playing && state.source == PlayerState::FaceSource::performance &&
+                         std::abs(state.speed - 1.0f) < 1e-3f && t < audio.length();
+    if (!audible) {
+        if (audio.playing())
+            audio.stop();
+        return;
+    }
+    const std::optional<double> heard = audio.position();
+    if (!heard && t > audio.length() - 0.1)
+        return;  // the sound has just ended; the picture runs on to its end on its own clock
+    if (!heard || std::abs(*heard - t) > 0.15)
+        audio.play_from(t);
+    else
+        state.time = Seconds(*heard);
+}
+
 }  // namespace
 
 int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& err) {
@@ -136,7 +169,9 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    glfwWindowHint(GLFW_SAMPLES, 4);
+    // No multisampling in the window: llvmpipe shades every sample, which more than doubles a
+    // frame. A still face is drawn multisampled offscreen and resolved into the window instead.
+    glfwWindowHint(GLFW_SAMPLES, 0);
     if (options.screenshot_path)
         glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
     GLFWwindow* window = glfwCreateWindow(
@@ -161,12 +196,22 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
     {
         std::vector<Diagnostic> diagnostics;
         std::unique_ptr<Renderer> renderer = Renderer::create(diagnostics);
+        std::unique_ptr<RenderTarget> still_target;  // multisampled, for a face at rest
         if (!renderer) {
             err << format_diagnostics(diagnostics);
             code = 4;
         } else {
             PlayerSession session({options.script_path, options.performance});
             PlayerState state(session);
+            // Screenshots and frame counts are for tests and figures: they make no sound.
+            std::string why_silent = "off for screenshots and --frames";
+            std::unique_ptr<AudioPlayer> audio;
+            if (!options.screenshot_path && !options.frame_limit)
+                audio = AudioPlayer::open(why_silent);
+            state.sound = audio ? "sound: on" : "sound: " + why_silent;
+            if (!options.screenshot_path && !options.frame_limit && !audio)
+                out << "mien play: no sound (" << why_silent
+                    << "); the face plays on its own clock\n";
             renderer->upload(session.model());
 
             TransportPanel transport;
@@ -187,6 +232,7 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
             double last = glfwGetTime();
             int frames = 0;
             int settle_frames = 0;
+            int loads_taken = 0;
             while (!glfwWindowShouldClose(window)) {
                 glfwPollEvents();
                 const double now = glfwGetTime();
@@ -195,9 +241,16 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
 
                 session.watch_file();
                 if (session.take_result()) {
+                    ++loads_taken;
+                    if (options.screenshot_after_change && loads_taken == 1) {
+                        out << "loaded " << options.script_path << "; waiting for it to change"
+                            << std::endl;
+                    }
                     if (!state.editor_dirty)
                         state.editor_text = session.script_text();
                     state.seek(state.time);  // keep the playhead, clamped to the new length
+                    if (audio)
+                        audio->set_audio(playback_audio(session.performance()));
                     if (options.screenshot_path)
                         state.seek(Seconds(options.screenshot_at));
                 }
@@ -217,6 +270,8 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
                     }
                     state.time = t;
                 }
+                if (audio)
+                    follow_audio(*audio, state);
 
                 ImGui_ImplOpenGL3_NewFrame();
                 ImGui_ImplGlfw_NewFrame();
@@ -273,19 +328,41 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
                 glViewport(0, 0, width, height);
                 glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
                 glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+                // A moving face gets the cheap shadows; a still one (paused, not being turned,
+                // or a screenshot) the stills' soft ones.
+                const ImGuiIO& io = ImGui::GetIO();
+                const bool moving = !options.screenshot_path &&
+                                    (state.playing || io.MouseDown[0] || io.MouseDown[1] ||
+                                     io.MouseDown[2] || io.MouseWheel != 0.0f);
+                renderer->set_quality(moving ? RenderQuality::motion() : RenderQuality::still());
                 renderer->update(session.pose_for(state.face_frame()));
                 const Camera camera =
                     viewport_camera(state, renderer->framing_bounds(), view.aspect());
                 const Lights lights = state.lights_custom ? state.lights : studio_lights(camera);
                 if (!state.lights_custom)
                     state.lights = lights;
-                renderer->draw(camera, lights, view, state.background);
+                if (moving) {
+                    renderer->draw(camera, lights, view, state.background);
+                } else {
+                    if (!still_target || still_target->width() != view.width ||
+                        still_target->height() != view.height) {
+                        still_target.reset();
+                        still_target = std::make_unique<RenderTarget>(view.width, view.height, 4);
+                    }
+                    still_target->bind();
+                    renderer->draw(camera, lights, Viewport{0, 0, view.width, view.height},
+                                   state.background);
+                    still_target->resolve_into(0, view.x, view.y);
+                }
                 glViewport(0, 0, width, height);
                 ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
-                if (options.screenshot_path && session.performance() != nullptr) {
+                const bool shot_ready = session.performance() != nullptr &&
+                                        (!options.screenshot_after_change || loads_taken >= 2);
+                if (options.screenshot_path && shot_ready) {
                     // ImGui needs a couple of frames to size its windows before they look right.
-                    if (++settle_frames >= 3) {
+                    // and the dictionary's pictures to be decoded, so screenshots repeat exactly.
+                    if (++settle_frames >= 3 && !dictionary.pictures_pending()) {
                         std::string error;
                         if (!write_png(read_window(width, height), *options.screenshot_path,
                                        error)) {
@@ -298,7 +375,7 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
                         break;
                     }
                 } else if (options.screenshot_path && !session.loading() &&
-                           session.load_count() > 0) {
+                           session.load_count() > 0 && session.performance() == nullptr) {
                     err << format_diagnostics(session.diagnostics());
                     code = 1;
                     break;
@@ -314,6 +391,7 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
             }
             statistics.report(out);
         }
+        still_target.reset();
         renderer.reset();
     }
     ImGui_ImplOpenGL3_Shutdown();

@@ -16,6 +16,9 @@ struct PlayerOptions {
     // --screenshot FILE --at T: render the window at T seconds, save it as PNG and exit.
     std::optional<std::string> screenshot_path;
     double screenshot_at = 0.0;
+    // With a screenshot: after the first load, say so on stdout and wait for the script to change
+    // on disk; the screenshot shows the reloaded script (for tests of hot reload).
+    bool screenshot_after_change = false;
     // For measurements: exit after this many frames and print the frame-time statistics.
     std::optional<int> frame_limit;
 };

@@ -2,6 +2,7 @@
 
 #include "lexicon/entry_writer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -13,6 +14,56 @@ std::filesystem::file_time_type modification_time(const std::string& path) {
     std::error_code error;
     const auto time = std::filesystem::last_write_time(path, error);
     return error ? std::filesystem::file_time_type{} : time;
+}
+
+bool is_permutation_of(const std::vector<std::size_t>& order, std::size_t size) {
+    if (order.size() != size)
+        return false;
+    std::vector<bool> seen(size, false);
+    for (std::size_t i : order) {
+        if (i >= size || seen[i])
+            return false;
+        seen[i] = true;
+    }
+    return true;
+}
+
+bool fits(const PlayerSession::MixerOrder& order, const BlendRules& rules) {
+    return is_permutation_of(order.overrides, rules.overrides().size()) &&
+           is_permutation_of(order.rules, rules.rules().size());
+}
+
+PlayerSession::MixerOrder file_order(const BlendRules& rules) {
+    PlayerSession::MixerOrder order;
+    for (std::size_t i = 0; i < rules.overrides().size(); ++i)
+        order.overrides.push_back(i);
+    for (std::size_t i = 0; i < rules.rules().size(); ++i)
+        order.rules.push_back(i);
+    return order;
+}
+
+// The file's text with the k-th override (and AU rule) statement, in file position, replaced by
+// the text of statement order[k]. Every statement is one line of its own, so the spans never
+// overlap, and everything else (comments, tracks, the treatment order) stays where it was.
+std::string reordered_text(const BlendRules& rules, const PlayerSession::MixerOrder& order) {
+    const std::string_view text = rules.file()->text();
+    std::vector<std::pair<Span, Span>> moves;  // slot, statement put there
+    for (std::size_t k = 0; k < order.overrides.size(); ++k)
+        moves.emplace_back(rules.overrides()[k].span, rules.overrides()[order.overrides[k]].span);
+    for (std::size_t k = 0; k < order.rules.size(); ++k)
+        moves.emplace_back(rules.rules()[k].span, rules.rules()[order.rules[k]].span);
+    std::sort(moves.begin(), moves.end(),
+              [](const auto& a, const auto& b) { return a.first.begin < b.first.begin; });
+    std::string out;
+    out.reserve(text.size());
+    std::size_t at = 0;
+    for (const auto& [slot, statement] : moves) {
+        out.append(text.substr(at, slot.begin - at));
+        out.append(text.substr(statement.begin, statement.size()));
+        at = slot.end;
+    }
+    out.append(text.substr(at));
+    return out;
 }
 
 }  // namespace
@@ -107,7 +158,7 @@ bool PlayerSession::take_result() {
     if (!result->file->ok())
         return false;
     current_ = std::move(result->file);
-    sampler_ = std::make_unique<PerformanceSampler>(current_->sampler());
+    install_sampler();
     return true;
 }
 
@@ -122,6 +173,62 @@ std::chrono::duration<double> PlayerSession::duration() const {
 
 AuFrame PlayerSession::sample(std::chrono::duration<double> t) const {
     return sampler_ ? sampler_->sample(t) : AuFrame{};
+}
+
+void PlayerSession::install_sampler() {
+    const BlendRules& file_rules = current_->rules;
+    std::unique_ptr<BlendRules> edited;
+    if (mixer_edited_ && file_rules.file() && file_rules.file()->text() == edited_from_ &&
+        fits(mixer_order_, file_rules)) {
+        edited_text_ = reordered_text(file_rules, mixer_order_);
+        // The same statements, so the same rules but for their order: the diagnostics are the
+        // file's, already reported.
+        edited = std::make_unique<BlendRules>(
+            parse_blend_rules(make_source(file_rules.file()->path(), edited_text_)).rules);
+    } else {
+        mixer_order_ = file_order(file_rules);
+        mixer_edited_ = false;
+        edited_text_.clear();
+        edited_from_.clear();
+    }
+    // The sampler holds a reference to its rules: replace it before the rules it used go.
+    auto sampler =
+        std::make_unique<PerformanceSampler>(current_->performance, edited ? *edited : file_rules);
+    if (current_->speech_source)
+        sampler->add_source(Channel::speech, *current_->speech_source);
+    sampler_ = std::move(sampler);
+    edited_rules_ = std::move(edited);
+}
+
+bool PlayerSession::set_mixer_order(const MixerOrder& order) {
+    if (!current_ || !fits(order, current_->rules))
+        return false;
+    if (order == file_order(current_->rules)) {
+        reset_mixer_order();
+        return true;
+    }
+    if (!current_->rules.file())
+        return false;  // no statements, so no order other than the file's
+    mixer_order_ = order;
+    edited_from_ = std::string(current_->rules.file()->text());
+    mixer_edited_ = true;
+    install_sampler();
+    return true;
+}
+
+void PlayerSession::reset_mixer_order() {
+    if (!current_)
+        return;
+    mixer_edited_ = false;
+    install_sampler();
+}
+
+std::string PlayerSession::mixer_rules_text() const {
+    if (mixer_edited_)
+        return edited_text_;
+    if (current_ && current_->rules.file())
+        return std::string(current_->rules.file()->text());
+    return {};
 }
 
 PlayerSession::SavedEntry PlayerSession::save_entry_from_frame(const AuFrame& frame,

@@ -57,6 +57,28 @@ class PlayerSession {
 
     AuFrame sample(std::chrono::duration<double> t) const;
 
+    // The mixer steps whose order changes the face, each list in the order they apply, by index
+    // into the rules file's statements: the channel overrides (performance()->rules.overrides(),
+    // applied first) and the AU rules (rules(), applied after the channels are added). The
+    // file's order is 0, 1, 2, ...
+    struct MixerOrder {
+        std::vector<std::size_t> overrides;
+        std::vector<std::size_t> rules;
+        friend bool operator==(const MixerOrder&, const MixerOrder&) = default;
+    };
+    // Plays on with the mixer steps in `order`, without reloading the script. For this session
+    // only: the rules file is not written (mixer_rules_text() is what it would hold). A reload
+    // keeps the order while the rules file's text is unchanged, and falls back to the file's
+    // order when the file changed. False, changing nothing, when nothing is loaded or `order` is
+    // not a permutation of the file's steps.
+    bool set_mixer_order(const MixerOrder& order);
+    void reset_mixer_order();
+    // The order in force (the file's when not edited); valid until the next change or load.
+    const MixerOrder& mixer_order() const { return mixer_order_; }
+    bool mixer_order_edited() const { return mixer_edited_; }
+    // The rules file's text with its statements in the order in force.
+    std::string mixer_rules_text() const;
+
     // Saves `frame` as a new dictionary entry file `<dictionary>/<name>.exp` (atomically), into
     // the folder the playing performance's dictionary came from, and reloads so that it appears
     // at once. Returns the path written, or the reason nothing was written.
@@ -74,6 +96,8 @@ class PlayerSession {
 
   private:
     void worker_loop();
+    // Samples current_ with its rules in mixer_order_ (when edited) and its speech.
+    void install_sampler();
 
     Options options_;
     const DefaultHead& head_;
@@ -82,6 +106,13 @@ class PlayerSession {
 
     std::shared_ptr<const PerformanceFile> current_;
     std::unique_ptr<PerformanceSampler> sampler_;
+    MixerOrder mixer_order_;
+    bool mixer_edited_ = false;
+    // Set while the order is edited: current_'s rules reparsed from their file's text with the
+    // statements moved, and that file text, to tell on a reload whether the order still fits.
+    std::unique_ptr<BlendRules> edited_rules_;
+    std::string edited_text_;
+    std::string edited_from_;
     std::string script_text_;
     std::vector<Diagnostic> diagnostics_;
     std::filesystem::file_time_type loaded_time_{};

@@ -64,6 +64,8 @@ struct PlayerState {
 
     // Messages for the status bar ("saved lexicon/x.exp").
     std::string status;
+    // Where the sound goes: "sound: default" or why it is silent.
+    std::string sound;
 
     AuFrame face_frame() const;  // what the face shows now
     void seek(Seconds t);

@@ -38,6 +38,8 @@ void TransportPanel::draw(PlayerState& state) {
     std::snprintf(clock, sizeof clock, "%02d:%06.3f / %02d:%06.3f", static_cast<int>(t / 60),
                   std::fmod(t, 60.0), static_cast<int>(duration / 60), std::fmod(duration, 60.0));
     ImGui::TextUnformatted(clock);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("%s", state.sound.c_str());
     ImGui::SameLine();
     ImGui::SetNextItemWidth(-80);
     float scrub = static_cast<float>(t);

@@ -10,6 +10,7 @@
 #include "script/check_directives.h"
 #include "script/check_script.h"
 #include "script/parse_script.h"
+#include "timing/recorded_speech.h"
 
 namespace mien {
 namespace {
@@ -87,6 +88,26 @@ std::string viseme_table_path() {
     return default_lexicon_directory() + "/speech/visemes.txt";
 }
 
+// The lip sync of `timing`'s phonemes, which become the speech channel; false (with the reason in
+// the diagnostics) when the viseme table cannot be read.
+bool add_lip_sync(const SpeechTiming& timing, PerformanceFile& result) {
+    if (timing.phonemes.empty())
+        return true;
+    const VisemeTableLoad table = load_viseme_table(viseme_table_path());
+    result.diagnostics.insert(result.diagnostics.end(), table.diagnostics.begin(),
+                              table.diagnostics.end());
+    if (!table.ok())
+        return false;
+    LipSyncBuild lip =
+        build_lip_sync(timing.phonemes, timing.alphabet, table.table, timing.phoneme_file);
+    result.diagnostics.insert(result.diagnostics.end(), lip.diagnostics.begin(),
+                              lip.diagnostics.end());
+    auto lip_sync = std::make_shared<LipSync>(std::move(lip.lip_sync));
+    result.speech_source = std::make_shared<LipSyncSource>(*lip_sync);
+    result.lip_sync = std::move(lip_sync);
+    return true;
+}
+
 // Speaks the checked script: the timing, the audio and the lip sync go into `result`. False (with
 // the reason in its diagnostics) when the script cannot be spoken.
 bool speak_script(const CheckedScript& checked, const SourceFilePtr& file,
@@ -106,17 +127,36 @@ bool speak_script(const CheckedScript& checked, const SourceFilePtr& file,
                        "use --no-speech to time the script without a voice"));
         return false;
     }
-    const VisemeTableLoad table = load_viseme_table(viseme_table_path());
-    result.diagnostics.insert(result.diagnostics.end(), table.diagnostics.begin(),
-                              table.diagnostics.end());
-    if (!table.ok())
+    if (!add_lip_sync(*timing, result))
         return false;
-    LipSyncBuild lip = build_lip_sync(timing->phonemes, PhonemeAlphabet::ipa, table.table);
-    result.diagnostics.insert(result.diagnostics.end(), lip.diagnostics.begin(),
-                              lip.diagnostics.end());
-    auto lip_sync = std::make_shared<LipSync>(std::move(lip.lip_sync));
-    result.speech_source = std::make_shared<LipSyncSource>(*lip_sync);
-    result.lip_sync = std::move(lip_sync);
+    result.speech = std::move(timing);
+    return true;
+}
+
+// The script's recording (`@audio`, `@timing`): its alignment times the words, its audio is the
+// performance's speech and its phone tier moves the mouth.
+bool use_recording(const CheckedScript& checked, const SourceFilePtr& file,
+                   PerformanceFile& result) {
+    RecordedTiming recorded =
+        time_by_recording(script_speech_tokens(checked), checked.settings, file);
+    result.diagnostics.insert(result.diagnostics.end(), recorded.diagnostics.begin(),
+                              recorded.diagnostics.end());
+    if (!recorded.ok())
+        return false;
+    auto timing = std::make_shared<SpeechTiming>(std::move(recorded.timing));
+    if (timing->phonemes.empty() && EspeakSynthesizer::available()) {
+        // No phone tier: espeak-ng says the same words, and its phonemes are fitted into the
+        // recording's word times.
+        const SpeechTiming spoken =
+            time_by_speech(script_speech_tokens(checked), voice_settings(checked.settings));
+        if (spoken.ok) {
+            timing->phonemes = fit_phonemes(spoken, timing->timeline);
+            timing->alphabet = PhonemeAlphabet::ipa;
+            timing->phoneme_file = nullptr;
+        }
+    }
+    if (!add_lip_sync(*timing, result))
+        return false;
     result.speech = std::move(timing);
     return true;
 }
@@ -211,7 +251,11 @@ PerformanceFile load_performance_source(const SourceFilePtr& file,
     perform.forced_words_per_minute = options.words_per_minute;
     perform.forced_idle = options.idle;
     Timeline timeline;
-    if (options.speech && EspeakSynthesizer::available()) {
+    if (options.speech && (checked.settings.audio || checked.settings.timing)) {
+        if (!use_recording(checked, file, result))
+            return result;
+        timeline = result.speech->timeline;
+    } else if (options.speech && EspeakSynthesizer::available()) {
         if (!speak_script(checked, file, options, result))
             return result;
         timeline = result.speech->timeline;

@@ -27,8 +27,10 @@ struct PerformanceFileOptions {
                                                    // default, on)
     std::uint64_t seed = 1;                        // idle life's seed
     std::optional<double> words_per_minute;        // overrides the script's @rate
-    // Speak the script with espeak-ng and time it by the speech (words, pauses, visemes). Off,
-    // or without espeak-ng data, the rate model times it and the mouth does not speak.
+    // Speak the script with espeak-ng and time it by the speech (words, pauses, visemes), or,
+    // when the script gives `@audio`/`@timing`, time it by its recording's alignment. Off, or
+    // without espeak-ng data and a recording, the rate model times it and the mouth does not
+    // speak.
     bool speech = true;
 };
 
@@ -46,8 +48,12 @@ struct PerformanceFile {
     std::shared_ptr<const LexiconLoad> lexicon;
     BlendRules rules;
     Performance performance;
-    // When the script was spoken: the audio and the timing it gave, and the coarticulated visemes
-    // that drive the speech channel. Null otherwise (no speech asked, an animation, no espeak-ng).
+    // When the script was spoken, or recorded (`@audio`, `@timing`; speech->origin says which):
+    // the audio and the timing it gave, and the coarticulated visemes that drive the speech
+    // channel. The audio to play or mux is speech->speech: mono 16-bit `samples` at
+    // `sample_rate` Hz, sample 0 at performance time 0 (empty for `@timing` without `@audio`).
+    // Null otherwise (no speech asked, an animation, no espeak-ng). lip_sync is null when there
+    // are no phonemes (an alignment without a phone tier, and no espeak-ng to supply them).
     std::shared_ptr<const SpeechTiming> speech;
     std::shared_ptr<const LipSync> lip_sync;
     std::shared_ptr<const ChannelSource> speech_source;

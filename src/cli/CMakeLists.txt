@@ -3,6 +3,9 @@ configure_file(mien_version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/mien_vers
 # Everything of the command line except main(), so tests can run verbs in-process.
 add_library(mien_cli STATIC
   arguments.cpp
+  face_choice.cpp
+  head_stills.cpp
+  progress_bar.cpp
   verb_aus.cpp
   verb_check.cpp
   verb_convert.cpp
@@ -10,9 +13,11 @@ add_library(mien_cli STATIC
   verb_lexicon.cpp
   verb_play.cpp
   verb_pose.cpp
+  verb_render.cpp
   verb_speak.cpp
   verb_tracks.cpp
   verb_version.cpp
+  view_option.cpp
   verbs.cpp
 )
 target_include_directories(mien_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -1,5 +1,8 @@
 #include "cli/arguments.h"
 
+#include <charconv>
+#include <cmath>
+
 #include "source/closest_names.h"
 
 namespace mien::cli {
@@ -69,6 +72,62 @@ std::optional<Arguments> parse_arguments(std::span<const std::string> args,
         }
     }
     return parsed;
+}
+
+namespace {
+
+// std::from_chars for doubles and ints, whole text or nothing.
+template <typename Number>
+bool parse_whole(std::string_view text, Number& value) {
+    if (text.empty())
+        return false;
+    const auto [end, problem] = std::from_chars(text.data(), text.data() + text.size(), value);
+    return problem == std::errc() && end == text.data() + text.size();
+}
+
+}  // namespace
+
+bool parse_size(std::string_view text, int low, int high, int& width, int& height) {
+    const std::size_t x = text.find_first_of("xX");
+    if (x == std::string_view::npos)
+        return false;
+    int w = 0, h = 0;
+    if (!parse_whole(text.substr(0, x), w) || !parse_whole(text.substr(x + 1), h))
+        return false;
+    if (w < low || h < low || w > high || h > high)
+        return false;
+    width = w;
+    height = h;
+    return true;
+}
+
+bool parse_time(std::string_view text, double& seconds) {
+    double minutes = 0.0;
+    if (const std::size_t colon = text.find(':'); colon != std::string_view::npos) {
+        if (!parse_whole(text.substr(0, colon), minutes) || minutes < 0.0)
+            return false;
+        text = text.substr(colon + 1);
+    }
+    double scale = 1.0;
+    if (text.ends_with("ms")) {
+        scale = 0.001;
+        text.remove_suffix(2);
+    } else if (text.ends_with("s")) {
+        text.remove_suffix(1);
+    }
+    double value = 0.0;
+    if (!parse_whole(text, value) || value < 0.0 || !std::isfinite(value))
+        return false;
+    seconds = minutes * 60.0 + value * scale;
+    return true;
+}
+
+bool parse_count(std::string_view text, int low, int high, int& value) {
+    int parsed = 0;
+    if (!parse_whole(text, parsed) || parsed < low || parsed > high)
+        return false;
+    value = parsed;
+    return true;
 }
 
 }  // namespace mien::cli

@@ -31,4 +31,12 @@ struct Arguments {
 std::optional<Arguments> parse_arguments(std::span<const std::string> args,
                                          std::span<const OptionSpec> specs, std::string& error);
 
+// Values that several verbs take, each false for anything it does not accept.
+// "1280x720" within [low, high] pixels in each direction.
+bool parse_size(std::string_view text, int low, int high, int& width, int& height);
+// "2.5", "2.5s", "2500ms", "1:02.5" (minutes) in seconds, not negative.
+bool parse_time(std::string_view text, double& seconds);
+// A whole number within [low, high].
+bool parse_count(std::string_view text, int low, int high, int& value);
+
 }  // namespace mien::cli

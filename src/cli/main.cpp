@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
 
     std::vector<std::string> args(argv + 1, argv + argc);
-    const bool colour = isatty(STDERR_FILENO) && std::getenv("NO_COLOR") == nullptr;
-    return mien::cli::run_mien(args, std::cout, std::cerr, colour);
+    const bool terminal = isatty(STDERR_FILENO);
+    const bool colour = terminal && std::getenv("NO_COLOR") == nullptr;
+    return mien::cli::run_mien(args, std::cout, std::cerr, colour, terminal);
 }

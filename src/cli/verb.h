@@ -23,7 +23,8 @@ struct VerbContext {
     std::vector<std::string> args;
     std::ostream& out;
     std::ostream& err;
-    bool colour = false;  // the stream is a terminal and NO_COLOR is unset
+    bool colour = false;    // the stream is a terminal and NO_COLOR is unset
+    bool terminal = false;  // `err` is a terminal: progress bars may redraw a line
 };
 
 struct Verb {
@@ -37,6 +38,7 @@ std::span<const Verb> verbs();
 const Verb* find_verb(std::string_view name);
 
 // Runs `mien ARGS...` (without the program name); returns the exit code.
-int run_mien(std::span<const std::string> args, std::ostream& out, std::ostream& err, bool colour);
+int run_mien(std::span<const std::string> args, std::ostream& out, std::ostream& err, bool colour,
+             bool terminal = false);
 
 }  // namespace mien::cli

@@ -10,12 +10,21 @@
 #include <ostream>
 
 #include "cli/arguments.h"
+#include "cli/head_stills.h"
 #include "cli/verb_list.h"
+#include "cli/view_option.h"
 #include "facs/action_unit.h"
 #include "facs/facs_code.h"
 #include "lexicon/entry_search.h"
 #include "lexicon/lexicon.h"
 #include "source/closest_names.h"
+
+#if MIEN_HAVE_GRAPHICS
+#include "render/camera.h"
+#include "render/image.h"
+
+#include <glm/geometric.hpp>
+#endif
 
 namespace mien::cli {
 namespace {
@@ -25,6 +34,7 @@ constexpr std::string_view kUsage =
     "       mien lexicon show NAME\n"
     "       mien lexicon search TEXT\n"
     "       mien lexicon check [DIR] [--json]\n"
+    "       mien lexicon render [NAME...] [--out DIR] [--size WxH] [--view VIEW]\n"
     "\n"
     "Browses and checks the expression dictionary: one .exp file per entry, in the folder given\n"
     "by --lexicon DIR (all sub-commands), else $MIEN_LEXICON, else the lexicon/ folder that\n"
@@ -32,19 +42,24 @@ constexpr std::string_view kUsage =
     "\n"
     "  list     a table of every entry: name, symbols, region, FACS code and meaning (cut to the\n"
     "           terminal's width, or to --width N; 0 means no limit). --markdown prints the\n"
-    "           dictionary page instead (docs/dictionary.md is made with it).\n"
-    "  show     everything about one entry, found by name, alias or symbol.\n"
+    "           dictionary's picture gallery instead (docs/lexicon.md is made with it).\n"
+    "  show     everything about one entry, found by name, alias or symbol, with the path of\n"
+    "           its picture.\n"
     "  search   entries whose name, alias, symbol, meaning or tags contain TEXT; an action-unit\n"
     "           number (12, AU12) lists the entries that use it.\n"
     "  check    validates every entry of DIR (default: the dictionary) and the whole (unique\n"
     "           names, aliases and symbols); prints the diagnostics and a summary. --json prints\n"
-    "           the diagnostics as JSON instead. Exit status 1 when there are errors.\n";
+    "           the diagnostics as JSON instead. Exit status 1 when there are errors.\n"
+    "  render   renders the picture of every entry (or of the NAMEs given): the entry's apex on\n"
+    "           mien's default head, without a display. Each picture goes to the entry's\n"
+    "           PICTURE path, by default docs/images/lexicon/NAME.png beside the dictionary\n"
+    "           folder; --out DIR writes them all to DIR/NAME.png instead. --size WxH (default\n"
+    "           200x200) and --view VIEW (front, 3q-left, 3q-right, profile-left, profile-right;\n"
+    "           default front) as for 'mien pose'. Progress goes to stderr.\n";
 
 constexpr OptionSpec kOptions[] = {
-    {"--lexicon", true},
-    {"--markdown"},
-    {"--width", true},
-    {"--json"},
+    {"--lexicon", true}, {"--markdown"},   {"--width", true}, {"--json"},
+    {"--out", true},     {"--size", true}, {"--view", true},
 };
 
 // Columns a terminal gives `text`: one per code point, two for the emoji blocks, which
@@ -183,45 +198,92 @@ std::string cell(std::string_view text) {
     return out;
 }
 
-// The picture of an entry as a link from the docs/ folder beside the dictionary folder: the
-// entry's PICTURE (relative to its file), else docs/pictures/NAME.png; while the picture does
-// not exist yet, its path marked "(pending)".
-std::string picture_cell(const LexiconEntry& e, const std::filesystem::path& lexicon_folder) {
-    namespace fs = std::filesystem;
-    const fs::path docs = (lexicon_folder / ".." / "docs").lexically_normal();
-    fs::path picture = docs / "pictures" / (e.name + ".png");
-    if (!e.picture.empty() && e.file) {
-        picture = (fs::path(e.file->path()).parent_path() / e.picture).lexically_normal();
-    }
-    const std::string link = picture.lexically_relative(docs).generic_string();
+namespace fs = std::filesystem;
+
+// The docs/ folder beside a dictionary folder: where the gallery page and the pictures live.
+fs::path docs_folder(const std::string& lexicon_folder) {
+    return (fs::path(lexicon_folder) / ".." / "docs").lexically_normal();
+}
+
+// Where an entry's picture is: its PICTURE (relative to its file), else
+// docs/images/lexicon/NAME.png beside the dictionary folder. Entry names are unique by their
+// name_key, so no two entries share a file, even on a case-insensitive file system.
+fs::path picture_path(const LexiconEntry& e, const std::string& lexicon_folder) {
+    if (!e.picture.empty() && e.file)
+        return (fs::path(e.file->path()).parent_path() / e.picture).lexically_normal();
+    return docs_folder(lexicon_folder) / "images" / "lexicon" / (e.name + ".png");
+}
+
+// A path as the user would type it from the current folder.
+std::string shown_path(const fs::path& path) {
+    std::error_code error;
+    const fs::path here = fs::current_path(error);
+    if (error)
+        return path.string();
+    const fs::path relative = path.lexically_proximate(here);
+    return relative.native().starts_with("../..") ? path.string() : relative.string();
+}
+
+// The picture of an entry as an image link from the docs/ folder; while it does not exist yet,
+// a note to render it.
+std::string picture_cell(const LexiconEntry& e, const std::string& lexicon_folder) {
+    const fs::path picture = picture_path(e, lexicon_folder);
+    const std::string link =
+        picture.lexically_relative(docs_folder(lexicon_folder)).generic_string();
     std::error_code error;
     if (!fs::exists(picture, error))
-        return "`" + link + "` (pending)";
-    return "[" + e.name + "](" + link + ")";
+        return "`" + link + "` (not rendered yet)";
+    return "<img src=\"" + link + "\" width=\"160\" alt=\"" + e.name + "\">";
+}
+
+// The action units of an entry: its FACS code, then one line per AU with its FACS name.
+std::string aus_cell(const LexiconEntry& e) {
+    if (e.aus.empty())
+        return "- (the face at rest)";
+    std::string text = "**" + cell(facs_of(e)) + "**";
+    std::vector<int> seen;
+    for (const AuActivation& a : e.aus) {
+        if (std::find(seen.begin(), seen.end(), a.au) != seen.end())
+            continue;
+        seen.push_back(a.au);
+        const ActionUnit* au = find_au(a.au);
+        text += "<br>" + std::to_string(a.au) + " " + std::string(au ? au->name : "?");
+    }
+    return text;
 }
 
 void print_markdown(const Lexicon& lexicon, const std::string& folder, std::ostream& out) {
     out << "# The expression dictionary\n\n"
-           "Every entry of mien's non-verbal dictionary (the `lexicon/` folder): its name, the\n"
-           "symbols a script may write instead of the name, its FACS code, what it communicates\n"
-           "and a picture of the default head showing it (\"pending\" until it is rendered).\n"
-           "Scripts use an entry as `{name}`, `{alias}` or `{symbol}`; names and aliases ignore\n"
-           "case, `-`, `_` and spaces. `mien lexicon show NAME` prints an entry's timing and\n"
-           "action units; [lexicon-format.md](lexicon-format.md) describes the entry files.\n\n"
-           "This page is generated: edit the entry files, then run\n"
-           "`mien lexicon list --markdown > docs/dictionary.md`.\n\n"
+           "Every entry of mien's non-verbal dictionary (the `lexicon/` folder) with a picture of\n"
+           "mien's default head at the entry's apex: its name (and aliases), the symbols a script\n"
+           "may write instead of the name, what it communicates (and its tags) and its action\n"
+           "units. Scripts use an entry as `{name}`, `{alias}` or `{symbol}`; names and aliases\n"
+           "ignore case, `-`, `_` and spaces. `mien lexicon show NAME` prints an entry's timing,\n"
+           "action units and picture; [lexicon-format.md](lexicon-format.md) describes the entry\n"
+           "files, [au-gallery.md](au-gallery.md) shows each action unit alone.\n\n"
+           "This page and its pictures are generated: edit the entry files, then run\n\n"
+           "    mien lexicon render                          # docs/images/lexicon/NAME.png\n"
+           "    mien lexicon list --markdown > docs/lexicon.md\n\n"
+           "The pictures are 200x200 stills from the front, lit by the studio lights of\n"
+           "[rendering.md](rendering.md); `mien pose NAME` renders a larger one.\n"
            "The FACS codes use the intensity letters A-E (15/30/55/85/100 %; no letter: 100 %),\n"
-           "`@n` for other percentages, and L/R for one side of the face (the subject's).\n\n"
-           "| name | aliases | symbols | FACS | meaning | tags | picture |\n"
-           "|---|---|---|---|---|---|---|\n";
+           "`@n` for other percentages, and L/R for one side of the face (the subject's: on the\n"
+           "right of a picture for L).\n\n"
+           "| picture | name | symbols | meaning | action units |\n"
+           "|---|---|---|---|---|\n";
     for (const LexiconEntry* e : sorted_entries(lexicon)) {
         std::string symbols;
         for (const std::string& s : e->symbols) {
             symbols += (symbols.empty() ? "" : " ") + ("`" + cell(s) + "`");
         }
-        out << "| `" << e->name << "` | " << cell(join(e->aliases, ", ")) << " | " << symbols
-            << " | " << facs_of(*e) << " | " << cell(e->meaning) << " | "
-            << cell(join(e->tags, ", ")) << " | " << picture_cell(*e, folder) << " |\n";
+        std::string name = "`" + e->name + "`";
+        if (!e->aliases.empty())
+            name += "<br>" + cell(join(e->aliases, ", "));
+        std::string meaning = cell(e->meaning);
+        if (!e->tags.empty())
+            meaning += "<br>*" + cell(join(e->tags, ", ")) + "*";
+        out << "| " << picture_cell(*e, folder) << " | " << name << " | " << symbols << " | "
+            << meaning << " | " << aus_cell(*e) << " |\n";
     }
     out << "\n" << lexicon.size() << " entries.\n";
 }
@@ -238,7 +300,7 @@ const char* side_name(Side side) {
     return "both";
 }
 
-void print_entry(const LexiconEntry& e, std::ostream& out) {
+void print_entry(const LexiconEntry& e, const std::string& folder, std::ostream& out) {
     auto line = [&](std::string_view label, std::string_view value) {
         if (!value.empty())
             out << pad(label, 10) << value << '\n';
@@ -258,7 +320,11 @@ void print_entry(const LexiconEntry& e, std::ostream& out) {
                        std::to_string(e.offset_time().count()) + " ms)");
     if (e.file)
         line("file", e.file->path());
-    line("picture", e.picture);
+    const fs::path picture = picture_path(e, folder);
+    std::error_code missing;
+    line("picture", shown_path(picture) + (fs::exists(picture, missing)
+                                               ? ""
+                                               : " (not rendered yet: run 'mien lexicon render')"));
     if (e.aus.empty()) {
         out << "action units: none (the face at rest)\n";
         return;
@@ -331,6 +397,112 @@ int run_check(const Arguments& args, const std::string& directory, VerbContext& 
     return errors > 0 ? kExitInputErrors : kExitOk;
 }
 
+#if MIEN_HAVE_GRAPHICS
+// The head from the crown to just below the chin: at a dictionary's small picture size the face
+// is what matters, and the neck below the chin would take a third of the picture.
+// From the front only the face's own depth is framed: the back of the head, hidden behind it,
+// would push the camera back and shrink the face.
+Bounds portrait_bounds(const HeadStills& stills, ViewPreset view) {
+    const FaceLandmarks& l = stills.landmarks();
+    const float iod = glm::length(l[Landmark::eye_centre_left] - l[Landmark::eye_centre_right]);
+    Bounds box = stills.rest_bounds();
+    box.min.y = std::max(box.min.y, l[Landmark::chin].y - 0.45f * iod);
+    if (view == ViewPreset::front)
+        box.min.z = std::max(box.min.z, l[Landmark::eye_centre_left].z - 0.5f * iod);
+    return box;
+}
+#endif
+
+// `lexicon render`: one picture per entry (or per NAME given), each the entry's apex AuFrame on
+// the default head, the same frame `mien pose NAME` shows.
+int run_render(const Arguments& args, const std::string& directory, VerbContext& context) {
+    int picture_width = 200, picture_height = 200;
+    if (const auto size = args.value("--size");
+        size && !parse_size(*size, 16, 8192, picture_width, picture_height)) {
+        context.err << "mien lexicon render: --size wants WIDTHxHEIGHT in pixels, 16 to 8192 "
+                       "(such as 200x200), not '"
+                    << *size << "'\n";
+        return kExitUsage;
+    }
+#if !MIEN_HAVE_GRAPHICS
+    context.err << "mien lexicon render: this mien was built without graphics "
+                   "(MIEN_BUILD_PLAYER=OFF), so it cannot render; configure with "
+                   "-DMIEN_BUILD_PLAYER=ON\n";
+    (void)directory;
+    return kExitUnavailable;
+#else
+    ViewPreset view = ViewPreset::front;
+    if (!read_view_option(args, context, "lexicon render", view))
+        return kExitUsage;
+    const auto loaded = load(directory, context);
+    if (!loaded)
+        return kExitIo;
+    const Lexicon& lexicon = loaded->lexicon;
+
+    std::vector<const LexiconEntry*> entries;
+    if (args.positional.size() <= 1) {
+        entries = sorted_entries(lexicon);
+    }
+    for (std::size_t i = 1; i < args.positional.size(); ++i) {
+        const LexiconEntry* entry = lexicon.find(args.positional[i]);
+        if (!entry) {
+            context.err << "mien lexicon render: no entry '" << args.positional[i] << "' in "
+                        << directory;
+            const std::string suggestion =
+                did_you_mean(closest_names(args.positional[i], lexicon.names()));
+            if (!suggestion.empty())
+                context.err << "; " << suggestion;
+            context.err << '\n';
+            return kExitInputErrors;
+        }
+        entries.push_back(entry);
+    }
+    const std::optional<std::string> out_folder = args.value("--out");
+
+    int code = kExitOk;
+    auto stills = HeadStills::create(context, "lexicon render", code);
+    if (!stills)
+        return code;
+    StillOptions options;
+    options.width = picture_width;
+    options.height = picture_height;
+    options.view = view;
+
+    const Camera camera = frame_view(portrait_bounds(*stills, view), view,
+                                     float(options.width) / float(options.height), 0.04f);
+
+    std::uintmax_t bytes = 0;
+    const int width = static_cast<int>(std::to_string(entries.size()).size());
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        const LexiconEntry& e = *entries[i];
+        const fs::path path =
+            out_folder ? fs::path(*out_folder) / (e.name + ".png") : picture_path(e, directory);
+        char counter[32];
+        std::snprintf(counter, sizeof counter, "[%*zu/%zu] ", width, i + 1, entries.size());
+        context.err << counter << e.name << " -> " << shown_path(path) << '\n' << std::flush;
+        std::error_code error;
+        fs::create_directories(path.parent_path(), error);
+        const Image image = stills->render(frame_from_activations(e.aus), options, camera);
+        if (image.empty()) {
+            context.err << "mien lexicon render: the OpenGL driver cannot make a " << options.width
+                        << "x" << options.height << " picture; try a smaller --size\n";
+            return kExitUnavailable;
+        }
+        std::string write_error;
+        if (!write_png(image, path.string(), write_error)) {
+            context.err << "mien lexicon render: cannot write '" << shown_path(path)
+                        << "': " << write_error << '\n';
+            return kExitIo;
+        }
+        bytes += fs::file_size(path, error);
+    }
+    context.out << "wrote " << entries.size() << (entries.size() == 1 ? " picture" : " pictures")
+                << " (" << options.width << "x" << options.height << ", " << view_preset_name(view)
+                << ", " << (bytes + 512) / 1024 << " KiB)\n";
+    return kExitOk;
+#endif
+}
+
 int run_lexicon(VerbContext& context) {
     std::string error;
     const auto args = parse_arguments(context.args, kOptions, error);
@@ -338,7 +510,7 @@ int run_lexicon(VerbContext& context) {
         context.err << "mien lexicon: " << error << '\n';
         return kExitUsage;
     }
-    static const std::vector<std::string> kCommands{"list", "show", "search", "check"};
+    static const std::vector<std::string> kCommands{"list", "show", "search", "check", "render"};
     if (args->positional.empty()) {
         context.err << kUsage;
         return kExitUsage;
@@ -355,6 +527,8 @@ int run_lexicon(VerbContext& context) {
     const std::string directory = args->value("--lexicon").value_or(default_lexicon_directory());
     if (command == "check")
         return run_check(*args, directory, context);
+    if (command == "render")
+        return run_render(*args, directory, context);
 
     const std::string query = positional_text(*args);
     if (command == "list" && !query.empty()) {
@@ -393,7 +567,7 @@ int run_lexicon(VerbContext& context) {
             context.err << '\n';
             return kExitInputErrors;
         }
-        print_entry(*entry, context.out);
+        print_entry(*entry, directory, context.out);
         return kExitOk;
     }
     std::vector<const LexiconEntry*> found;

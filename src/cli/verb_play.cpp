@@ -12,14 +12,15 @@ namespace mien::cli {
 namespace {
 
 constexpr std::string_view kUsage =
-    "usage: mien play SCRIPT [--size WxH] [--screenshot OUT.png --at TIME] [--frames N]\n"
-    "                 [--lexicon DIR] [--idle on|off] [--rate WPM]\n\n"
+    "usage: mien play SCRIPT [--size WxH] [--screenshot OUT.png --at TIME [--after-change]]\n"
+    "                 [--frames N] [--lexicon DIR] [--idle on|off] [--rate WPM]\n\n"
     "Opens a window in which the face performs SCRIPT (a .mien script or a .anim animation).\n"
     "Edit the script in the window or on disk: the face follows within a fraction of a second.\n"
     "Press H in the window for the keys.\n\n"
     "  --size WxH          window size (default 1280x720)\n"
     "  --screenshot FILE   render the window at --at, save it as PNG and exit\n"
     "  --at TIME           the time of the screenshot: 2.5, 2.5s or 2500ms (default 0)\n"
+    "  --after-change      with --screenshot: wait until SCRIPT changes on disk, then take it\n"
     "  --frames N          play N frames, print frame-time statistics and exit\n"
     "  --lexicon DIR       the dictionary to use (default: the script's @lexicon, else mien's)\n"
     "  --idle on|off       idle life (blinks, drift) regardless of the script's @idle\n"
@@ -27,29 +28,10 @@ constexpr std::string_view kUsage =
 
 const std::vector<OptionSpec>& options() {
     static const std::vector<OptionSpec> specs = {
-        {"--size", true},    {"--screenshot", true}, {"--at", true},   {"--frames", true},
-        {"--lexicon", true}, {"--idle", true},       {"--rate", true},
+        {"--size", true},   {"--screenshot", true}, {"--at", true},   {"--frames", true},
+        {"--after-change"}, {"--lexicon", true},    {"--idle", true}, {"--rate", true},
     };
     return specs;
-}
-
-// "2.5", "2.5s", "2500ms" in seconds; false for anything else.
-[[maybe_unused]] bool parse_time(const std::string& text, double& seconds) {
-    try {
-        std::size_t used = 0;
-        const double value = std::stod(text, &used);
-        const std::string unit = text.substr(used);
-        if (unit.empty() || unit == "s") {
-            seconds = value;
-        } else if (unit == "ms") {
-            seconds = value / 1000.0;
-        } else {
-            return false;
-        }
-        return seconds >= 0.0;
-    } catch (const std::exception&) {
-        return false;
-    }
 }
 
 int run_play(VerbContext& context) {
@@ -66,21 +48,19 @@ int run_play(VerbContext& context) {
 #if MIEN_HAVE_PLAYER
     PlayerOptions player;
     player.script_path = args->positional[0];
-    if (auto size = args->value("--size")) {
-        const auto x = size->find('x');
-        try {
-            player.width = std::stoi(size->substr(0, x));
-            player.height = std::stoi(size->substr(x + 1));
-        } catch (const std::exception&) {
-            player.width = 0;
-        }
-        if (x == std::string::npos || player.width < 320 || player.height < 240) {
-            context.err
-                << "mien play: --size wants WIDTHxHEIGHT of at least 320x240, such as 1280x720\n";
-            return kExitUsage;
-        }
+    if (auto size = args->value("--size");
+        size &&
+        (!parse_size(*size, 240, 8192, player.width, player.height) || player.width < 320)) {
+        context.err
+            << "mien play: --size wants WIDTHxHEIGHT of at least 320x240, such as 1280x720\n";
+        return kExitUsage;
     }
     player.screenshot_path = args->value("--screenshot");
+    player.screenshot_after_change = args->has("--after-change");
+    if (player.screenshot_after_change && !player.screenshot_path) {
+        context.err << "mien play: --after-change goes with --screenshot\n";
+        return kExitUsage;
+    }
     if (auto at = args->value("--at")) {
         if (!parse_time(*at, player.screenshot_at)) {
             context.err << "mien play: --at wants a time such as 2.5s or 2500ms, not '" << *at
@@ -93,15 +73,12 @@ int run_play(VerbContext& context) {
         }
     }
     if (auto frames = args->value("--frames")) {
-        try {
-            player.frame_limit = std::stoi(*frames);
-        } catch (const std::exception&) {
-            player.frame_limit = 0;
-        }
-        if (*player.frame_limit < 1) {
+        int count = 0;
+        if (!parse_count(*frames, 1, 1'000'000'000, count)) {
             context.err << "mien play: --frames wants a positive number\n";
             return kExitUsage;
         }
+        player.frame_limit = count;
     }
     for (const char* name : {"lexicon", "idle", "rate"}) {
         if (auto value = args->value(std::string("--") + name)) {

@@ -1,12 +1,18 @@
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <iomanip>
 #include <ostream>
 #include <string>
 
 #include "cli/arguments.h"
+#include "cli/face_choice.h"
 #include "cli/verb_list.h"
+#include "cli/view_option.h"
 #include "face/default_head.h"
 #include "face/face_model.h"
 #include "face/face_rig.h"
+#include "face/landmark_fit.h"
 #include "face/model_import.h"
 #include "face/rig_data.h"
 #include "facs/au_frame.h"
@@ -26,7 +32,8 @@ namespace {
 
 constexpr std::string_view kUsage =
     "usage: mien pose CODE|NAME [-o OUT.png] [--view VIEW] [--size WxH] [--face FILE]\n"
-    "                 [--samples N] [--supersample N]\n\n"
+    "                 [--landmarks FILE] [--save-landmarks FILE] [--samples N]\n"
+    "                 [--supersample N]\n\n"
     "Renders a still of the face showing an expression, without a display (offscreen EGL).\n"
     "CODE is a FACS code (6+12, 1+2+5B+26, R12A); NAME is a dictionary entry (smile) or one of\n"
     "its symbols. 'neutral' shows the face at rest.\n\n"
@@ -36,42 +43,21 @@ constexpr std::string_view kUsage =
     "                      named after the side of the face the camera sees\n"
     "  --size WxH          picture size in pixels (default 800x800)\n"
     "  --face FILE         render a face model read with Assimp (.ase .obj .gltf .glb .fbx\n"
-    "                      .dae .ply ...) instead of mien's default head\n"
+    "                      .dae .ply ...) instead of mien's default head; the AU rig is\n"
+    "                      carried to it by landmarks, fitted or read from FILE's sidecar\n"
+    "                      (head.obj: head.landmarks beside it, if there is one)\n"
+    "  --landmarks FILE    the sidecar to read instead (name x y z per line, docs/face.md)\n"
+    "  --save-landmarks FILE  write the landmarks used, in the sidecar format\n"
     "  --samples N         MSAA samples per pixel (default 4)\n"
     "  --supersample N     draw N times larger and filter down, 1-4 (default 2)\n";
 
 const std::vector<OptionSpec>& options() {
     static const std::vector<OptionSpec> specs = {
-        {"--output", true, "-o"}, {"--view", true},    {"--size", true},
-        {"--face", true},         {"--samples", true}, {"--supersample", true},
+        {"--output", true, "-o"}, {"--view", true},           {"--size", true},
+        {"--face", true},         {"--samples", true},        {"--supersample", true},
+        {"--landmarks", true},    {"--save-landmarks", true},
     };
     return specs;
-}
-
-bool parse_size(const std::string& text, int& width, int& height) {
-    const std::size_t x = text.find_first_of("xX");
-    if (x == std::string::npos)
-        return false;
-    try {
-        std::size_t used_w = 0, used_h = 0;
-        width = std::stoi(text.substr(0, x), &used_w);
-        height = std::stoi(text.substr(x + 1), &used_h);
-        if (used_w != x || used_h != text.size() - x - 1)
-            return false;
-    } catch (const std::exception&) {
-        return false;
-    }
-    return width >= 16 && height >= 16 && width <= 8192 && height <= 8192;
-}
-
-bool parse_count(const std::string& text, int low, int high, int& value) {
-    try {
-        std::size_t used = 0;
-        value = std::stoi(text, &used);
-        return used == text.size() && value >= low && value <= high;
-    } catch (const std::exception&) {
-        return false;
-    }
 }
 
 // The AU frame the words ask for: a FACS code, "neutral", or a dictionary entry's AUs.
@@ -128,7 +114,8 @@ int run_pose(VerbContext& context) {
 
     const std::string output = args->value("--output").value_or("pose.png");
     int width = 800, height = 800, samples = 4, supersample = 2;
-    if (const auto size = args->value("--size"); size && !parse_size(*size, width, height)) {
+    if (const auto size = args->value("--size");
+        size && !parse_size(*size, 16, 8192, width, height)) {
         context.err << "mien pose: --size wants WIDTHxHEIGHT in pixels, 16 to 8192 (such as "
                        "800x800), not '"
                     << *size << "'\n";
@@ -145,18 +132,8 @@ int run_pose(VerbContext& context) {
     }
 #if MIEN_HAVE_GRAPHICS
     ViewPreset view = ViewPreset::front;
-    if (const auto name = args->value("--view")) {
-        const auto parsed = parse_view_preset(*name);
-        if (!parsed) {
-            context.err << "mien pose: unknown view '" << *name << "'";
-            const std::string suggestion = did_you_mean(closest_names(*name, view_preset_names()));
-            if (!suggestion.empty())
-                context.err << "; " << suggestion;
-            context.err << "\n";
-            return kExitUsage;
-        }
-        view = *parsed;
-    }
+    if (!read_view_option(*args, context, "pose", view))
+        return kExitUsage;
 #endif
 
     AuFrame frame;
@@ -169,42 +146,15 @@ int run_pose(VerbContext& context) {
     return kExitUnavailable;
 #else
 
-    FaceModel imported;
-    const FaceModel* model = nullptr;
-    std::string face_name = "mien's default head";
+    int exit_code = kExitOk;
+    const std::optional<ChosenFace> face =
+        choose_face(*args, context, "pose", !frame.is_neutral(), exit_code);
+    if (!face)
+        return exit_code;
+    const FaceModel* model = &face->model;
+    const std::string& face_name = face->name;
     Pose pose;
-    if (const auto face = args->value("--face")) {
-        ModelImport import = import_face_model(*face);
-        context.err << format_diagnostics(import.diagnostics, {context.colour, false});
-        if (!import.ok())
-            return std::filesystem::exists(*face) ? kExitInputErrors : kExitIo;
-        imported = std::move(*import.model);
-        model = &imported;
-        face_name = *face;
-        context.out << "face: " << *face << ": " << imported.parts.size() << " parts, "
-                    << imported.triangle_count()
-                    << " triangles, 1 unit = " << import.report.metres_per_unit << " m ("
-                    << unit_source_name(import.report.unit_source) << ")\n";
-        // Carrying the rig to another head needs that head's landmarks, which an imported file
-        // does not bring: it is shown at rest, and we say so instead of pretending.
-        pose = rest_pose(imported);
-        if (!frame.is_neutral()) {
-            context.err << "mien pose: note: imported faces have no landmarks for the AU rig yet; "
-                           "this picture shows the face at rest, not "
-                        << description << "\n";
-        }
-    } else {
-        const DefaultHead& head = default_head();
-        const RigDataResult& rig_data = default_rig_data();
-        if (!rig_data.ok()) {
-            context.err << format_diagnostics(rig_data.diagnostics, {context.colour, true});
-            return kExitInputErrors;
-        }
-        static const FaceRig rig = FaceRig::build(head.model, head.landmarks, rig_data.data);
-        model = &head.model;
-        pose = make_pose(rig);
-        deform(rig, frame, pose);
-    }
+    face->pose_for(frame, pose);
 
     std::vector<Diagnostic> diagnostics;
     auto renderer = HeadlessRenderer::create(diagnostics);

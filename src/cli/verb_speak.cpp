@@ -15,7 +15,8 @@ constexpr std::string_view kUsage =
     "usage: mien speak SCRIPT [-o speech.wav] [--rate WPM] [--lexicon DIR]\n"
     "       mien speak --voices\n\n"
     "Speaks the script's text with espeak-ng (the voice, rate and pitch of its @voice and @rate)\n"
-    "and writes the audio as a WAVE file; prints each word with its time in the speech.\n\n"
+    "and writes the audio as a WAVE file; prints each word with its time in the speech. A script\n"
+    "with @audio and @timing writes its recording, timed by the alignment.\n\n"
     "  -o, --output FILE  the WAVE file to write (default speech.wav)\n"
     "  --rate WPM         words per minute, regardless of the script's @rate\n"
     "  --lexicon DIR      the dictionary the script's emblems are checked against\n"
@@ -74,6 +75,11 @@ int run_speak(VerbContext& context) {
     }
     const std::string output = args->value("--output").value_or("speech.wav");
     const SynthesizedSpeech& speech = file.speech->speech;
+    if (speech.samples.empty()) {
+        context.err << "mien speak: '" << args->positional[0]
+                    << "' has no audio: its @timing times it, but no @audio gives the sound\n";
+        return kExitInputErrors;
+    }
     if (!write_wav(output, {speech.sample_rate, speech.samples}, error)) {
         context.err << "mien speak: " << error << '\n';
         return kExitIo;

@@ -10,8 +10,8 @@ namespace mien::cli {
 std::span<const Verb> verbs() {
     // The order is the order of `mien help`.
     static const std::vector<Verb> all = {
-        play_verb(), check_verb(),   tracks_verb(), speak_verb(),   convert_verb(),
-        aus_verb(),  lexicon_verb(), pose_verb(),   version_verb(), help_verb(),
+        play_verb(), render_verb(),  check_verb(), tracks_verb(),  speak_verb(), convert_verb(),
+        aus_verb(),  lexicon_verb(), pose_verb(),  version_verb(), help_verb(),
     };
     return all;
 }
@@ -24,9 +24,10 @@ const Verb* find_verb(std::string_view name) {
     return nullptr;
 }
 
-int run_mien(std::span<const std::string> args, std::ostream& out, std::ostream& err, bool colour) {
+int run_mien(std::span<const std::string> args, std::ostream& out, std::ostream& err, bool colour,
+             bool terminal) {
     if (args.empty()) {
-        VerbContext context{{}, out, err, colour};
+        VerbContext context{{}, out, err, colour, terminal};
         help_verb().run(context);
         return kExitUsage;
     }
@@ -47,7 +48,7 @@ int run_mien(std::span<const std::string> args, std::ostream& out, std::ostream&
         err << "\nRun 'mien help' for the list of commands.\n";
         return kExitUsage;
     }
-    VerbContext context{{args.begin() + 1, args.end()}, out, err, colour};
+    VerbContext context{{args.begin() + 1, args.end()}, out, err, colour, terminal};
     for (const std::string& arg : context.args) {
         if (arg == "--help" || arg == "-h") {
             out << verb->usage;

@@ -13,7 +13,9 @@ add_library(mien_face STATIC
   face_rig.cpp
   head_sculpt.cpp
   landmarks.cpp
+  landmark_fit.cpp
   model_import.cpp
+  point_grid.cpp
   rig_data.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/default_rig_text.cpp
 )
@@ -21,3 +23,6 @@ target_include_directories(mien_face PUBLIC ${MIEN_SOURCE_ROOT}/src)
 target_link_libraries(mien_face PUBLIC mien_facs mien_source glm::glm PRIVATE mien_warnings)
 # Model import (--face FILE): Assimp stays inside model_import.cpp.
 target_link_libraries(mien_face PRIVATE assimp::assimp)
+# The landmark fit (landmark_fit.cpp) solves with Ceres; nothing else in mien sees it.
+find_package(Ceres REQUIRED)
+target_link_libraries(mien_face PRIVATE Ceres::ceres)

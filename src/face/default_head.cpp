@@ -686,11 +686,11 @@ MeshPart make_teeth(bool upper) {
     teeth.kind = upper ? PartKind::teeth_upper : PartKind::teeth_lower;
     teeth.material.base_colour = vec3(0.85f, 0.82f, 0.72f);
     teeth.material.roughness = 0.3f;
-    const float z_front = upper ? 0.0130f : 0.0068f;
+    const float z_front = upper ? 0.0160f : 0.0100f;
     const float half_width = upper ? 0.0235f : 0.0210f;
     const float depth = 0.034f;
     const float y_gum = upper ? -0.0570f : -0.0820f;
-    const float y_edge = upper ? -0.0712f : -0.0700f;
+    const float y_edge = upper ? -0.0735f : -0.0690f;
     const vec3 enamel(0.85f, 0.82f, 0.72f), gum(0.62f, 0.27f, 0.27f);
     // Tooth widths from the midline back (incisors to second molar), scaled to the arch.
     const std::array<float, 7> widths{8.5f, 6.5f, 7.5f, 7.0f, 6.5f, 10.0f, 9.0f};

@@ -45,6 +45,9 @@ float neck_column(vec3 p, float cz, float rx, float rz, float y0, float y1) {
     const float flare = std::max(0.0f, -0.11f - p.y);
     rx += 0.12f * flare;
     rz += 0.16f * flare;
+    // The neck leans: the head sits forward of the shoulders, so going down the column moves
+    // back (a vertical column reads as a pillar, in profile most).
+    cz -= 0.30f * std::max(0.0f, -0.10f - p.y);
     const float radial =
         (std::sqrt((p.x / rx) * (p.x / rx) + ((p.z - cz) / rz) * ((p.z - cz) / rz)) - 1.0f) *
         std::min(rx, rz);
@@ -59,8 +62,10 @@ float side_features(vec3 q) {
     d = smooth_union(d, ellipsoid(q, vec3(0.031f, -0.051f, -0.007f), vec3(0.019f, 0.022f, 0.020f)),
                      0.016f);
     // Buccal fat between the cheekbone and the jaw, so the side of the face is not hollow.
-    d = smooth_union(d, ellipsoid(q, vec3(0.043f, -0.056f, -0.026f), vec3(0.018f, 0.026f, 0.028f)),
-                     0.016f);
+    // Far enough forward to meet the cheekbone's lower edge without a gaunt hollow, which the
+    // key light would turn into a dark smear down the cheek.
+    d = smooth_union(d, ellipsoid(q, vec3(0.042f, -0.054f, -0.020f), vec3(0.018f, 0.027f, 0.028f)),
+                     0.018f);
     // Mandible body and ramus: a capsule from the chin to the jaw angle, then up to the joint.
     d = smooth_union(d,
                      round_cone(q, vec3(0.012f, -0.100f, 0.006f), vec3(0.050f, -0.082f, -0.052f),
@@ -93,8 +98,9 @@ float HeadSculpt::distance(vec3 p) const {
                                 0.013f, 0.013f),
                      0.010f);
     // Maxilla under the nose and behind the lips.
-    d = smooth_union(d, ellipsoid(p, vec3(0.0f, -0.052f, 0.001f), vec3(0.030f, 0.022f, 0.020f)),
-                     0.010f);
+    // Wide enough to reach past the mouth corners, so the cheek meets it without a crease.
+    d = smooth_union(d, ellipsoid(p, vec3(0.0f, -0.054f, 0.000f), vec3(0.037f, 0.025f, 0.021f)),
+                     0.014f);
     // Chin.
     d = smooth_union(d, ellipsoid(p, vec3(0.0f, -0.101f, 0.0150f), vec3(0.0175f, 0.0140f, 0.0160f)),
                      0.013f);
@@ -126,7 +132,7 @@ float HeadSculpt::distance(vec3 p) const {
     d = smooth_union(d, lips, 0.008f);
 
     // Neck.
-    d = smooth_union(d, neck_column(p, -0.078f, 0.052f, 0.060f, head::kNeckBottomY - 0.05f, -0.04f),
+    d = smooth_union(d, neck_column(p, -0.076f, 0.049f, 0.057f, head::kNeckBottomY - 0.05f, -0.04f),
                      0.025f);
     return d;
 }

@@ -23,6 +23,8 @@ add_library(mien_render STATIC
   render_target.cpp
   renderer.cpp
   shaders.cpp
+  texture.cpp
+  video_encoder.cpp
 )
 target_include_directories(mien_render PUBLIC ${MIEN_SOURCE_ROOT}/src)
 # glvnd's libOpenGL exports every core entry point and libEGL makes the context: no loader.

@@ -52,6 +52,14 @@ void RenderTarget::bind() {
     glViewport(0, 0, width_, height_);
 }
 
+void RenderTarget::resolve_into(unsigned framebuffer, int x, int y) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_framebuffer_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+    glBlitFramebuffer(0, 0, width_, height_, x, y, x + width_, y + height_, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+}
+
 Image RenderTarget::read() {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_framebuffer_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_framebuffer_);

@@ -23,6 +23,9 @@ class RenderTarget {
     void bind();
     // Resolves the samples and reads the picture back (rows from the top).
     Image read();
+    // Resolves the samples into another framebuffer (0: a window's), its bottom-left corner at
+    // (x, y) there; that framebuffer is bound afterwards.
+    void resolve_into(unsigned framebuffer, int x, int y);
 
   private:
     int width_, height_, samples_;

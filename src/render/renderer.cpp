@@ -21,6 +21,10 @@ struct Renderer::GpuPart {
     glm::vec3 base_colour{0.8f};
     float roughness = 0.6f;
     float f0 = 0.04f;
+    // Back faces are skipped where they cannot be seen: a consistently wound part whose front
+    // faces point outwards (skin, eyes, teeth). Seen from inside (the mouth cavity) or wound
+    // any old way (many imported models), both sides are drawn.
+    bool cull_back_faces = false;
 };
 
 namespace {
@@ -96,9 +100,43 @@ int shading_for(PartKind kind) {
     return shaders::kShadingPlain;
 }
 
+void set_culling(bool cull) {
+    if (cull) {
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+    } else {
+        glDisable(GL_CULL_FACE);
+    }
+}
+
 bool is_interior(PartKind kind) {
     return kind == PartKind::teeth_upper || kind == PartKind::teeth_lower ||
            kind == PartKind::tongue || kind == PartKind::mouth_cavity;
+}
+
+// True when every edge is used at most once in each direction (the triangles agree on their
+// orientation) and the enclosed volume is positive (their fronts face outwards).
+bool outward_and_consistent(const std::vector<glm::vec3>& positions,
+                            const std::vector<std::uint32_t>& indices) {
+    std::vector<std::uint64_t> edges;
+    edges.reserve(indices.size());
+    double volume = 0.0;
+    glm::dvec3 centre(0.0);
+    for (const glm::vec3& p : positions)
+        centre += glm::dvec3(p);
+    centre /= double(std::max<std::size_t>(positions.size(), 1));
+    for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+        for (int k = 0; k < 3; ++k) {
+            const std::uint64_t a = indices[t + k], b = indices[t + (k + 1) % 3];
+            edges.push_back(a << 32 | b);
+        }
+        const glm::dvec3 a = glm::dvec3(positions[indices[t]]) - centre;
+        const glm::dvec3 b = glm::dvec3(positions[indices[t + 1]]) - centre;
+        const glm::dvec3 c = glm::dvec3(positions[indices[t + 2]]) - centre;
+        volume += glm::dot(a, glm::cross(b, c));
+    }
+    std::sort(edges.begin(), edges.end());
+    return std::adjacent_find(edges.begin(), edges.end()) == edges.end() && volume > 0.0;
 }
 
 }  // namespace
@@ -106,8 +144,7 @@ bool is_interior(PartKind kind) {
 std::unique_ptr<Renderer> Renderer::create(std::vector<Diagnostic>& diagnostics) {
     std::unique_ptr<Renderer> r(new Renderer());
     std::string error;
-    r->mesh_program_ = link(shaders::kMeshVertex, shaders::kMeshFragment, "mesh shader", error);
-    if (r->mesh_program_) {
+    if (r->mesh_program_for(r->quality_.shadow_taps, &error)) {
         r->depth_program_ =
             link(shaders::kDepthVertex, shaders::kDepthFragment, "shadow shader", error);
     }
@@ -124,9 +161,8 @@ std::unique_ptr<Renderer> Renderer::create(std::vector<Diagnostic>& diagnostics)
 
     // The key light's shadow map: depth compared in the sampler, filtered, and "lit" outside.
     glGenTextures(1, &r->shadow_texture_);
+    r->allocate_shadow_map();
     glBindTexture(GL_TEXTURE_2D, r->shadow_texture_);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, r->shadow_size_, r->shadow_size_, 0,
-                 GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
@@ -154,9 +190,44 @@ std::unique_ptr<Renderer> Renderer::create(std::vector<Diagnostic>& diagnostics)
     return r;
 }
 
+GLuint Renderer::mesh_program_for(int shadow_taps, std::string* error) {
+    for (const auto& [taps, program] : mesh_programs_) {
+        if (taps == shadow_taps)
+            return program;
+    }
+    std::string source = shaders::kMeshFragment;
+    const std::size_t line_end = source.find('\n');  // after #version
+    source.insert(line_end + 1, "#define SHADOW_TAPS " + std::to_string(shadow_taps) + "\n");
+    std::string problem;
+    const GLuint program = link(shaders::kMeshVertex, source.c_str(), "mesh shader", problem);
+    if (error)
+        *error = problem;
+    if (program)
+        mesh_programs_.emplace_back(shadow_taps, program);
+    return program;
+}
+
+void Renderer::allocate_shadow_map() {
+    glBindTexture(GL_TEXTURE_2D, shadow_texture_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, quality_.shadow_map_size,
+                 quality_.shadow_map_size, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
+    glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+void Renderer::set_quality(const RenderQuality& quality) {
+    RenderQuality wanted = quality;
+    wanted.shadow_map_size = std::clamp(wanted.shadow_map_size, 256, 4096);
+    wanted.shadow_taps = wanted.shadow_taps <= 4 ? 4 : 16;
+    const bool resize = wanted.shadow_map_size != quality_.shadow_map_size;
+    quality_ = wanted;
+    if (resize)
+        allocate_shadow_map();
+}
+
 Renderer::~Renderer() {
     release_parts();
-    glDeleteProgram(mesh_program_);
+    for (const auto& [taps, program] : mesh_programs_)
+        glDeleteProgram(program);
     glDeleteProgram(depth_program_);
     glDeleteProgram(background_program_);
     glDeleteVertexArrays(1, &empty_vertex_array_);
@@ -211,6 +282,7 @@ void Renderer::upload(const FaceModel& model) {
         gpu.roughness = std::clamp(part.material.roughness, 0.02f, 1.0f);
         // Material::specular 0.5 means a reflectance of 4 % (water, skin, enamel are 2-5 %).
         gpu.f0 = std::clamp(part.material.specular, 0.0f, 1.0f) * 0.08f;
+        gpu.cull_back_faces = outward_and_consistent(part.positions, part.indices);
         glBindVertexArray(0);
         parts_.push_back(gpu);
     }
@@ -250,7 +322,7 @@ bool Renderer::update(const Pose& pose) {
 
 void Renderer::draw_shadow_map(const glm::mat4& light_view_projection) {
     glBindFramebuffer(GL_FRAMEBUFFER, shadow_framebuffer_);
-    glViewport(0, 0, shadow_size_, shadow_size_);
+    glViewport(0, 0, quality_.shadow_map_size, quality_.shadow_map_size);
     glDisable(GL_SCISSOR_TEST);
     glClear(GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
@@ -262,9 +334,11 @@ void Renderer::draw_shadow_map(const glm::mat4& light_view_projection) {
     glUniformMatrix4fv(location(depth_program_, "u_light_view_projection"), 1, GL_FALSE,
                        glm::value_ptr(light_view_projection));
     for (const GpuPart& p : parts_) {
+        set_culling(p.cull_back_faces);
         glBindVertexArray(p.vertex_array);
         glDrawElements(GL_TRIANGLES, p.index_count, GL_UNSIGNED_INT, nullptr);
     }
+    set_culling(false);
     glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
@@ -309,7 +383,7 @@ void Renderer::draw(const Camera& camera, const Lights& lights, const Viewport& 
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
         const glm::mat4 view_projection = camera.projection(viewport.aspect()) * camera.view();
-        const GLuint program = mesh_program_;
+        const GLuint program = mesh_program_for(quality_.shadow_taps);
         glUseProgram(program);
         glUniformMatrix4fv(location(program, "u_view_projection"), 1, GL_FALSE,
                            glm::value_ptr(view_projection));
@@ -336,7 +410,8 @@ void Renderer::draw(const Camera& camera, const Lights& lights, const Viewport& 
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, shadow_texture_);
         glUniform1i(location(program, "u_shadow_map"), 0);
-        glUniform1f(location(program, "u_shadow_texel"), 2.0f * radius / float(shadow_size_));
+        glUniform1f(location(program, "u_shadow_texel"),
+                    2.0f * radius / float(quality_.shadow_map_size));
         glUniform1f(location(program, "u_shadow_softness"), std::max(radius * 0.02f, 1e-4f));
         glUniform1f(location(program, "u_shadow_depth"), reach * 2.0f);
 
@@ -347,6 +422,7 @@ void Renderer::draw(const Camera& camera, const Lights& lights, const Viewport& 
             glUniform1i(shading, p.shading);
             glUniform1f(roughness, p.roughness);
             glUniform1f(f0, p.f0);
+            set_culling(p.cull_back_faces);
             glBindVertexArray(p.vertex_array);
             // Parts without vertex colours use one colour: the attribute's constant value.
             if (!p.has_colours)
@@ -354,6 +430,7 @@ void Renderer::draw(const Camera& camera, const Lights& lights, const Viewport& 
             glDrawElements(GL_TRIANGLES, p.index_count, GL_UNSIGNED_INT, nullptr);
         }
         glBindTexture(GL_TEXTURE_2D, 0);
+        set_culling(false);
     }
     glBindVertexArray(0);
     glUseProgram(0);

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "face/face_model.h"
@@ -21,6 +23,17 @@ struct Viewport {
     int width = 1;
     int height = 1;
     float aspect() const { return height > 0 ? float(width) / float(height) : 1.0f; }
+};
+
+// How much the renderer spends on a frame. Stills can afford the soft 16-tap shadow; a face in
+// motion (the player, videos) cannot on a software rasteriser, where those taps are most of a
+// frame's cost, and the eye does not see the grain of fewer taps while it moves.
+struct RenderQuality {
+    int shadow_map_size = 2048;  // texels per side of the key light's shadow map
+    int shadow_taps = 16;        // filter taps per pixel: 4 (fixed) or 16 (turned per pixel)
+
+    static RenderQuality still() { return {}; }
+    static RenderQuality motion() { return {512, 4}; }
 };
 
 class Renderer {
@@ -45,6 +58,9 @@ class Renderer {
     void draw(const Camera& camera, const Lights& lights, const Viewport& viewport,
               const Background& background = {});
 
+    void set_quality(const RenderQuality& quality);
+    const RenderQuality& quality() const { return quality_; }
+
     const FaceModel& model() const { return model_; }
     const Pose& pose() const { return pose_; }
     // The box a camera should frame (render/camera.h head_bounds of the current pose).
@@ -62,10 +78,14 @@ class Renderer {
     Bounds framing_;   // the head
     Bounds interior_;  // teeth, tongue and mouth cavity
     std::vector<GpuPart> parts_;
-    unsigned mesh_program_ = 0, depth_program_ = 0, background_program_ = 0;
+    unsigned depth_program_ = 0, background_program_ = 0;
     unsigned empty_vertex_array_ = 0;
     unsigned shadow_framebuffer_ = 0, shadow_texture_ = 0;
-    int shadow_size_ = 2048;
+    RenderQuality quality_;
+    void allocate_shadow_map();
+    // The mesh shader compiled for a tap count (0 when it does not compile), made on first use.
+    unsigned mesh_program_for(int shadow_taps, std::string* error = nullptr);
+    std::vector<std::pair<int, unsigned>> mesh_programs_;
 };
 
 }  // namespace mien

@@ -50,11 +50,12 @@ uniform float u_shadow_depth;     // metres covered by the shadow map's depth ra
 
 const float PI = 3.14159265;
 
+// Each group of four has one tap in every quadrant, so the first 4 cover the disc evenly.
 const vec2 kPoisson[16] = vec2[](
     vec2(-0.942, -0.399), vec2(0.946, -0.769), vec2(-0.242, 0.997), vec2(0.975, 0.756),
-    vec2(-0.916, 0.458), vec2(-0.815, -0.879), vec2(-0.383, 0.277), vec2(-0.094, -0.929),
-    vec2(0.443, -0.976), vec2(0.538, -0.474), vec2(-0.265, -0.419), vec2(0.792, 0.191),
-    vec2(0.345, 0.294), vec2(-0.814, 0.914), vec2(0.200, 0.786), vec2(0.144, -0.141));
+    vec2(0.443, -0.976), vec2(-0.916, 0.458), vec2(0.792, 0.191), vec2(-0.815, -0.879),
+    vec2(-0.383, 0.277), vec2(-0.094, -0.929), vec2(0.345, 0.294), vec2(0.538, -0.474),
+    vec2(-0.265, -0.419), vec2(-0.814, 0.914), vec2(0.200, 0.786), vec2(0.144, -0.141));
 
 float key_visibility(vec3 geometric_normal, vec3 l) {
     float n_dot_l = clamp(dot(geometric_normal, l), 0.0, 1.0);
@@ -69,6 +70,15 @@ float key_visibility(vec3 geometric_normal, vec3 l) {
     float slope = sqrt(max(1.0 - n_dot_l * n_dot_l, 0.0)) / max(n_dot_l, 0.2);
     float bias = (0.0008 + u_shadow_softness * 0.6 * slope) / u_shadow_depth;
     float radius = u_shadow_softness / (u_shadow_texel * float(textureSize(u_shadow_map, 0).x));
+#if SHADOW_TAPS == 4
+    // Four fixed taps on a coarse map, each filtered 2x2 by the sampler: smooth penumbrae
+    // without the grain of turned taps, cheap enough for a face in motion.
+    float sum4 = 0.0;
+    for (int i = 0; i < 4; ++i) {
+        sum4 += texture(u_shadow_map, vec3(s.xy + kPoisson[i] * radius * 0.7, s.z - bias));
+    }
+    return sum4 / 4.0;
+#else
     // The taps turn from pixel to pixel (a fixed hash, so pictures repeat exactly); the
     // supersampling averages the grain away.
     uvec2 q = uvec2(gl_FragCoord.xy);
@@ -78,10 +88,13 @@ float key_visibility(vec3 geometric_normal, vec3 l) {
     float angle = float(h & 1023u) * (6.2831853 / 1024.0);
     mat2 turn = mat2(cos(angle), sin(angle), -sin(angle), cos(angle));
     float sum = 0.0;
-    for (int i = 0; i < 16; ++i) {
+    // The tap count is compiled in: llvmpipe runs both sides of a branch, even on a uniform, so
+    // a loop bounded by a uniform costs as much as its longest run.
+    for (int i = 0; i < SHADOW_TAPS; ++i) {
         sum += texture(u_shadow_map, vec3(s.xy + turn * kPoisson[i] * radius, s.z - bias));
     }
-    return sum / 16.0;
+    return sum / float(SHADOW_TAPS);
+#endif
 }
 
 float ggx(float n_dot_h, float alpha) {
@@ -97,7 +110,10 @@ float visibility(float n_dot_v, float n_dot_l, float alpha) {
 }
 
 float fresnel(float cosine, float f0) {
-    return f0 + (1.0 - f0) * pow(1.0 - clamp(cosine, 0.0, 1.0), 5.0);
+    // The fifth power by multiplication: the same number, without pow's log and exp.
+    float m = 1.0 - clamp(cosine, 0.0, 1.0);
+    float m2 = m * m;
+    return f0 + (1.0 - f0) * (m2 * m2 * m);
 }
 
 vec3 tone_map(vec3 c) {
@@ -107,7 +123,13 @@ vec3 tone_map(vec3 c) {
 }
 
 vec3 to_srgb(vec3 c) {
+#if SHADOW_TAPS == 4
+    // In motion: a fit of the sRGB curve without pow (within about 1 level of 255 above 2 %).
+    vec3 s1 = sqrt(c), s2 = sqrt(s1), s3 = sqrt(s2);
+    return clamp(0.585122381 * s1 + 0.783140355 * s2 - 0.368262736 * s3, 0.0, 1.0);
+#else
     return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
+#endif
 }
 
 void main() {
@@ -154,7 +176,12 @@ void main() {
         vec3 diffuse = vec3(lambert) + scatter * max(wrapped - lambert, 0.0);
 
         vec3 specular = vec3(0.0);
+#if SHADOW_TAPS == 4
+        // In motion only the key light's highlight is drawn; fill and rim are soft lights.
+        if (n_dot_l > 0.0 && i == 0) {
+#else
         if (n_dot_l > 0.0) {
+#endif
             vec3 h = normalize(l + v);
             float n_dot_h = max(dot(n, h), 0.0);
             float f = fresnel(dot(v, h), u_f0);
@@ -166,9 +193,13 @@ void main() {
         if (i == 0) {
             float s = key_visibility(geometric_normal, l);
             // In skin, red light travels furthest: penumbrae warm up.
+#if SHADOW_TAPS == 4
+            light_visibility = u_shading == 1 || u_shading == 4 ? vec3(sqrt(s), s, s * s * 0.15 + s * 0.85) : vec3(s);
+#else
             light_visibility = u_shading == 1 || u_shading == 4
                                    ? vec3(pow(s, 0.55), s, pow(s, 1.15))
                                    : vec3(s);
+#endif
             light_visibility *= mix(1.0, reach, 0.6);
         } else {
             light_visibility = vec3(reach);

@@ -41,6 +41,13 @@ class DirectiveChecker {
     ScriptSettings run() {
         for (const Directive& d : script_.directives)
             check(d);
+        // A recording cannot time the words by itself (mien does no alignment of its own).
+        if (settings_.audio && !first_seen_.contains("timing")) {
+            error(settings_.audio->span,
+                  "@audio needs @timing: mien times a recording by its word alignment",
+                  "align the recording with the script's text (for example with Montreal Forced "
+                  "Aligner) and add @timing take.TextGrid");
+        }
         return std::move(settings_);
     }
 
@@ -282,7 +289,7 @@ class DirectiveChecker {
     void timing(const Directive& d) {
         if (!count(d, 1, 1, "@timing FILE, as in @timing take1.TextGrid"))
             return;
-        settings_.timing = path_argument(d, "timing file", {".textgrid", ".srt"}, false);
+        settings_.timing = path_argument(d, "timing file", {".textgrid", ".srt", ".vtt"}, false);
     }
 
     void idle(const Directive& d) {

@@ -3,6 +3,7 @@ add_library(mien_source STATIC
   diagnostic.cpp
   source_file.cpp
   utf16.cpp
+  utf8.cpp
   xml_escape.cpp
 )
 target_include_directories(mien_source PUBLIC ${MIEN_SOURCE_ROOT}/src)

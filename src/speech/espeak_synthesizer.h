@@ -19,6 +19,10 @@ struct SpeechRequest {
     std::string voice = "en";  // a voice name, identifier or language
     int rate_wpm = 175;        // espeak-ng accepts 80..450
     int pitch = 50;            // 0..100, 50 is the voice's normal pitch
+    // Synthesise in a child process, so that the result does not depend on what was spoken
+    // before (see EspeakSynthesizer). False only to measure what that costs: speaking in this
+    // process changes what every later utterance sounds like.
+    bool isolated = true;
 };
 
 struct SynthesisResult {
@@ -29,7 +33,10 @@ struct SynthesisResult {
 
 // libespeak-ng in synchronous (retrieval) mode: the audio comes back with WORD, SENTENCE, MARK
 // and PHONEME events at their audio positions. espeak-ng keeps global state, so calls are
-// serialised inside; the first call initialises the library.
+// serialised inside; the first call initialises the library. Deterministic: the same request
+// gives the same samples and events, in one process and across processes, because each
+// utterance is spoken by a forked child from the initialised-but-silent state (espeak-ng 1.51
+// carries state from one utterance to the next that no API call resets).
 class EspeakSynthesizer {
   public:
     // True when libespeak-ng found its data (espeak-ng-data) and can speak.

@@ -7,6 +7,7 @@
 
 #include "facs/facs_diagnostics.h"
 #include "source/closest_names.h"
+#include "source/utf8.h"
 
 namespace mien {
 namespace {
@@ -32,17 +33,6 @@ std::vector<Word> split_line(std::string_view line, std::size_t line_offset) {
         words.push_back({line.substr(begin, i - begin), line_offset + begin});
     }
     return words;
-}
-
-// Decodes one UTF-8 code point at `i`, advancing it.
-std::uint32_t next_code_point(std::string_view s, std::size_t& i) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    int extra = c >= 0xF0 ? 3 : c >= 0xE0 ? 2 : c >= 0xC0 ? 1 : 0;
-    std::uint32_t cp = extra == 0 ? c : c & (0x3F >> extra);
-    ++i;
-    while (extra-- > 0 && i < s.size())
-        cp = (cp << 6) | (static_cast<unsigned char>(s[i++]) & 0x3F);
-    return cp;
 }
 
 bool is_ipa_modifier(std::uint32_t cp) {

@@ -134,7 +134,13 @@ SpeechTiming time_by_speech(std::span<const SpeechToken> tokens, const VoiceSett
         }
         timeline.words.push_back(std::move(word));
     }
-    // Pauses: each punctuation or explicit pause token fills the gap after the word before it.
+    add_token_pauses(tokens, timeline, audio_end);
+    timeline.end = audio_end;
+    result.ok = true;
+    return result;
+}
+
+void add_token_pauses(std::span<const SpeechToken> tokens, Timeline& timeline, Seconds end) {
     std::size_t word_index = 0;
     for (const SpeechToken& token : tokens) {
         if (token.kind == SpeechToken::Kind::word) {
@@ -144,15 +150,11 @@ SpeechTiming time_by_speech(std::span<const SpeechToken> tokens, const VoiceSett
             pause.kind = token.pause;
             pause.source = token.source;
             pause.start = word_index == 0 ? Seconds(0) : timeline.words[word_index - 1].end;
-            pause.end =
-                word_index < timeline.words.size() ? timeline.words[word_index].start : audio_end;
+            pause.end = word_index < timeline.words.size() ? timeline.words[word_index].start : end;
             pause.end = std::max(pause.start, pause.end);
             timeline.pauses.push_back(pause);
         }
     }
-    timeline.end = audio_end;
-    result.ok = true;
-    return result;
 }
 
 VoiceSettings voice_settings(const ScriptSettings& settings) {

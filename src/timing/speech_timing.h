@@ -22,13 +22,25 @@ struct VoiceSettings {
     int pitch = 50;              // 0..100
 };
 
-// A Timeline measured on real synthesised speech, with the audio and its phonemes.
+enum class SpeechOrigin {
+    synthesised,  // espeak-ng spoke the script
+    recorded,     // `@audio` and `@timing`: a recording and its forced alignment
+};
+
+// A Timeline measured on real speech, with the audio and its phonemes: synthesised by espeak-ng
+// (time_by_speech) or recorded and aligned (time_by_recording, timing/recorded_speech.h).
 struct SpeechTiming {
     bool ok = false;
     std::string error;  // why there is no speech (no espeak-ng data, unknown voice)
+    SpeechOrigin origin = SpeechOrigin::synthesised;
     Timeline timeline;
+    // The audio: mono 16-bit samples at `speech.sample_rate` (espeak-ng's 22050 Hz, or the
+    // recording's own rate). Recorded speech has no events, and no samples when the script gives
+    // `@timing` without `@audio`.
     SynthesizedSpeech speech;
-    std::vector<PhonemeSegment> phonemes;
+    std::vector<PhonemeSegment> phonemes;  // may be empty: an alignment without a phone tier
+    PhonemeAlphabet alphabet = PhonemeAlphabet::ipa;
+    SourceFilePtr phoneme_file;  // the alignment whose labels the phonemes' spans point into
     // The text given to espeak-ng, and where each word token starts in it (code points).
     std::string text;
     std::vector<int> word_offsets;
@@ -41,6 +53,10 @@ struct SpeechTiming {
 // 1.51 drops a mark that opens a sentence). Rate tokens after the first are not honoured (the
 // whole text is spoken at the first rate).
 SpeechTiming time_by_speech(std::span<const SpeechToken> tokens, const VoiceSettings& voice);
+
+// Adds a TimedPause for every pause token: the gap between the words around it (from 0 before
+// the first word, to `end` after the last). `timeline.words` must hold one word per word token.
+void add_token_pauses(std::span<const SpeechToken> tokens, Timeline& timeline, Seconds end);
 
 // The voice settings a script's directives ask for (`@voice NAME [rate] [pitch]`, `@rate`), with
 // mien's defaults for what it leaves out.

@@ -2,5 +2,5 @@ if(NOT MIEN_BUILD_PLAYER)
   return()
 endif()
 mien_add_tests(mien_app_tests
-  SOURCES player_session_test.cpp player_window_test.cpp
+  SOURCES audio_player_test.cpp player_session_test.cpp player_window_test.cpp
   LIBS mien_app mien_cli)

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -132,6 +134,95 @@ TEST(PlayerSession, SavedEntryPassesLexiconCheckAndAppearsAtOnce) {
     // The same name again is refused, and nothing is overwritten.
     EXPECT_FALSE(session.save_entry_from_frame(frame, "my_wonder", "").error.empty());
     EXPECT_FALSE(session.save_entry_from_frame(AuFrame{}, "empty", "").error.empty());
+}
+
+// Two overrides that contradict each other: whichever applies first silences the other channel's
+// gaze, so the order decides whether the face looks where the script says or where idle drift
+// wanders.
+constexpr const char* kConflictingRules =
+    "# who owns the gaze\n"
+    "override expression block idle 61 62 63 64 when 61 62 63 64\n"
+    "override idle block expression 61 62 63 64 when 61 62 63 64\n"
+    "cap 61 62 63 64 at 80%\n";
+
+float gaze_difference(const AuFrame& a, const AuFrame& b) {
+    float most = 0.0f;
+    for (int au : {61, 62, 63, 64}) {
+        most = std::max(most, std::abs(a.get(au, Side::left) - b.get(au, Side::left)));
+        most = std::max(most, std::abs(a.get(au, Side::right) - b.get(au, Side::right)));
+    }
+    return most;
+}
+
+TEST(PlayerSession, MixerOrderChangesTheFaceLiveWhereChannelsConflict) {
+    TempDir dir("session_mixer");
+    const fs::path rules = dir.path / "gaze.rules";
+    write(rules, kConflictingRules);
+    const fs::path script = dir.path / "e.mien";
+    const std::string text =
+        "@idle on\n{look_left} Hello there, it is good to see you again after so long.\n";
+    write(script, text);
+    PerformanceFileOptions options;
+    options.rules_path = rules.string();
+    options.speech = false;
+    PlayerSession session({script.string(), options});
+    settle(session);
+    ASSERT_NE(session.performance(), nullptr) << format_diagnostics(session.diagnostics());
+    ASSERT_EQ(session.performance()->rules.overrides().size(), 2u);
+    EXPECT_FALSE(session.mixer_order_edited());
+    EXPECT_EQ(session.mixer_order(), (PlayerSession::MixerOrder{{0, 1}, {0}}));
+
+    std::vector<AuFrame> before;
+    for (std::size_t i = 0; 0.05 * i < session.duration().count(); ++i)
+        before.push_back(session.sample(Seconds(0.05 * i)));
+
+    const int loads = session.load_count();
+    ASSERT_TRUE(session.set_mixer_order({{1, 0}, {0}}));
+    EXPECT_TRUE(session.mixer_order_edited());
+    EXPECT_EQ(session.load_count(), loads);  // the script was not reloaded
+    EXPECT_FALSE(session.loading());
+    float most = 0.0f;
+    for (std::size_t i = 0; i < before.size(); ++i)
+        most = std::max(most, gaze_difference(before[i], session.sample(Seconds(0.05 * i))));
+    EXPECT_GT(most, 0.05f) << "idle drift should take the gaze over from the script";
+
+    // The statements swap places in the text, and nothing else moves; the file is not written.
+    const std::string edited = session.mixer_rules_text();
+    EXPECT_LT(edited.find("override idle"), edited.find("override expression"));
+    EXPECT_EQ(edited.size(), std::string(kConflictingRules).size());
+    EXPECT_EQ(edited.substr(0, edited.find('\n')), "# who owns the gaze");
+    std::ifstream in(rules);
+    std::stringstream on_disk;
+    on_disk << in.rdbuf();
+    EXPECT_EQ(on_disk.str(), kConflictingRules);
+
+    // Not a permutation: refused, and the order stays.
+    EXPECT_FALSE(session.set_mixer_order({{1, 1}, {0}}));
+    EXPECT_FALSE(session.set_mixer_order({{0, 1}, {}}));
+    EXPECT_EQ(session.mixer_order(), (PlayerSession::MixerOrder{{1, 0}, {0}}));
+
+    // A reload of the script keeps the edited order while the rules file is the same.
+    session.reload(text);
+    settle(session);
+    EXPECT_TRUE(session.mixer_order_edited());
+    const AuFrame edited_frame = session.sample(Seconds(1.0));
+
+    // Reset: the file's order, and the same face as before the edit.
+    session.reset_mixer_order();
+    EXPECT_FALSE(session.mixer_order_edited());
+    EXPECT_EQ(session.mixer_order(), (PlayerSession::MixerOrder{{0, 1}, {0}}));
+    EXPECT_EQ(session.mixer_rules_text(), kConflictingRules);
+    for (std::size_t i = 0; i < before.size(); ++i)
+        EXPECT_EQ(gaze_difference(before[i], session.sample(Seconds(0.05 * i))), 0.0f);
+
+    // An edit of the rules file on disk wins over the session's order.
+    ASSERT_TRUE(session.set_mixer_order({{1, 0}, {0}}));
+    EXPECT_EQ(gaze_difference(session.sample(Seconds(1.0)), edited_frame), 0.0f);
+    write(rules, std::string(kConflictingRules) + "# edited\n");
+    session.reload(text);
+    settle(session);
+    EXPECT_FALSE(session.mixer_order_edited());
+    EXPECT_EQ(session.mixer_order(), (PlayerSession::MixerOrder{{0, 1}, {0}}));
 }
 
 }  // namespace

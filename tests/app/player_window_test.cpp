@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -109,6 +111,59 @@ TEST(PlayerWindow, ReportsAScriptWithErrorsInsteadOfShowingNothing) {
     const int status = run(screenshot(script, 0.0, testing::TempDir() + "/broken.png"));
     EXPECT_NE(status, 0);
     EXPECT_FALSE(fs::exists(testing::TempDir() + "/broken.png"));
+}
+
+// The part of a window screenshot where the face is.
+Image viewport_of(const std::string& png) {
+    std::string error;
+    const std::optional<Image> window = read_png(png, error);
+    if (!window || window->width != kWidth || window->height != kHeight)
+        return {};
+    return crop(*window, kLeft, 0, kWidth - kLeft - kRight, kHeight - kBottom);
+}
+
+TEST(PlayerWindow, EditingTheScriptOnDiskChangesTheFaceWhileItRuns) {
+    if (!have_xvfb())
+        GTEST_SKIP() << "xvfb-run not installed (scripts/setup.sh installs it)";
+    const std::string script = testing::TempDir() + "/edited.mien";
+    const std::string before = testing::TempDir() + "/edited-before.png";
+    const std::string after = testing::TempDir() + "/edited-after.png";
+    const std::string calm = "@idle off\nHello there, my friend.\n";
+    const std::string surprised = "@idle off\n{1+2+5E+26E ~1.5s} Hello there, my friend.\n";
+    std::ofstream(script) << calm;
+    ASSERT_EQ(run(screenshot(script, 0.6, before)), 0);
+
+    // The same script while a player runs: change it on disk once the player has loaded it.
+    FILE* player = popen(
+        ("timeout 120 " + screenshot(script, 0.6, after) + " --after-change 2>&1").c_str(), "r");
+    ASSERT_NE(player, nullptr);
+    std::string printed;
+    char line[1024];
+    bool edited = false;
+    while (std::fgets(line, sizeof line, player)) {
+        printed += line;
+        if (!edited && printed.find("waiting for it to change") != std::string::npos) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+            std::ofstream(script) << surprised;
+            edited = true;
+        }
+    }
+    const int status = pclose(player);
+    ASSERT_TRUE(edited) << printed;
+    ASSERT_EQ(status, 0) << printed;
+
+    const Image calm_face = viewport_of(before), edited_face = viewport_of(after);
+    ASSERT_FALSE(calm_face.empty());
+    ASSERT_FALSE(edited_face.empty());
+    // Raised brows, widened eyes and a dropped jaw change a good part of the face.
+    const ImageDifference difference = compare_images(calm_face, edited_face, 40);
+    EXPECT_GT(difference.fraction_over, 0.01) << "the face did not follow the edit";
+
+    // And it is the edited script's face: the same as a fresh player showing it.
+    const std::string fresh = testing::TempDir() + "/edited-fresh.png";
+    ASSERT_EQ(run(screenshot(script, 0.6, fresh)), 0);
+    const ImageDifference same = compare_images(viewport_of(fresh), edited_face, 40);
+    EXPECT_LT(same.mean, 1.0);
 }
 
 }  // namespace

@@ -133,6 +133,35 @@ TEST(SpeechChannel, TheScriptIsTimedByItsSpeech) {
     EXPECT_EQ(slow.performance.timeline().words[0].start, slow.speech->timeline.words[0].start);
 }
 
+// The same for a recorded voice: the phone tier of tests/blend/recorded/take.TextGrid, and no
+// espeak-ng needed.
+TEST(SpeechChannel, BilabialsOfARecordingCloseTheLipsInThePose) {
+    const PerformanceFile file = load_performance_file(MIEN_TEST_DIR "/recorded/take.mien");
+    ASSERT_TRUE(file.ok()) << format_diagnostics(file.diagnostics);
+    ASSERT_TRUE(file.speech && file.lip_sync);
+    const PerformanceSampler sampler = file.sampler();
+    const DefaultHead& head = default_head();
+    const FaceRig rig = FaceRig::build(head.model, head.landmarks, default_rig_data().data);
+    Pose pose = make_pose(rig);
+    const LipProbe probe(head);
+    deform(rig, AuFrame{}, pose);
+    const float rest_gap = probe.gap(pose);
+    int bilabials = 0;
+    float widest_open = 0.0f;
+    for (const PhonemeSegment& p : file.speech->phonemes) {
+        const Seconds mid = (p.start + p.end) / 2.0;
+        deform(rig, sampler.sample(mid), pose);
+        if (bilabial(p.label)) {
+            ++bilabials;
+            EXPECT_LT(probe.gap(pose), rest_gap + 0.001f) << p.label << " at " << mid.count();
+        } else if (!p.label.empty()) {
+            widest_open = std::max(widest_open, probe.gap(pose) - rest_gap);
+        }
+    }
+    EXPECT_GE(bilabials, 6);
+    EXPECT_GT(widest_open, 0.004f);
+}
+
 TEST(SpeechChannel, UnknownVoiceListsTheInstalledOnes) {
     REQUIRE_ESPEAK();
     const PerformanceFile file = load("voice.mien", "@voice zz-nowhere\nHello.\n");

@@ -41,5 +41,40 @@ TEST(Arguments, MissingValue) {
     EXPECT_EQ(error, "option '--fps' needs a value");
 }
 
+TEST(Arguments, Sizes) {
+    int w = 0, h = 0;
+    EXPECT_TRUE(parse_size("1280x720", 16, 8192, w, h));
+    EXPECT_EQ(w, 1280);
+    EXPECT_EQ(h, 720);
+    EXPECT_TRUE(parse_size("64X48", 16, 8192, w, h));
+    EXPECT_EQ(w, 64);
+    for (const char* bad :
+         {"1280", "1280x", "x720", "12a0x720", "1280x720px", "8x8", "9000x10", "-5x100", ""})
+        EXPECT_FALSE(parse_size(bad, 16, 8192, w, h)) << bad;
+    EXPECT_EQ(w, 64);  // untouched by a failure
+}
+
+TEST(Arguments, Times) {
+    double t = -1.0;
+    EXPECT_TRUE(parse_time("2.5", t));
+    EXPECT_DOUBLE_EQ(t, 2.5);
+    EXPECT_TRUE(parse_time("2.5s", t));
+    EXPECT_DOUBLE_EQ(t, 2.5);
+    EXPECT_TRUE(parse_time("2500ms", t));
+    EXPECT_DOUBLE_EQ(t, 2.5);
+    EXPECT_TRUE(parse_time("1:02.5", t));
+    EXPECT_DOUBLE_EQ(t, 62.5);
+    for (const char* bad : {"", "s", "-1", "2.5 s", "2.5min", "abc", "1:-2", "inf"})
+        EXPECT_FALSE(parse_time(bad, t)) << bad;
+}
+
+TEST(Arguments, Counts) {
+    int n = 0;
+    EXPECT_TRUE(parse_count("30", 1, 240, n));
+    EXPECT_EQ(n, 30);
+    for (const char* bad : {"0", "241", "3.5", "", "30fps"})
+        EXPECT_FALSE(parse_count(bad, 1, 240, n)) << bad;
+}
+
 }  // namespace
 }  // namespace mien::cli

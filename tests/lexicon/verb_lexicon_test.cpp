@@ -78,23 +78,76 @@ TEST(VerbLexicon, ListCutsTheMeaningToTheWidth) {
 TEST(VerbLexicon, MarkdownIsTheDictionaryPage) {
     const VerbRun r = run({"lexicon", "list", "--markdown", "--lexicon", kLexicon});
     ASSERT_EQ(r.code, kExitOk) << r.err;
-    EXPECT_NE(r.out.find("| `fear` | scared, afraid, fearful | `D:` `😨` | 1+2+4+5+7+20+26 |"),
+    EXPECT_NE(r.out.find(" | `fear`<br>scared, afraid, fearful | `D:` `😨` | threat: danger is "
+                         "near, 'watch out'"),
+              std::string::npos);
+    EXPECT_NE(r.out.find("**1+2+4+5+7+20+26**<br>1 inner brow raiser<br>2 outer brow raiser<br>"),
               std::string::npos);
     EXPECT_NE(r.out.find("`:-\\|`"), std::string::npos);  // '|' escaped inside the table
-    // A picture that exists is linked, one that is still to be rendered is "pending".
-    const bool rendered = fs::exists(fs::path(MIEN_SOURCE_DIR) / "docs/pictures/smile.png");
-    EXPECT_NE(r.out.find(rendered ? "| [smile](pictures/smile.png) |"
-                                  : "| `pictures/smile.png` (pending) |"),
-              std::string::npos);
+    // A picture that exists is shown; one still to be rendered says so.
+    const bool rendered = fs::exists(fs::path(MIEN_SOURCE_DIR) / "docs/images/lexicon/smile.png");
+    EXPECT_NE(
+        r.out.find(rendered
+                       ? "| <img src=\"images/lexicon/smile.png\" width=\"160\" alt=\"smile\"> |"
+                       : "| `images/lexicon/smile.png` (not rendered yet) |"),
+        std::string::npos);
 
-    const fs::path page = fs::path(MIEN_SOURCE_DIR) / "docs" / "dictionary.md";
+    const fs::path page = fs::path(MIEN_SOURCE_DIR) / "docs" / "lexicon.md";
     if (std::getenv("MIEN_UPDATE_GOLDEN"))
         std::ofstream(page, std::ios::binary) << r.out;
     std::ifstream in(page, std::ios::binary);
     std::stringstream committed;
     committed << in.rdbuf();
     EXPECT_EQ(committed.str(), r.out)
-        << "docs/dictionary.md is out of date: run the test with MIEN_UPDATE_GOLDEN=1";
+        << "docs/lexicon.md is out of date: run the test with MIEN_UPDATE_GOLDEN=1";
+}
+
+// Every entry of the repository's dictionary has its picture committed, so the gallery page
+// never says "not rendered yet".
+TEST(VerbLexicon, EveryEntryHasItsPicture) {
+    const LexiconLoad load = load_lexicon_directory(kLexicon);
+    for (const LexiconEntry& e : load.lexicon.entries()) {
+        const fs::path picture =
+            fs::path(MIEN_SOURCE_DIR) / "docs" / "images" / "lexicon" / (e.name + ".png");
+        EXPECT_TRUE(fs::exists(picture)) << picture << ": run 'mien lexicon render'";
+    }
+}
+
+TEST(VerbLexicon, ShowNamesThePicture) {
+    const VerbRun r = run({"lexicon", "show", "smile", "--lexicon", kLexicon});
+    ASSERT_EQ(r.code, kExitOk) << r.err;
+    const std::size_t at = r.out.find("picture   ");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    const std::string line = r.out.substr(at, r.out.find('\n', at) - at);
+    EXPECT_NE(line.find("docs/images/lexicon/smile.png"), std::string::npos) << line;
+}
+
+TEST(VerbLexicon, RenderWritesOnePicturePerEntry) {
+    const fs::path out = fs::path(testing::TempDir()) / "mien_lexicon_render";
+    fs::remove_all(out);
+    const VerbRun r = run({"lexicon", "render", "smile", "fear", "--out", out.string(), "--size",
+                           "64x64", "--lexicon", kLexicon});
+    if (r.code == kExitUnavailable)
+        GTEST_SKIP() << "no rendering here: " << r.err;
+    ASSERT_EQ(r.code, kExitOk) << r.err;
+    EXPECT_TRUE(fs::exists(out / "smile.png"));
+    EXPECT_TRUE(fs::exists(out / "fear.png"));
+    EXPECT_NE(r.err.find("[1/2] smile -> "), std::string::npos) << r.err;
+    EXPECT_NE(r.out.find("wrote 2 pictures (64x64, front, "), std::string::npos) << r.out;
+    fs::remove_all(out);
+}
+
+TEST(VerbLexicon, RenderRejectsBadArguments) {
+    EXPECT_EQ(run({"lexicon", "render", "--size", "big", "--lexicon", kLexicon}).code, kExitUsage);
+    const VerbRun unknown =
+        run({"lexicon", "render", "smiel", "--out", testing::TempDir(), "--lexicon", kLexicon});
+    if (unknown.code == kExitUnavailable)
+        GTEST_SKIP() << "no rendering here: " << unknown.err;
+    EXPECT_EQ(unknown.code, kExitInputErrors);
+    EXPECT_NE(unknown.err.find("did you mean 'smile'?"), std::string::npos) << unknown.err;
+    const VerbRun view = run({"lexicon", "render", "--view", "frnt", "--lexicon", kLexicon});
+    EXPECT_EQ(view.code, kExitUsage);
+    EXPECT_NE(view.err.find("did you mean 'front'?"), std::string::npos) << view.err;
 }
 
 TEST(VerbLexicon, ShowPrintsEverything) {

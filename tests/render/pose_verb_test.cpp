@@ -108,7 +108,8 @@ TEST(PoseVerb, ImportedFaceRendersAtRestAndSaysSo) {
                            "64x64", "--supersample", "1"});
     ASSERT_EQ(r.code, kExitOk) << r.err;
     EXPECT_NE(r.out.find("3 parts, 36 triangles"), std::string::npos) << r.out;
-    EXPECT_NE(r.err.find("shows the face at rest"), std::string::npos) << r.err;
+    // Three cubes are no face: the fit refuses, and the picture says it shows them at rest.
+    EXPECT_NE(r.err.find("it is shown at rest"), std::string::npos) << r.err;
     EXPECT_TRUE(fs::exists(out));
     fs::remove(out);
 }

@@ -71,6 +71,33 @@ TEST(EspeakSynthesizer, FasterRateGivesShorterSpeech) {
     EXPECT_LT(ratio, 2.5);
 }
 
+// espeak-ng carries state from one utterance to the next (its first comma pause in a process was
+// 43 ms shorter, later ones drifted by a millisecond); every utterance must sound the same.
+TEST(EspeakSynthesizer, TheSameRequestGivesTheSameSamplesAndEvents) {
+    REQUIRE_ESPEAK();
+    SpeechRequest request;
+    request.text = "Hello there, my friend. It is so good, really, to see you again.";
+    const SynthesisResult first = EspeakSynthesizer::synthesize(request);
+    ASSERT_TRUE(first.ok) << first.error;
+    for (int i = 0; i < 3; ++i) {
+        // Something else spoken in between must not matter either.
+        SpeechRequest other = request;
+        other.text = "Something else, entirely.";
+        other.rate_wpm = 230;
+        ASSERT_TRUE(EspeakSynthesizer::synthesize(other).ok);
+        const SynthesisResult again = EspeakSynthesizer::synthesize(request);
+        ASSERT_TRUE(again.ok) << again.error;
+        EXPECT_TRUE(again.speech.samples == first.speech.samples) << "run " << i;
+        ASSERT_EQ(again.speech.events.size(), first.speech.events.size());
+        for (std::size_t e = 0; e < first.speech.events.size(); ++e) {
+            EXPECT_EQ(again.speech.events[e].at, first.speech.events[e].at) << e;
+            EXPECT_EQ(again.speech.events[e].kind, first.speech.events[e].kind) << e;
+            EXPECT_EQ(again.speech.events[e].name, first.speech.events[e].name) << e;
+            EXPECT_EQ(again.speech.events[e].text_position, first.speech.events[e].text_position);
+        }
+    }
+}
+
 TEST(EspeakSynthesizer, UnknownVoice) {
     REQUIRE_ESPEAK();
     SpeechRequest request;

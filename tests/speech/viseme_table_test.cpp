@@ -149,6 +149,33 @@ TEST(VisemeTable, EveryPhoneOfTheSharedAlignmentsIsMapped) {
     }
 }
 
+// The phone sets of Montreal Forced Aligner's English models, as they appear in its TextGrids:
+// english_mfa (IPA, with aspiration, palatalisation, labialisation, syllabic and dental marks)
+// and english_us_arpa (ARPAbet with stress digits, plus its silence and noise labels).
+TEST(VisemeTable, EveryPhoneOfMfasEnglishModelsIsMapped) {
+    const char* english_mfa[] = {
+        "a",  "aj", "aw", "aː", "b",  "bʲ", "c",   "cʰ",  "cʷ", "d",  "dʒ", "dʲ", "d̪",  "e",
+        "ej", "f",  "fʲ", "fʷ", "h",  "i",  "iː",  "j",   "k",  "kʰ", "kʷ", "l",  "m",  "mʲ",
+        "m̩",  "n",  "n̩",  "o",  "ow", "p",  "pʰ",  "pʲ",  "pʷ", "s",  "t",  "tʃ", "tʰ", "tʲ",
+        "tʷ", "t̪",  "u",  "uː", "v",  "vʲ", "vʷ",  "w",   "z",  "æ",  "ç",  "ð",  "ŋ",  "ɐ",
+        "ɑ",  "ɑː", "ɒ",  "ɒː", "ɔ",  "ɔj", "ə",   "əw",  "ɚ",  "ɛ",  "ɛː", "ɜ",  "ɜː", "ɝ",
+        "ɟ",  "ɟʷ", "ɡ",  "ɡʷ", "ɪ",  "ɫ",  "ɫ̩",   "ɲ",   "ɹ",  "ɾ",  "ɾʲ", "ɾ̃",  "ʃ",  "ʉ",
+        "ʉː", "ʊ",  "ʎ",  "ʒ",  "ʔ",  "θ",  "spn", "sil", ""};
+    for (const char* phone : english_mfa) {
+        std::vector<int> out;
+        EXPECT_TRUE(table().map(phone, PhonemeAlphabet::ipa, out)) << "'" << phone << "'";
+    }
+    const char* english_us_arpa[] = {
+        "AA0", "AA1", "AA2", "AE1", "AH0", "AH1", "AO1", "AW1", "AY1", "B",   "CH",  "D",  "DH",
+        "EH1", "ER0", "ER1", "EY1", "F",   "G",   "HH",  "IH0", "IH1", "IY0", "IY1", "JH", "K",
+        "L",   "M",   "N",   "NG",  "OW0", "OW1", "OY1", "P",   "R",   "S",   "SH",  "T",  "TH",
+        "UH1", "UW0", "UW1", "V",   "W",   "Y",   "Z",   "ZH",  "sil", "sp",  "spn", ""};
+    for (const char* phone : english_us_arpa) {
+        std::vector<int> out;
+        EXPECT_TRUE(table().map(phone, PhonemeAlphabet::arpabet, out)) << "'" << phone << "'";
+    }
+}
+
 TEST(VisemeTable, GuessesTheAlphabet) {
     EXPECT_EQ(guess_alphabet({"AH0", "B", ""}), PhonemeAlphabet::arpabet);
     EXPECT_EQ(guess_alphabet({"m", "\xC9\x91"}), PhonemeAlphabet::ipa);

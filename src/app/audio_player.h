@@ -1,0 +1,46 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+// The player's sound: the performance's speech played through ALSA on a thread of its own. Its
+// position is the clock the face follows while it plays, so picture and sound never drift apart.
+// Without a sound device (a server, CI, a container) it stays silent and the player runs on its
+// own clock.
+namespace mien {
+
+struct PlaybackAudio {
+    int sample_rate = 22050;
+    std::vector<std::int16_t> samples;  // mono; sample 0 is performance time 0
+};
+
+class AudioPlayer {
+  public:
+    // Opens `device` ("default" unless MIEN_AUDIO_DEVICE names another). nullptr with `why_not`
+    // set when there is no such device.
+    static std::unique_ptr<AudioPlayer> open(std::string& why_not);
+    ~AudioPlayer();
+    AudioPlayer(const AudioPlayer&) = delete;
+    AudioPlayer& operator=(const AudioPlayer&) = delete;
+
+    // Replaces what plays (stopping it). Shared so that a reload does not copy the samples.
+    void set_audio(std::shared_ptr<const PlaybackAudio> audio);
+    // Starts (or moves) playback at `seconds` of the audio; past its end nothing sounds.
+    void play_from(double seconds);
+    void stop();
+    bool playing() const;
+    // The point of the audio being heard now (the device's delay taken off), while playing.
+    std::optional<double> position() const;
+    // The audio's length in seconds (0 without audio).
+    double length() const;
+
+  private:
+    AudioPlayer() = default;
+    struct Device;
+    std::unique_ptr<Device> device_;
+};
+
+}  // namespace mien

@@ -1,0 +1,121 @@
+#include "cli/face_choice.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <ostream>
+
+#include "face/default_head.h"
+#include "face/landmark_fit.h"
+#include "face/model_import.h"
+#include "face/rig_data.h"
+
+namespace mien::cli {
+
+void ChosenFace::pose_for(const AuFrame& frame, Pose& pose) const {
+    if (!rig) {
+        if (pose.positions.size() != model.parts.size())
+            pose = rest_pose(model);
+        return;
+    }
+    if (pose.positions.size() != rig->rest_positions.size())
+        pose = make_pose(*rig);
+    deform(*rig, frame, pose);
+}
+
+std::optional<ChosenFace> choose_face(const Arguments& args, VerbContext& context,
+                                      std::string_view verb, bool expression_shown,
+                                      int& exit_code) {
+    const std::string prefix = "mien " + std::string(verb) + ": ";
+    const RigDataResult& rig_data = default_rig_data();
+    if (!rig_data.ok()) {
+        context.err << format_diagnostics(rig_data.diagnostics, {context.colour, true});
+        exit_code = kExitInputErrors;
+        return std::nullopt;
+    }
+    ChosenFace chosen;
+    const auto face = args.value("--face");
+    if (!face) {
+        const DefaultHead& head = default_head();
+        chosen.model = head.model;
+        chosen.rig = FaceRig::build(head.model, head.landmarks, rig_data.data);
+        chosen.name = "mien's default head";
+        return chosen;
+    }
+
+    ModelImport import = import_face_model(*face);
+    context.err << format_diagnostics(import.diagnostics, {context.colour, false});
+    if (!import.ok()) {
+        exit_code = std::filesystem::exists(*face) ? kExitInputErrors : kExitIo;
+        return std::nullopt;
+    }
+    chosen.model = std::move(*import.model);
+    chosen.name = *face;
+    context.out << "face: " << *face << ": " << chosen.model.parts.size() << " parts, "
+                << chosen.model.triangle_count()
+                << " triangles, 1 unit = " << import.report.metres_per_unit << " m ("
+                << unit_source_name(import.report.unit_source) << ")\n";
+    const FaceLandmarkSource found = landmarks_for_face(
+        chosen.model, *face, import.report.metres_per_unit, args.value("--landmarks"));
+    context.err << format_diagnostics(found.diagnostics, {context.colour, true});
+    if (found.sidecar_failed) {
+        exit_code = kExitInputErrors;
+        return std::nullopt;
+    }
+    if (!found.landmarks) {
+        // Without landmarks the rig has nowhere to go: the face is shown as modelled, and we
+        // say so instead of pretending.
+        if (expression_shown) {
+            context.err << prefix
+                        << "note: no landmarks for this face, so the AU rig cannot be carried "
+                           "to it; it is shown at rest\n";
+        }
+        return chosen;
+    }
+    context.out << "landmarks: ";
+    if (found.from_sidecar > 0) {
+        context.out << found.from_sidecar << " from " << found.sidecar_path
+                    << (found.fit ? ", the rest " : "");
+    }
+    if (found.fit) {
+        context.out << "fitted (mien's head on this one: " << std::fixed << std::setprecision(1)
+                    << found.fit->rms_distance * 1000.0f << " mm rms over " << std::setprecision(0)
+                    << found.fit->inlier_share * 100.0f << " % of the face)" << std::defaultfloat
+                    << std::setprecision(6);
+    }
+    context.out << "\n";
+    if (const auto save = args.value("--save-landmarks")) {
+        std::ofstream out(*save);
+        write_landmark_file(out, *found.landmarks, import.report.metres_per_unit,
+                            "landmarks of " + *face + " for mien");
+        if (!out) {
+            context.err << prefix << "cannot write '" << *save << "'\n";
+            exit_code = kExitIo;
+            return std::nullopt;
+        }
+        context.out << "wrote " << *save << " (" << kLandmarkCount << " landmarks)\n";
+    }
+    chosen.rig = FaceRig::build(chosen.model, *found.landmarks, rig_data.data);
+    // The rig moves what the model has; say what it lacks, so a shut mouth without teeth or
+    // eyes that do not turn are not taken for faults.
+    auto lacks = [&](bool absent, const char* what) {
+        if (absent)
+            chosen.lacking += std::string(chosen.lacking.empty() ? "" : ", ") + what;
+    };
+    lacks(chosen.rig->eyes[0].part < 0 || chosen.rig->eyes[1].part < 0, "eyeballs");
+    lacks(std::none_of(chosen.model.parts.begin(), chosen.model.parts.end(),
+                       [](const MeshPart& p) {
+                           return p.kind == PartKind::teeth_upper ||
+                                  p.kind == PartKind::teeth_lower;
+                       }),
+          "teeth");
+    lacks(chosen.rig->tongue_part < 0, "tongue");
+    if (!chosen.lacking.empty() && expression_shown) {
+        context.err << prefix << "note: this face has no " << chosen.lacking
+                    << "; the rig moves its skin only (and what it has)\n";
+    }
+    return chosen;
+}
+
+}  // namespace mien::cli

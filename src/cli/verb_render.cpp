@@ -1,0 +1,517 @@
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <future>
+#include <ostream>
+#include <string>
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include "blend/performance_file.h"
+#include "cli/arguments.h"
+#include "cli/face_choice.h"
+#include "cli/progress_bar.h"
+#include "cli/verb_list.h"
+#include "cli/view_option.h"
+#include "source/closest_names.h"
+#include "speech/wav_file.h"
+
+#if MIEN_HAVE_GRAPHICS
+#include "render/camera.h"
+#include "render/headless_renderer.h"
+#include "render/image.h"
+#include "render/lights.h"
+#include "render/renderer.h"
+#include "render/video_encoder.h"
+#endif
+
+namespace mien::cli {
+namespace {
+
+constexpr std::string_view kUsage =
+    "usage: mien render SCRIPT [-o OUT.mp4] [--fps N] [--size WxH] [--from T] [--to T]\n"
+    "                   [--view VIEW] [--samples N] [--preset P] [--quality CRF] [--no-audio]\n"
+    "                   [--lexicon DIR] [--idle on|off] [--rate WPM] [--no-speech]\n"
+    "                   [--face FILE] [--landmarks FILE] [--save-landmarks FILE]\n\n"
+    "Renders the performance of SCRIPT (a .mien script or a .anim animation) without a display\n"
+    "and encodes it with ffmpeg, with the speech as its sound track.\n\n"
+    "  -o, --output FILE   .mp4, .mov, .mkv (H.264 + AAC) or .webm (VP9 + Opus), or a pattern\n"
+    "                      such as frames/%05d.png for one PNG per frame (numbered from 0);\n"
+    "                      default: the script's name with .mp4\n"
+    "  --fps N             frames per second, 1 to 240 (default 30)\n"
+    "  --size WxH          frame size in pixels, even numbers (default 1280x720)\n"
+    "  --from T, --to T    the part to render: 2.5, 2.5s, 2500ms or 1:02.5 (default: all)\n"
+    "  --view VIEW         front (default), 3q-left, 3q-right, profile-left, profile-right\n"
+    "  --samples N         MSAA samples per pixel (default 4)\n"
+    "  --preset P          libx264 preset, ultrafast .. veryslow (default veryfast)\n"
+    "  --quality CRF       constant rate factor, 0 (lossless) to 51 (default 20)\n"
+    "  --best              the soft shadows of stills (slower; default: the player's)\n"
+    "  --no-audio          leave the sound track out\n"
+    "  --lexicon DIR       the dictionary to use (default: the script's @lexicon, else mien's)\n"
+    "  --idle on|off       idle life (blinks, drift) regardless of the script's @idle\n"
+    "  --rate WPM          speaking rate regardless of the script's @rate\n"
+    "  --no-speech         time by the rate model; no voice, no lip sync\n"
+    "  --stats             print the median time per frame of each stage\n"
+    "%FACE%\n"
+    "Ctrl-C stops early and keeps what is rendered so far as a complete video.\n";
+
+// The usage with the face options every rendering verb shares.
+std::string_view usage() {
+    static const std::string text = [] {
+        std::string t(kUsage);
+        t.replace(t.find("%FACE%\n"), 7, kFaceOptionsUsage);
+        return t;
+    }();
+    return text;
+}
+
+const std::vector<OptionSpec>& options() {
+    static const std::vector<OptionSpec> specs = {
+        {"--output", true, "-o"},
+        {"--fps", true},
+        {"--size", true},
+        {"--from", true},
+        {"--to", true},
+        {"--view", true},
+        {"--samples", true},
+        {"--preset", true},
+        {"--quality", true},
+        {"--no-audio"},
+        {"--lexicon", true},
+        {"--idle", true},
+        {"--rate", true},
+        {"--no-speech"},
+        {"--stats"},
+        {"--best"},
+        {"--face", true},
+        {"--landmarks", true},
+        {"--save-landmarks", true},
+    };
+    return specs;
+}
+
+bool is_image_pattern(const std::string& path) {
+    return path.find('%') != std::string::npos;
+}
+
+// The name of frame `index` under a printf-style pattern (frames/%05d.png); empty when the
+// pattern is not one whole-number conversion.
+std::string frame_name(const std::string& pattern, int index) {
+    const std::size_t percent = pattern.find('%');
+    if (percent == std::string::npos || pattern.find('%', percent + 1) != std::string::npos)
+        return {};
+    std::size_t end = percent + 1;
+    while (end < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[end])))
+        ++end;
+    if (end >= pattern.size() || pattern[end] != 'd')
+        return {};
+    char buffer[4096];
+    const int n = std::snprintf(buffer, sizeof buffer, pattern.c_str(), index);
+    return n > 0 && n < static_cast<int>(sizeof buffer) ? std::string(buffer, n) : std::string{};
+}
+
+std::atomic<bool> interrupted{false};
+extern "C" void on_interrupt(int) {
+    interrupted = true;
+}
+
+// Ctrl-C during the render asks the loop to stop and finish the file instead of leaving half a
+// video without its index; the previous handler comes back when the render ends.
+class InterruptScope {
+  public:
+    InterruptScope() {
+        interrupted = false;
+        previous_ = std::signal(SIGINT, on_interrupt);
+    }
+    ~InterruptScope() { std::signal(SIGINT, previous_); }
+
+  private:
+    void (*previous_)(int);
+};
+
+struct RenderRequest {
+    std::string script;
+    std::string output;
+    int width = 1280, height = 720, samples = 4, quality = 20;
+    double fps = 30.0;
+    std::optional<double> from, to;
+    std::string preset = "veryfast";
+    bool audio = true;
+    bool stats = false;
+    bool best = false;
+    PerformanceFileOptions performance;
+};
+
+// Reads the command line into a request; a message and false when it is not one.
+bool read_request(const Arguments& args, RenderRequest& request, std::ostream& err) {
+    request.script = args.positional[0];
+    request.output = args.value("--output")
+                         .value_or(std::filesystem::path(request.script).stem().string() + ".mp4");
+    if (const auto size = args.value("--size")) {
+        if (!parse_size(*size, 16, 8192, request.width, request.height) || request.width % 2 != 0 ||
+            request.height % 2 != 0) {
+            err << "mien render: --size wants WIDTHxHEIGHT in even pixels, 16 to 8192 (such as "
+                   "1280x720), not '"
+                << *size << "'\n";
+            return false;
+        }
+    }
+    if (const auto fps = args.value("--fps")) {
+        int whole = 0;
+        if (!parse_count(*fps, 1, 240, whole)) {
+            err << "mien render: --fps wants a whole number from 1 to 240, not '" << *fps << "'\n";
+            return false;
+        }
+        request.fps = whole;
+    }
+    for (const char* name : {"--from", "--to"}) {
+        if (const auto text = args.value(name)) {
+            double seconds = 0.0;
+            if (!parse_time(*text, seconds)) {
+                err << "mien render: " << name << " wants a time such as 2.5s, 2500ms or 1:02.5, "
+                    << "not '" << *text << "'\n";
+                return false;
+            }
+            (std::string_view(name) == "--from" ? request.from : request.to) = seconds;
+        }
+    }
+    if (request.from && request.to && *request.to <= *request.from) {
+        err << "mien render: --to (" << *request.to << " s) must come after --from ("
+            << *request.from << " s)\n";
+        return false;
+    }
+    if (const auto s = args.value("--samples"); s && !parse_count(*s, 1, 64, request.samples)) {
+        err << "mien render: --samples wants a whole number from 1 to 64, not '" << *s << "'\n";
+        return false;
+    }
+    if (const auto q = args.value("--quality"); q && !parse_count(*q, 0, 51, request.quality)) {
+        err << "mien render: --quality wants a whole number from 0 to 51, not '" << *q << "'\n";
+        return false;
+    }
+    if (const auto preset = args.value("--preset")) {
+        static const std::vector<std::string> presets = {
+            "ultrafast", "superfast", "veryfast", "faster",   "fast",
+            "medium",    "slow",      "slower",   "veryslow", "placebo"};
+        if (std::find(presets.begin(), presets.end(), *preset) == presets.end()) {
+            err << "mien render: unknown --preset '" << *preset << "'";
+            const std::string suggestion = did_you_mean(closest_names(*preset, presets));
+            err << (suggestion.empty() ? "" : "; ") << suggestion
+                << "\nThe presets are libx264's: ultrafast superfast veryfast faster fast medium "
+                   "slow slower veryslow\n";
+            return false;
+        }
+        request.preset = *preset;
+    }
+    request.audio = !args.has("--no-audio");
+    request.stats = args.has("--stats");
+    request.best = args.has("--best");
+    if (args.has("--no-speech"))
+        request.performance.speech = false;
+    for (const char* name : {"lexicon", "idle", "rate"}) {
+        if (auto value = args.value(std::string("--") + name)) {
+            const std::string problem = set_performance_option(name, *value, request.performance);
+            if (!problem.empty()) {
+                err << "mien render: --" << name << ": " << problem << '\n';
+                return false;
+            }
+        }
+    }
+    if (is_image_pattern(request.output) && frame_name(request.output, 0).empty()) {
+        err << "mien render: '" << request.output
+            << "' is not a frame pattern: use one %d, such as frames/%05d.png\n";
+        return false;
+    }
+    return true;
+}
+
+// Wall time per frame of each stage of the loop, for --stats.
+class StageTimes {
+  public:
+    StageTimes() : cpu_started_(process_cpu_seconds()) {}
+    void start() { last_ = std::chrono::steady_clock::now(); }
+    void lap(const std::string& stage) {
+        const auto now = std::chrono::steady_clock::now();
+        auto it = std::find_if(stages_.begin(), stages_.end(),
+                               [&](const auto& s) { return s.first == stage; });
+        if (it == stages_.end())
+            it = stages_.insert(stages_.end(), {stage, {}});
+        it->second.push_back(std::chrono::duration<double, std::milli>(now - last_).count());
+        last_ = now;
+    }
+    // Process CPU time (the renderer's threads included, ffmpeg not) is what a loaded machine
+    // distorts least: it says what a frame costs when the cores are free.
+    void print(std::ostream& out, int frames) {
+        const double cpu = process_cpu_seconds() - cpu_started_;
+        char head[128];
+        std::snprintf(head, sizeof head, "  %-18s mean   %8.2f ms\n", "mien CPU per frame",
+                      1000.0 * cpu / std::max(frames, 1));
+        out << head;
+        for (auto& [stage, samples] : stages_) {
+            std::sort(samples.begin(), samples.end());
+            char line[128];
+            std::snprintf(line, sizeof line, "  %-18s median %8.2f ms  max %8.2f ms\n",
+                          stage.c_str(), samples[samples.size() / 2], samples.back());
+            out << line;
+        }
+    }
+
+  private:
+    static double process_cpu_seconds() {
+        rusage usage{};
+        getrusage(RUSAGE_SELF, &usage);
+        return double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+               1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+    }
+    double cpu_started_;
+    std::chrono::steady_clock::time_point last_;
+    std::vector<std::pair<std::string, std::vector<double>>> stages_;
+};
+
+#if MIEN_HAVE_GRAPHICS
+
+std::string clock_text(double seconds) {
+    const int whole = static_cast<int>(std::lround(std::max(0.0, seconds)));
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%d:%02d", whole / 60, whole % 60);
+    return buffer;
+}
+
+// Writes PNG frames one behind the renderer, so encoding a picture overlaps drawing the next.
+class ImageSequence {
+  public:
+    explicit ImageSequence(std::string pattern) : pattern_(std::move(pattern)) {}
+    ~ImageSequence() { wait(); }
+    bool write(Image image, int index, std::string& error) {
+        if (!wait(error))
+            return false;
+        const std::string path = frame_name(pattern_, index);
+        pending_ = std::async(std::launch::async, [path, image = std::move(image)] {
+            std::string problem;
+            if (!write_png(image, path, problem))
+                return "cannot write '" + path + "': " + problem;
+            return std::string{};
+        });
+        return true;
+    }
+    bool wait(std::string& error) {
+        if (pending_.valid())
+            error = pending_.get();
+        return error.empty();
+    }
+
+  private:
+    void wait() {
+        std::string ignored;
+        wait(ignored);
+    }
+    std::string pattern_;
+    std::future<std::string> pending_;
+};
+
+// The speech as a temporary WAVE file for ffmpeg to mux; removed when the render ends.
+class TemporaryAudio {
+  public:
+    bool write(const SynthesizedSpeech& speech, std::string& error) {
+        char name[] = "/tmp/mien-speech-XXXXXX.wav";
+        const int fd = mkstemps(name, 4);
+        if (fd < 0) {
+            error = "cannot make a temporary file for the sound track";
+            return false;
+        }
+        close(fd);
+        path_ = name;
+        return write_wav(path_, {speech.sample_rate, speech.samples}, error);
+    }
+    ~TemporaryAudio() {
+        if (!path_.empty()) {
+            std::error_code ignored;
+            std::filesystem::remove(path_, ignored);
+        }
+    }
+    const std::string& path() const { return path_; }
+
+  private:
+    std::string path_;
+};
+
+int render_performance(const RenderRequest& request, const Arguments& args, ViewPreset view,
+                       VerbContext& context) {
+    PerformanceFile file = load_performance_file(request.script, request.performance);
+    context.err << format_diagnostics(file.diagnostics, {context.colour, true});
+    if (!file.readable)
+        return kExitIo;
+    if (!file.ok())
+        return kExitInputErrors;
+
+    const double duration = file.performance.duration().count();
+    const double from = request.from.value_or(0.0);
+    const double to = request.to.value_or(duration);
+    if (from >= duration && duration > 0.0) {
+        context.err << "mien render: --from " << from << " s is past the performance's end ("
+                    << duration << " s)\n";
+        return kExitUsage;
+    }
+    const int frame_count = std::max(1, static_cast<int>(std::lround((to - from) * request.fps)));
+    const double video_seconds = frame_count / request.fps;
+
+    int exit_code = kExitOk;
+    const std::optional<ChosenFace> face = choose_face(args, context, "render", true, exit_code);
+    if (!face)
+        return exit_code;
+    Pose pose;
+
+    std::vector<Diagnostic> diagnostics;
+    auto renderer = HeadlessRenderer::create(diagnostics);
+    if (!renderer) {
+        context.err << format_diagnostics(diagnostics, {context.colour, false});
+        return kExitUnavailable;
+    }
+    renderer->set_model(face->model);
+    renderer->renderer().set_quality(request.best ? RenderQuality::still()
+                                                  : RenderQuality::motion());
+    // One camera for the whole video, framed on the head at rest, so that head movements show
+    // as movement instead of being followed.
+    const float aspect = float(request.width) / float(request.height);
+    const Camera camera = frame_view(renderer->renderer().framing_bounds(), view, aspect);
+    const Lights lights = studio_lights(camera);
+    StillOptions still;
+    still.width = request.width;
+    still.height = request.height;
+    still.samples = request.samples;
+    still.supersample = 1;
+
+    std::string error;
+    const bool images = is_image_pattern(request.output);
+    const std::filesystem::path folder = std::filesystem::path(request.output).parent_path();
+    if (!folder.empty()) {
+        std::error_code made;
+        std::filesystem::create_directories(folder, made);
+        if (made) {
+            context.err << "mien render: cannot make the folder '" << folder.string()
+                        << "': " << made.message() << '\n';
+            return kExitIo;
+        }
+    }
+    const bool with_audio = request.audio && !images && file.speech &&
+                            !file.speech->speech.samples.empty() &&
+                            file.speech->speech.length().count() > from;
+    TemporaryAudio audio;
+    if (with_audio && !audio.write(file.speech->speech, error)) {
+        context.err << "mien render: " << error << '\n';
+        return kExitIo;
+    }
+
+    std::unique_ptr<VideoEncoder> encoder;
+    std::unique_ptr<ImageSequence> sequence;
+    if (images) {
+        sequence = std::make_unique<ImageSequence>(request.output);
+    } else {
+        VideoOptions video;
+        video.path = request.output;
+        video.width = request.width;
+        video.height = request.height;
+        video.fps = request.fps;
+        video.preset = request.preset;
+        video.quality = request.quality;
+        if (with_audio) {
+            video.audio_path = audio.path();
+            video.audio_offset = from;
+            video.audio_duration = video_seconds;
+        }
+        encoder = VideoEncoder::open(video, error);
+        if (!encoder) {
+            context.err << "mien render: " << error << '\n';
+            return kExitUnavailable;
+        }
+    }
+
+    const PerformanceSampler sampler = file.sampler();
+    ProgressBar progress(context.err, context.terminal, frame_count, "rendering",
+                         1.0 / request.fps);
+    const InterruptScope interrupt_scope;
+    const auto started = std::chrono::steady_clock::now();
+    int rendered = 0;
+    StageTimes times;
+    for (; rendered < frame_count && !interrupted; ++rendered) {
+        const double t = from + rendered / request.fps;
+        times.start();
+        face->pose_for(sampler.sample(Seconds(t)), pose);
+        times.lap("sample + deform");
+        renderer->set_pose(pose);
+        times.lap("upload");
+        Image frame = renderer->render(still, camera, lights);
+        times.lap("draw + read back");
+        if (frame.empty()) {
+            context.err << "mien render: the OpenGL driver cannot make a " << request.width << "x"
+                        << request.height << " picture; try a smaller --size\n";
+            return kExitUnavailable;
+        }
+        const bool written = images ? sequence->write(std::move(frame), rendered, error)
+                                    : encoder->write(std::move(frame));
+        times.lap(images ? "queue for PNG" : "queue for ffmpeg");
+        if (!written)
+            break;
+        progress.update(rendered + 1);
+    }
+    const bool stopped_early = rendered < frame_count;
+    if (images ? !sequence->wait(error) : !encoder->finish(error)) {
+        progress.clear();
+        context.err << "mien render: " << error << '\n';
+        return kExitIo;
+    }
+    progress.clear();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const double seconds = rendered / request.fps;
+    context.out << (stopped_early ? "interrupted: wrote the first " : "wrote ") << rendered
+                << " frames to " << request.output << " (" << request.width << "x" << request.height
+                << " at " << request.fps << " fps, " << seconds << " s"
+                << (with_audio ? ", with speech" : "") << ") in " << clock_text(elapsed) << ", "
+                << std::round(10.0 * seconds / std::max(elapsed, 1e-6)) / 10.0 << "x real time\n";
+    if (request.stats)
+        times.print(context.out, rendered);
+    return stopped_early ? kExitInputErrors : kExitOk;
+}
+
+#endif
+
+int run_render(VerbContext& context) {
+    std::string error;
+    const auto args = parse_arguments(context.args, options(), error);
+    if (!args) {
+        context.err << "mien render: " << error << '\n';
+        return kExitUsage;
+    }
+    if (args->positional.size() != 1) {
+        context.err << "mien render: give one script to render\n" << usage();
+        return kExitUsage;
+    }
+    RenderRequest request;
+    if (!read_request(*args, request, context.err))
+        return kExitUsage;
+#if MIEN_HAVE_GRAPHICS
+    ViewPreset view = ViewPreset::front;
+    if (!read_view_option(*args, context, "render", view))
+        return kExitUsage;
+    return render_performance(request, *args, view, context);
+#else
+    context.err << "mien render: this mien was built without graphics (MIEN_BUILD_PLAYER=OFF), "
+                   "so it cannot render; configure with -DMIEN_BUILD_PLAYER=ON\n";
+    return kExitUnavailable;
+#endif
+}
+
+}  // namespace
+
+const Verb& render_verb() {
+    static const Verb verb{"render", "render a performance to a video or images, without a display",
+                           usage(), run_render};
+    return verb;
+}
+
+}  // namespace mien::cli

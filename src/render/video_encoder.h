@@ -1,0 +1,56 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "render/image.h"
+
+// Frames to a video file through the ffmpeg program (Debian's ffmpeg binary): raw RGBA frames are
+// piped into its standard input while a second thread feeds the pipe, so rendering the next frame
+// overlaps ffmpeg's encoding of the last. An audio file, when given, is muxed in.
+namespace mien {
+
+struct VideoOptions {
+    std::string path;  // .mp4, .mov, .mkv (H.264 + AAC) or .webm (VP9 + Opus)
+    int width = 1280;
+    int height = 720;
+    double fps = 30.0;
+    // libx264's speed/size trade-off. "veryfast" leaves the second core to the renderer on a
+    // two-core machine while keeping files small; "ultrafast" is for when encoding is the limit.
+    std::string preset = "veryfast";
+    int quality = 20;  // constant rate factor: lower is better and larger
+    // A WAV file to mux, from `audio_offset` seconds into it for the video's length.
+    std::optional<std::string> audio_path;
+    double audio_offset = 0.0;
+    std::optional<double> audio_duration;  // seconds of audio to take (the video's length)
+    std::string ffmpeg = "ffmpeg";         // the program, looked up on PATH unless it holds a '/'
+};
+
+// Where a program is on PATH (or the path itself when it names a file): nullopt when absent.
+std::optional<std::string> find_program(const std::string& name);
+
+class VideoEncoder {
+  public:
+    // Starts ffmpeg. nullptr with `error` set when ffmpeg is missing or cannot be started.
+    static std::unique_ptr<VideoEncoder> open(const VideoOptions& options, std::string& error);
+    ~VideoEncoder();  // abandons an unfinished video (kills ffmpeg, removes the file)
+    VideoEncoder(const VideoEncoder&) = delete;
+    VideoEncoder& operator=(const VideoEncoder&) = delete;
+
+    // Queues one frame of the options' size (rows from the top). Blocks while the queue is full,
+    // so a slow encoder slows the renderer instead of filling memory. False once ffmpeg has
+    // failed; finish() then says why.
+    bool write(Image frame);
+    // Closes the pipe and waits for ffmpeg. False with `error` set (ffmpeg's own last lines) when
+    // the video could not be made.
+    bool finish(std::string& error);
+    int frames_written() const;
+
+  private:
+    VideoEncoder() = default;
+    struct Shared;
+    std::unique_ptr<Shared> shared_;
+};
+
+}  // namespace mien

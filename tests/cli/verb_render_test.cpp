@@ -1,0 +1,187 @@
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "render/image.h"
+#include "render/video_encoder.h"
+#include "support/verb_run.h"
+
+namespace mien::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kScript = std::string(MIEN_TEST_DIR) + "/render/short.mien";
+
+fs::path fresh_folder(const std::string& name) {
+    const fs::path folder = fs::temp_directory_path() / ("mien-render-test-" + name);
+    fs::remove_all(folder);
+    fs::create_directories(folder);
+    return folder;
+}
+
+std::string command_output(const std::string& command) {
+    std::string text;
+    if (FILE* pipe = popen(command.c_str(), "r")) {
+        std::array<char, 512> buffer{};
+        while (std::fgets(buffer.data(), buffer.size(), pipe))
+            text += buffer.data();
+        pclose(pipe);
+    }
+    return text;
+}
+
+// ffprobe's view of a file: "video.width", "video.nb_read_frames", "audio.codec_name", ...
+std::map<std::string, std::string> probe(const fs::path& file) {
+    const std::string text = command_output(
+        "ffprobe -v error -count_frames -show_entries "
+        "stream=codec_type,codec_name,width,height,nb_read_frames,duration -of "
+        "default=noprint_wrappers=0 '" +
+        file.string() + "' 2>&1");
+    std::map<std::string, std::string> values;
+    std::istringstream lines(text);
+    std::map<std::string, std::string> stream;
+    for (std::string line; std::getline(lines, line);) {
+        if (line == "[STREAM]") {
+            stream.clear();
+        } else if (line == "[/STREAM]") {
+            const std::string type = stream["codec_type"];
+            for (const auto& [key, value] : stream)
+                values[type + "." + key] = value;
+        } else if (const auto equals = line.find('='); equals != std::string::npos) {
+            stream[line.substr(0, equals)] = line.substr(equals + 1);
+        }
+    }
+    return values;
+}
+
+bool have_ffmpeg() {
+    return find_program("ffmpeg") && find_program("ffprobe");
+}
+
+TEST(VerbRender, VideoHasTheFramesSizeDurationAndSpeechAsked) {
+    if (!have_ffmpeg())
+        GTEST_SKIP() << "ffmpeg/ffprobe are not installed";
+    const fs::path out = fresh_folder("video") / "short.mp4";
+    const VerbRun r = run({"render", kScript, "-o", out.string(), "--size", "320x240", "--fps",
+                           "12", "--from", "0.25", "--to", "1000ms"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("wrote 9 frames"), std::string::npos) << r.out;
+    const auto info = probe(out);
+    EXPECT_EQ(info.at("video.codec_name"), "h264");
+    EXPECT_EQ(info.at("video.width"), "320");
+    EXPECT_EQ(info.at("video.height"), "240");
+    EXPECT_EQ(info.at("video.nb_read_frames"), "9");  // (1.0 - 0.25) s x 12 fps
+    EXPECT_NEAR(std::stod(info.at("video.duration")), 0.75, 1.0 / 12 + 1e-6);
+    if (r.out.find("with speech") != std::string::npos) {
+        ASSERT_EQ(info.count("audio.codec_name"), 1u) << "the speech track is missing";
+        EXPECT_EQ(info.at("audio.codec_name"), "aac");
+        // The sound is cut to the video's part of the speech (which lasts longer than 1 s).
+        EXPECT_NEAR(std::stod(info.at("audio.duration")), 0.75, 0.05);
+    } else {
+        GTEST_LOG_(INFO) << "espeak-ng did not speak here, so there is no sound track to check";
+    }
+}
+
+TEST(VerbRender, WithoutSpeechThereIsNoSoundTrack) {
+    if (!have_ffmpeg())
+        GTEST_SKIP() << "ffmpeg/ffprobe are not installed";
+    const fs::path out = fresh_folder("silent") / "silent.webm";
+    const VerbRun r = run(
+        {"render", kScript, "-o", out.string(), "--size", "160x120", "--fps", "5", "--no-speech"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto info = probe(out);
+    EXPECT_EQ(info.at("video.codec_name"), "vp9");
+    EXPECT_EQ(info.count("audio.codec_name"), 0u);
+}
+
+TEST(VerbRender, PatternWritesOnePictureAFrame) {
+    const fs::path folder = fresh_folder("frames");
+    const std::string pattern = (folder / "f%03d.png").string();
+    const VerbRun r = run({"render", kScript, "-o", pattern, "--size", "96x64", "--fps", "4",
+                           "--to", "1s", "--no-speech"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    int count = 0;
+    for (const auto& entry : fs::directory_iterator(folder)) {
+        std::string error;
+        const auto image = read_png(entry.path().string(), error);
+        ASSERT_TRUE(image) << error;
+        EXPECT_EQ(image->width, 96);
+        EXPECT_EQ(image->height, 64);
+        ++count;
+    }
+    EXPECT_EQ(count, 4);
+    EXPECT_TRUE(fs::exists(folder / "f000.png"));
+    EXPECT_TRUE(fs::exists(folder / "f003.png"));
+}
+
+TEST(VerbRender, MissingFfmpegIsAClearError) {
+    const char* old_path = std::getenv("PATH");
+    const std::string saved = old_path ? old_path : "";
+    setenv("PATH", "/nonexistent-mien-test", 1);
+    const fs::path out = fresh_folder("no-ffmpeg") / "x.mp4";
+    const VerbRun r =
+        run({"render", kScript, "-o", out.string(), "--size", "64x64", "--no-speech"});
+    setenv("PATH", saved.c_str(), 1);
+    EXPECT_EQ(r.code, 4);
+    EXPECT_NE(r.err.find("cannot find the program 'ffmpeg'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("apt-get install ffmpeg"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(VerbRender, BadCommandLinesSayWhy) {
+    struct Case {
+        std::vector<std::string> args;
+        std::string says;
+    };
+    const std::vector<Case> cases = {
+        {{"render", kScript, "--size", "321x240"}, "even pixels"},
+        {{"render", kScript, "--fps", "0"}, "--fps wants"},
+        {{"render", kScript, "--from", "2s", "--to", "1s"}, "must come after"},
+        {{"render", kScript, "--preset", "veryfst"}, "did you mean 'veryfast'"},
+        {{"render", kScript, "-o", "frames/%s.png"}, "not a frame pattern"},
+        {{"render", kScript, "--view", "sideways"}, "unknown view"},
+        {{"render"}, "give one script"},
+    };
+    for (const Case& c : cases) {
+        const VerbRun r = run(c.args);
+        EXPECT_EQ(r.code, 2) << c.says;
+        EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
+    }
+}
+
+TEST(VerbRender, ScriptErrorsAreReportedWithTheirPlace) {
+    const fs::path folder = fresh_folder("bad");
+    const fs::path script = folder / "bad.mien";
+    { std::ofstream(script) << "Hello {smiel} there.\n"; }
+    const VerbRun r = run({"render", script.string(), "-o", (folder / "x.mp4").string()});
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find("bad.mien:1:"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(folder / "x.mp4"));
+}
+
+TEST(VerbRender, AnotherFaceGetsTheRigAndPerforms) {
+    const std::string ict =
+        std::string(MIEN_SHARED_DIR) + "/faces/ict-facekit/generic_neutral_mesh.obj";
+    if (!fs::exists(ict))
+        GTEST_SKIP() << "../shared/faces/ict-facekit is absent";
+    const fs::path folder = fresh_folder("ict");
+    const std::string pattern = (folder / "%02d.png").string();
+    const VerbRun r = run({"render", kScript, "--face", ict, "-o", pattern, "--size", "128x128",
+                           "--fps", "10", "--from", "0.4", "--to", "0.6", "--no-speech"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("landmarks: fitted"), std::string::npos) << r.out;
+    EXPECT_TRUE(fs::exists(folder / "00.png"));
+    EXPECT_TRUE(fs::exists(folder / "01.png"));
+}
+
+}  // namespace
+}  // namespace mien::cli
