@@ -2,6 +2,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/player_state.h"
 
@@ -15,6 +16,13 @@ struct TransportPanel {
 struct TimelinePanel {
     float pixels_per_second = 120.0f;
     void draw(PlayerState& state);
+
+    // The performance sampled every kCurveStep pixels, made once per load (or zoom), so that
+    // drawing the curves does not sample the performance thousands of times a frame.
+    static constexpr float kCurveStep = 2.0f;
+    std::vector<AuFrame> curve_frames;
+    int curve_generation = -1;
+    float curve_pixels_per_second = 0.0f;
 };
 
 struct ScriptPanel {

@@ -1,10 +1,13 @@
 #pragma once
 
 #include <iosfwd>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "blend/performance_file.h"
+#include "face/face_model.h"
+#include "face/face_rig.h"
 
 namespace mien {
 
@@ -13,6 +16,9 @@ struct PlayerOptions {
     int width = 1280;
     int height = 720;
     PerformanceFileOptions performance;
+    // --face: another head and the rig carried to it (null: mien's default head).
+    std::shared_ptr<const FaceModel> face;
+    std::shared_ptr<const FaceRig> face_rig;
     // --screenshot FILE --at T: render the window at T seconds, save it as PNG and exit.
     std::optional<std::string> screenshot_path;
     double screenshot_at = 0.0;

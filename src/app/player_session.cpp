@@ -68,10 +68,17 @@ std::string reordered_text(const BlendRules& rules, const PlayerSession::MixerOr
 
 }  // namespace
 
-PlayerSession::PlayerSession(Options options)
-    : options_(std::move(options)), head_(default_head()) {
-    rig_ = FaceRig::build(head_.model, head_.landmarks, default_rig_data().data);
-    pose_ = make_pose(rig_);
+PlayerSession::PlayerSession(Options options) : options_(std::move(options)) {
+    if (options_.face) {
+        model_ = options_.face;
+        rig_ = options_.face_rig;
+    } else {
+        const DefaultHead& head = default_head();
+        model_ = std::shared_ptr<const FaceModel>(&head.model, [](const FaceModel*) {});
+        rig_ = std::make_shared<const FaceRig>(
+            FaceRig::build(head.model, head.landmarks, default_rig_data().data));
+    }
+    pose_ = rig_ ? make_pose(*rig_) : rest_pose(*model_);
     worker_ = std::thread([this] { worker_loop(); });
     reload();
 }
@@ -176,6 +183,7 @@ AuFrame PlayerSession::sample(std::chrono::duration<double> t) const {
 }
 
 void PlayerSession::install_sampler() {
+    ++sampler_generation_;
     const BlendRules& file_rules = current_->rules;
     std::unique_ptr<BlendRules> edited;
     if (mixer_edited_ && file_rules.file() && file_rules.file()->text() == edited_from_ &&
@@ -278,7 +286,8 @@ PlayerSession::SavedEntry PlayerSession::save_entry_from_frame(const AuFrame& fr
 }
 
 const Pose& PlayerSession::pose_for(const AuFrame& frame) {
-    deform(rig_, frame, pose_);
+    if (rig_)
+        deform(*rig_, frame, pose_);
     return pose_;
 }
 

@@ -27,6 +27,10 @@ class PlayerSession {
     struct Options {
         std::string script_path;
         PerformanceFileOptions performance;
+        // Another head (`--face`): its model, and the rig carried to it (null: it has no
+        // landmarks and is shown at rest). Null `face` means mien's default head.
+        std::shared_ptr<const FaceModel> face = nullptr;
+        std::shared_ptr<const FaceRig> face_rig = nullptr;
     };
 
     explicit PlayerSession(Options options);
@@ -54,6 +58,9 @@ class PlayerSession {
     const PerformanceFile* performance() const { return current_.get(); }
     std::chrono::duration<double> duration() const;
     int load_count() const { return load_count_; }
+    // Changes whenever sample() may give other frames than before (a load, a mixer edit), so
+    // views can cache what they sampled.
+    int sampler_generation() const { return sampler_generation_; }
 
     AuFrame sample(std::chrono::duration<double> t) const;
 
@@ -89,8 +96,7 @@ class PlayerSession {
     SavedEntry save_entry_from_frame(const AuFrame& frame, const std::string& name,
                                      const std::string& meaning);
 
-    const FaceModel& model() const { return head_.model; }
-    const FaceRig& rig() const { return rig_; }
+    const FaceModel& model() const { return *model_; }
     // Deforms the face by `frame` into the session's pose and returns it.
     const Pose& pose_for(const AuFrame& frame);
 
@@ -100,8 +106,8 @@ class PlayerSession {
     void install_sampler();
 
     Options options_;
-    const DefaultHead& head_;
-    FaceRig rig_;
+    std::shared_ptr<const FaceModel> model_;
+    std::shared_ptr<const FaceRig> rig_;  // null: the face stays at rest
     Pose pose_;
 
     std::shared_ptr<const PerformanceFile> current_;
@@ -117,6 +123,7 @@ class PlayerSession {
     std::vector<Diagnostic> diagnostics_;
     std::filesystem::file_time_type loaded_time_{};
     int load_count_ = 0;
+    int sampler_generation_ = 0;
 
     // Worker hand-over.
     struct Request {

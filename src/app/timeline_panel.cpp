@@ -107,14 +107,26 @@ void TimelinePanel::draw(PlayerState& state) {
             IM_COL32(160, 255, 140, 255)};
         const float clip_left = ImGui::GetWindowPos().x,
                     clip_right = clip_left + ImGui::GetWindowWidth();
+        if (curve_generation != state.session.sampler_generation() ||
+            curve_pixels_per_second != pixels_per_second) {
+            curve_generation = state.session.sampler_generation();
+            curve_pixels_per_second = pixels_per_second;
+            const double step = kCurveStep / pixels_per_second;
+            curve_frames.clear();
+            for (double t = 0.0; t <= duration + step; t += step)
+                curve_frames.push_back(state.session.sample(Seconds(std::min(t, duration))));
+        }
+        const float first_x = x_of(0);
         for (std::size_t c = 0; c < state.plotted_aus.size() && c < curve_colours.size(); ++c) {
             ImVec2 previous{};
             bool first = true;
-            for (float x = std::max(x_of(0), clip_left); x <= std::min(x_of(duration), clip_right);
-                 x += 2.0f) {
-                const double t = (x - origin.x - label_width) / pixels_per_second;
-                const float v =
-                    state.session.sample(Seconds(t)).get(state.plotted_aus[c], Side::both);
+            const auto from = static_cast<std::size_t>(
+                std::max(0.0f, std::floor((clip_left - first_x) / kCurveStep)));
+            for (std::size_t i = from; i < curve_frames.size(); ++i) {
+                const float x = first_x + kCurveStep * static_cast<float>(i);
+                if (x > clip_right)
+                    break;
+                const float v = curve_frames[i].get(state.plotted_aus[c], Side::both);
                 const ImVec2 p(x, top + curve_height - 2 - v * (curve_height - 6));
                 if (!first)
                     draw->AddLine(previous, p, curve_colours[c], 1.5f);

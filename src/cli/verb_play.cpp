@@ -2,6 +2,7 @@
 #include <string>
 
 #include "cli/arguments.h"
+#include "cli/face_choice.h"
 #include "cli/verb_list.h"
 
 #if MIEN_HAVE_PLAYER
@@ -13,7 +14,8 @@ namespace {
 
 constexpr std::string_view kUsage =
     "usage: mien play SCRIPT [--size WxH] [--screenshot OUT.png --at TIME [--after-change]]\n"
-    "                 [--frames N] [--lexicon DIR] [--idle on|off] [--rate WPM]\n\n"
+    "                 [--frames N] [--lexicon DIR] [--idle on|off] [--rate WPM]\n"
+    "                 [--face FILE] [--landmarks FILE] [--save-landmarks FILE]\n\n"
     "Opens a window in which the face performs SCRIPT (a .mien script or a .anim animation).\n"
     "Edit the script in the window or on disk: the face follows within a fraction of a second.\n"
     "Press H in the window for the keys.\n\n"
@@ -24,12 +26,25 @@ constexpr std::string_view kUsage =
     "  --frames N          play N frames, print frame-time statistics and exit\n"
     "  --lexicon DIR       the dictionary to use (default: the script's @lexicon, else mien's)\n"
     "  --idle on|off       idle life (blinks, drift) regardless of the script's @idle\n"
-    "  --rate WPM          speaking rate regardless of the script's @rate\n";
+    "  --rate WPM          speaking rate regardless of the script's @rate\n"
+    "%FACE%";
+
+// The usage with the face options every rendering verb shares.
+std::string_view usage() {
+    static const std::string text = [] {
+        std::string t(kUsage);
+        t.replace(t.find("%FACE%"), 6, kFaceOptionsUsage);
+        return t;
+    }();
+    return text;
+}
 
 const std::vector<OptionSpec>& options() {
     static const std::vector<OptionSpec> specs = {
-        {"--size", true},   {"--screenshot", true}, {"--at", true},   {"--frames", true},
-        {"--after-change"}, {"--lexicon", true},    {"--idle", true}, {"--rate", true},
+        {"--size", true},      {"--screenshot", true},     {"--at", true},
+        {"--frames", true},    {"--after-change"},         {"--lexicon", true},
+        {"--idle", true},      {"--rate", true},           {"--face", true},
+        {"--landmarks", true}, {"--save-landmarks", true},
     };
     return specs;
 }
@@ -42,7 +57,7 @@ int run_play(VerbContext& context) {
         return kExitUsage;
     }
     if (args->positional.size() != 1) {
-        context.err << "mien play: give one script to play\n" << kUsage;
+        context.err << "mien play: give one script to play\n" << usage();
         return kExitUsage;
     }
 #if MIEN_HAVE_PLAYER
@@ -89,6 +104,15 @@ int run_play(VerbContext& context) {
             }
         }
     }
+    if (args->has("--face")) {
+        int exit_code = kExitOk;
+        std::optional<ChosenFace> face = choose_face(*args, context, "play", true, exit_code);
+        if (!face)
+            return exit_code;
+        player.face = std::make_shared<const FaceModel>(std::move(face->model));
+        if (face->rig)
+            player.face_rig = std::make_shared<const FaceRig>(std::move(*face->rig));
+    }
     return run_player(player, context.out, context.err);
 #else
     context.err << "mien play: this mien was built without the player (MIEN_BUILD_PLAYER=OFF)\n";
@@ -99,7 +123,7 @@ int run_play(VerbContext& context) {
 }  // namespace
 
 const Verb& play_verb() {
-    static const Verb verb{"play", "perform a script live in a window", kUsage, run_play};
+    static const Verb verb{"play", "perform a script live in a window", usage(), run_play};
     return verb;
 }
 

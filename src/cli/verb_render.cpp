@@ -47,7 +47,7 @@ constexpr std::string_view kUsage =
     "  --size WxH          frame size in pixels, even numbers (default 1280x720)\n"
     "  --from T, --to T    the part to render: 2.5, 2.5s, 2500ms or 1:02.5 (default: all)\n"
     "  --view VIEW         front (default), 3q-left, 3q-right, profile-left, profile-right\n"
-    "  --samples N         MSAA samples per pixel (default 4)\n"
+    "  --samples N         MSAA samples per pixel (default 1; 4 smooths edges at half the speed)\n"
     "  --preset P          libx264 preset, ultrafast .. veryslow (default veryfast)\n"
     "  --quality CRF       constant rate factor, 0 (lossless) to 51 (default 20)\n"
     "  --best              the soft shadows of stills (slower; default: the player's)\n"
@@ -137,7 +137,7 @@ class InterruptScope {
 struct RenderRequest {
     std::string script;
     std::string output;
-    int width = 1280, height = 720, samples = 4, quality = 20;
+    int width = 1280, height = 720, samples = 1, quality = 20;
     double fps = 30.0;
     std::optional<double> from, to;
     std::string preset = "veryfast";

@@ -923,8 +923,13 @@ DefaultHead build_default_head() {
     head.model.parts.push_back(make_teeth(false));
     head.model.parts.push_back(make_tongue());
     head.model.parts.push_back(make_mouth_cavity());
-    for (MeshPart& p : head.model.parts)
+    for (MeshPart& p : head.model.parts) {
         compute_normals(p.positions, p.indices, p.normals);
+        // Skin, eyes, teeth and tongue are shells looked at from outside; the cavity is seen
+        // from within. (The skin is not closed, so winding alone cannot prove it: its inner
+        // lip and lid loops meet the outer surface along shared rows.)
+        p.seen_from_outside = p.kind != PartKind::mouth_cavity;
+    }
 
     // Landmarks by construction: slit corners and margins are template nodes; the rest are the
     // surface points where the named rays meet the sculpt.

@@ -38,6 +38,9 @@ struct MeshPart {
     std::vector<glm::vec2> uvs;          // optional
     std::vector<std::uint32_t> indices;  // three per triangle
     Material material;
+    // Only its outside is ever seen (its triangles face outwards), so a renderer may skip back
+    // faces. Set by the model's maker; imported parts leave it off unless their winding proves it.
+    bool seen_from_outside = false;
 };
 
 // A face at rest: its parts. Landmarks and the rig live beside it (face/landmarks.h,

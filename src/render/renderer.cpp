@@ -144,7 +144,7 @@ bool outward_and_consistent(const std::vector<glm::vec3>& positions,
 std::unique_ptr<Renderer> Renderer::create(std::vector<Diagnostic>& diagnostics) {
     std::unique_ptr<Renderer> r(new Renderer());
     std::string error;
-    if (r->mesh_program_for(r->quality_.shadow_taps, &error)) {
+    if (r->mesh_program_for(r->quality_.shadow_taps, false, &error)) {
         r->depth_program_ =
             link(shaders::kDepthVertex, shaders::kDepthFragment, "shadow shader", error);
     }
@@ -190,20 +190,25 @@ std::unique_ptr<Renderer> Renderer::create(std::vector<Diagnostic>& diagnostics)
     return r;
 }
 
-GLuint Renderer::mesh_program_for(int shadow_taps, std::string* error) {
-    for (const auto& [taps, program] : mesh_programs_) {
-        if (taps == shadow_taps)
+GLuint Renderer::mesh_program_for(int shadow_taps, bool per_vertex, std::string* error) {
+    const int key = shadow_taps * 2 + (per_vertex ? 1 : 0);
+    for (const auto& [k, program] : mesh_programs_) {
+        if (k == key)
             return program;
     }
     std::string source = shaders::kMeshFragment;
     const std::size_t line_end = source.find('\n');  // after #version
-    source.insert(line_end + 1, "#define SHADOW_TAPS " + std::to_string(shadow_taps) + "\n");
+    source.insert(line_end + 1, "#define SHADOW_TAPS " + std::to_string(shadow_taps) + "\n" +
+                                    (per_vertex ? "#define LIT_PER_VERTEX\n" : ""));
     std::string problem;
-    const GLuint program = link(shaders::kMeshVertex, source.c_str(), "mesh shader", problem);
+    const GLuint program =
+        per_vertex
+            ? link(source.c_str(), shaders::kMeshLitFragment, "mesh shader (per vertex)", problem)
+            : link(shaders::kMeshVertex, source.c_str(), "mesh shader", problem);
     if (error)
         *error = problem;
     if (program)
-        mesh_programs_.emplace_back(shadow_taps, program);
+        mesh_programs_.emplace_back(key, program);
     return program;
 }
 
@@ -282,7 +287,8 @@ void Renderer::upload(const FaceModel& model) {
         gpu.roughness = std::clamp(part.material.roughness, 0.02f, 1.0f);
         // Material::specular 0.5 means a reflectance of 4 % (water, skin, enamel are 2-5 %).
         gpu.f0 = std::clamp(part.material.specular, 0.0f, 1.0f) * 0.08f;
-        gpu.cull_back_faces = outward_and_consistent(part.positions, part.indices);
+        gpu.cull_back_faces =
+            part.seen_from_outside || outward_and_consistent(part.positions, part.indices);
         glBindVertexArray(0);
         parts_.push_back(gpu);
     }
@@ -383,45 +389,61 @@ void Renderer::draw(const Camera& camera, const Lights& lights, const Viewport& 
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
         const glm::mat4 view_projection = camera.projection(viewport.aspect()) * camera.view();
-        const GLuint program = mesh_program_for(quality_.shadow_taps);
-        glUseProgram(program);
-        glUniformMatrix4fv(location(program, "u_view_projection"), 1, GL_FALSE,
-                           glm::value_ptr(view_projection));
-        glUniformMatrix4fv(location(program, "u_light_view_projection"), 1, GL_FALSE,
-                           glm::value_ptr(light_view_projection));
-        glUniform3fv(location(program, "u_eye"), 1, glm::value_ptr(camera.eye));
-        const DirectionalLight* all[3] = {&lights.key, &lights.fill, &lights.rim};
-        glm::vec3 directions[3], radiance[3];
-        for (int i = 0; i < 3; ++i) {
-            directions[i] = glm::normalize(all[i]->towards_light);
-            radiance[i] = all[i]->colour * all[i]->intensity;
-        }
-        glUniform3fv(location(program, "u_light_direction"), 3, glm::value_ptr(directions[0]));
-        glUniform3fv(location(program, "u_light_radiance"), 3, glm::value_ptr(radiance[0]));
-        glUniform3fv(location(program, "u_sky"), 1, glm::value_ptr(lights.sky));
-        glUniform3fv(location(program, "u_ground"), 1, glm::value_ptr(lights.ground));
-        glUniform1f(location(program, "u_exposure"), lights.exposure);
-        // The mouth interior: from the front of the teeth back over about a mouth's depth.
-        const float interior_front = interior_.empty() ? bounds_.max.z : interior_.max.z;
-        const float interior_depth =
-            interior_.empty() ? 1.0f : std::max(interior_.size().z * 0.6f, 1e-3f);
-        glUniform1f(location(program, "u_interior_front"), interior_front);
-        glUniform1f(location(program, "u_interior_depth"), interior_depth);
+        // Every program used this frame gets the same uniforms once, when it is first used.
+        GLuint current = 0;
+        std::vector<GLuint> prepared;
+        auto use = [&](GLuint program) {
+            if (program == current)
+                return;
+            glUseProgram(program);
+            current = program;
+            if (std::find(prepared.begin(), prepared.end(), program) != prepared.end())
+                return;
+            prepared.push_back(program);
+            glUniformMatrix4fv(location(program, "u_view_projection"), 1, GL_FALSE,
+                               glm::value_ptr(view_projection));
+            glUniformMatrix4fv(location(program, "u_light_view_projection"), 1, GL_FALSE,
+                               glm::value_ptr(light_view_projection));
+            glUniform3fv(location(program, "u_eye"), 1, glm::value_ptr(camera.eye));
+            const DirectionalLight* all[3] = {&lights.key, &lights.fill, &lights.rim};
+            glm::vec3 directions[3], radiance[3];
+            for (int i = 0; i < 3; ++i) {
+                directions[i] = glm::normalize(all[i]->towards_light);
+                radiance[i] = all[i]->colour * all[i]->intensity;
+            }
+            glUniform3fv(location(program, "u_light_direction"), 3, glm::value_ptr(directions[0]));
+            glUniform3fv(location(program, "u_light_radiance"), 3, glm::value_ptr(radiance[0]));
+            glUniform3fv(location(program, "u_sky"), 1, glm::value_ptr(lights.sky));
+            glUniform3fv(location(program, "u_ground"), 1, glm::value_ptr(lights.ground));
+            glUniform1f(location(program, "u_exposure"), lights.exposure);
+            // The mouth interior: from the front of the teeth back over about a mouth's depth.
+            const float interior_front = interior_.empty() ? bounds_.max.z : interior_.max.z;
+            const float interior_depth =
+                interior_.empty() ? 1.0f : std::max(interior_.size().z * 0.6f, 1e-3f);
+            glUniform1f(location(program, "u_interior_front"), interior_front);
+            glUniform1f(location(program, "u_interior_depth"), interior_depth);
+            glActiveTexture(GL_TEXTURE0);
+            glBindTexture(GL_TEXTURE_2D, shadow_texture_);
+            glUniform1i(location(program, "u_shadow_map"), 0);
+            glUniform1f(location(program, "u_shadow_texel"),
+                        2.0f * radius / float(quality_.shadow_map_size));
+            glUniform1f(location(program, "u_shadow_softness"), std::max(radius * 0.02f, 1e-4f));
+            glUniform1f(location(program, "u_shadow_depth"), reach * 2.0f);
+        };
+        // In motion, parts seen from the front only are lit per vertex (the mesh is dense
+        // enough that it does not show); the eyes keep their per-pixel wet highlight.
+        const bool motion = quality_.shadow_taps <= 4;
+        const GLuint per_pixel = mesh_program_for(quality_.shadow_taps, false);
+        const GLuint per_vertex = motion ? mesh_program_for(quality_.shadow_taps, true) : 0;
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, shadow_texture_);
-        glUniform1i(location(program, "u_shadow_map"), 0);
-        glUniform1f(location(program, "u_shadow_texel"),
-                    2.0f * radius / float(quality_.shadow_map_size));
-        glUniform1f(location(program, "u_shadow_softness"), std::max(radius * 0.02f, 1e-4f));
-        glUniform1f(location(program, "u_shadow_depth"), reach * 2.0f);
-
-        const GLint shading = location(program, "u_shading");
-        const GLint roughness = location(program, "u_roughness");
-        const GLint f0 = location(program, "u_f0");
         for (const GpuPart& p : parts_) {
-            glUniform1i(shading, p.shading);
-            glUniform1f(roughness, p.roughness);
-            glUniform1f(f0, p.f0);
+            const bool lit_per_vertex =
+                per_vertex != 0 && p.cull_back_faces && p.shading != shaders::kShadingEye;
+            use(lit_per_vertex ? per_vertex : per_pixel);
+            glUniform1i(location(current, "u_shading"), p.shading);
+            glUniform1f(location(current, "u_roughness"), p.roughness);
+            glUniform1f(location(current, "u_f0"), p.f0);
             set_culling(p.cull_back_faces);
             glBindVertexArray(p.vertex_array);
             // Parts without vertex colours use one colour: the attribute's constant value.

@@ -83,8 +83,9 @@ class Renderer {
     unsigned shadow_framebuffer_ = 0, shadow_texture_ = 0;
     RenderQuality quality_;
     void allocate_shadow_map();
-    // The mesh shader compiled for a tap count (0 when it does not compile), made on first use.
-    unsigned mesh_program_for(int shadow_taps, std::string* error = nullptr);
+    // The mesh shader compiled for a tap count, lit per pixel or per vertex (0 when it does not
+    // compile), made on first use.
+    unsigned mesh_program_for(int shadow_taps, bool per_vertex, std::string* error = nullptr);
     std::vector<std::pair<int, unsigned>> mesh_programs_;
 };
 

@@ -20,11 +20,27 @@ void main() {
 
 // Lighting is done in linear RGB, then exposed, tone-mapped (a filmic curve, so highlights roll
 // off instead of clipping) and encoded to sRGB here, because the framebuffer is plain RGBA8.
+//
+// Compiled with LIT_PER_VERTEX defined, the same text is a vertex shader that lights each vertex
+// (for a face in motion on a software rasteriser, where per-pixel lighting is most of a frame);
+// kMeshLitFragment then only passes the colour on.
 const char* const kMeshFragment = R"(#version 330 core
+#ifdef LIT_PER_VERTEX
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec3 a_colour;
+uniform mat4 u_view_projection;
+out vec4 v_lit;
+#define v_position a_position
+#define v_normal a_normal
+#define v_colour a_colour
+#define out_colour v_lit
+#else
 in vec3 v_position;
 in vec3 v_normal;
 in vec3 v_colour;
 out vec4 out_colour;
+#endif
 
 uniform vec3 u_eye;
 uniform vec3 u_light_direction[3];  // key, fill, rim: unit, towards the light
@@ -133,10 +149,16 @@ vec3 to_srgb(vec3 c) {
 }
 
 void main() {
+#ifdef LIT_PER_VERTEX
+    gl_Position = u_view_projection * vec4(a_position, 1.0);
+#endif
     vec3 v = normalize(u_eye - v_position);
     vec3 n = normalize(v_normal);
-    // Two-sided: imported models are not always closed or consistently wound.
+#ifndef LIT_PER_VERTEX
+    // Two-sided: imported models are not always closed or consistently wound. (Lit per vertex
+    // are only parts drawn from the front.)
     if (!gl_FrontFacing) n = -n;
+#endif
     vec3 geometric_normal = n;
     float n_dot_v = max(dot(n, v), 1e-4);
     vec3 albedo = v_colour;
@@ -224,6 +246,12 @@ void main() {
     }
     out_colour = vec4(to_srgb(tone_map(colour)), 1.0);
 }
+)";
+
+const char* const kMeshLitFragment = R"(#version 330 core
+in vec4 v_lit;
+out vec4 out_colour;
+void main() { out_colour = v_lit; }
 )";
 
 const char* const kDepthVertex = R"(#version 330 core

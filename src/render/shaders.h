@@ -5,6 +5,7 @@ namespace mien::shaders {
 
 extern const char* const kMeshVertex;
 extern const char* const kMeshFragment;
+extern const char* const kMeshLitFragment;
 extern const char* const kDepthVertex;
 extern const char* const kDepthFragment;
 extern const char* const kBackgroundVertex;

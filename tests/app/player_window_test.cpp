@@ -166,5 +166,35 @@ TEST(PlayerWindow, EditingTheScriptOnDiskChangesTheFaceWhileItRuns) {
     EXPECT_LT(same.mean, 1.0);
 }
 
+TEST(PlayerWindow, PlaysAnotherFaceWithTheRigCarriedToIt) {
+    if (!have_xvfb())
+        GTEST_SKIP() << "xvfb-run not installed (scripts/setup.sh installs it)";
+    const std::string ict = MIEN_SHARED_DIR "/faces/ict-facekit/generic_neutral_mesh.obj";
+    if (!fs::exists(ict))
+        GTEST_SKIP() << "../shared/faces/ict-facekit is absent";
+    const std::string shot = testing::TempDir() + "/player-ict.png";
+    fs::remove(shot);
+    const std::string command = screenshot(MIEN_SOURCE_DIR "/scripts/greeting.mien", 1.5, shot) +
+                                " --face " + ict + " 2>&1";
+    FILE* player = popen(command.c_str(), "r");
+    ASSERT_NE(player, nullptr);
+    std::string printed;
+    char line[1024];
+    while (std::fgets(line, sizeof line, player))
+        printed += line;
+    ASSERT_EQ(pclose(player), 0) << printed;
+    EXPECT_NE(printed.find("landmarks: fitted"), std::string::npos) << printed;
+    const Image viewport = viewport_of(shot);
+    ASSERT_FALSE(viewport.empty());
+    int face = 0;  // warm skin pixels in the middle of the viewport
+    for (int y = viewport.height / 4; y < viewport.height * 3 / 4; ++y) {
+        for (int x = viewport.width / 3; x < viewport.width * 2 / 3; ++x) {
+            const std::uint8_t* p = viewport.pixel(x, y);
+            face += p[0] > p[2] + 30 ? 1 : 0;
+        }
+    }
+    EXPECT_GT(face, viewport.width * viewport.height / 18);
+}
+
 }  // namespace
 }  // namespace mien
