@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <ostream>
 
-#include "face/default_head.h"
+#include "cli/face_choice.h"
 #include "face/face_rig.h"
-#include "face/rig_data.h"
 #include "source/diagnostic.h"
 
 #if MIEN_HAVE_GRAPHICS
@@ -17,8 +16,7 @@ namespace mien::cli {
 #if MIEN_HAVE_GRAPHICS
 
 struct HeadStills::State {
-    const DefaultHead* head = nullptr;
-    FaceRig rig;
+    ChosenFace face;  // with a rig
     Pose pose;
     Bounds rest_bounds;
     std::unique_ptr<HeadlessRenderer> renderer;
@@ -27,11 +25,15 @@ struct HeadStills::State {
 HeadStills::HeadStills(std::unique_ptr<State> state) : state_(std::move(state)) {}
 HeadStills::~HeadStills() = default;
 
-std::unique_ptr<HeadStills> HeadStills::create(VerbContext& context, std::string_view verb,
-                                               int& exit_code) {
-    const RigDataResult& rig_data = default_rig_data();
-    if (!rig_data.ok()) {
-        context.err << format_diagnostics(rig_data.diagnostics, {context.colour, true});
+std::unique_ptr<HeadStills> HeadStills::create(const Arguments& args, VerbContext& context,
+                                               std::string_view verb, int& exit_code) {
+    std::optional<ChosenFace> face = choose_face(args, context, verb, false, exit_code);
+    if (!face)
+        return nullptr;
+    if (!face->rig) {
+        context.err << "mien " << verb << ": '" << face->name
+                    << "' has no landmarks, so it cannot show expressions; give them with "
+                       "--landmarks FILE\n";
         exit_code = kExitInputErrors;
         return nullptr;
     }
@@ -44,27 +46,29 @@ std::unique_ptr<HeadStills> HeadStills::create(VerbContext& context, std::string
         return nullptr;
     }
     auto state = std::make_unique<State>();
-    state->head = &default_head();
-    state->rig = FaceRig::build(state->head->model, state->head->landmarks, rig_data.data);
-    state->pose = make_pose(state->rig);
-    state->rest_bounds = head_bounds(state->head->model, rest_pose(state->head->model));
+    state->face = std::move(*face);
+    state->pose = make_pose(*state->face.rig);
+    state->rest_bounds = head_bounds(state->face.model, rest_pose(state->face.model));
     state->renderer = std::move(renderer);
-    state->renderer->set_model(state->head->model);
+    state->renderer->set_model(state->face.model);
     return std::unique_ptr<HeadStills>(new HeadStills(std::move(state)));
 }
 
 const FaceModel& HeadStills::model() const {
-    return state_->head->model;
+    return state_->face.model;
 }
 const FaceLandmarks& HeadStills::landmarks() const {
-    return state_->head->landmarks;
+    return state_->face.rig->landmarks;
+}
+const std::string& HeadStills::name() const {
+    return state_->face.name;
 }
 const Bounds& HeadStills::rest_bounds() const {
     return state_->rest_bounds;
 }
 
 void HeadStills::pose_for(const AuFrame& frame) {
-    deform(state_->rig, frame, state_->pose);
+    state_->face.pose_for(frame, state_->pose);
     state_->renderer->set_pose(state_->pose);
 }
 

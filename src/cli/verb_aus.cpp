@@ -24,7 +24,7 @@ namespace {
 
 constexpr std::string_view kUsage =
     "usage: mien aus [CODE]\n"
-    "       mien aus --gallery DIR [--size WxH]\n"
+    "       mien aus --gallery DIR [--size WxH] [--face FILE [--landmarks FILE]]\n"
     "       mien aus --markdown\n\n"
     "Without CODE, lists every FACS action unit mien knows: number, name, region, the seed's\n"
     "slider group, whether it may be one-sided (L/R) and whether it moves a rigid part.\n"
@@ -32,14 +32,14 @@ constexpr std::string_view kUsage =
     "  --gallery DIR  renders every action unit at full intensity on mien's default head, each\n"
     "                 as a close-up of the part of the face it moves, and the same close-ups at\n"
     "                 rest: DIR/auN.png and DIR/neutral-FRAMING-VIEW.png (default size 180x180;\n"
-    "                 docs/images/au/ is made with it). Progress goes to stderr.\n"
+    "                 docs/images/au/ is made with it). Progress goes to stderr. --face FILE\n"
+    "                 (and --landmarks, --save-landmarks as for 'mien pose') shows another head.\n"
     "  --markdown     prints the action-unit gallery page (docs/au-gallery.md is made with it),\n"
     "                 linking the pictures as images/au/NAME.png.\n";
 
 constexpr OptionSpec kOptions[] = {
-    {"--gallery", true},
-    {"--size", true},
-    {"--markdown"},
+    {"--gallery", true},   {"--size", true},           {"--face", true},
+    {"--landmarks", true}, {"--save-landmarks", true}, {"--markdown"},
 };
 
 // The part of the face a gallery picture is a close-up of.
@@ -311,7 +311,7 @@ int render_gallery(const Arguments& args, VerbContext& context) {
         return kExitIo;
     }
     int code = kExitOk;
-    auto stills = HeadStills::create(context, "aus", code);
+    auto stills = HeadStills::create(args, context, "aus", code);
     if (!stills)
         return code;
     StillOptions options;

@@ -55,11 +55,16 @@ constexpr std::string_view kUsage =
     "           PICTURE path, by default docs/images/lexicon/NAME.png beside the dictionary\n"
     "           folder; --out DIR writes them all to DIR/NAME.png instead. --size WxH (default\n"
     "           200x200) and --view VIEW (front, 3q-left, 3q-right, profile-left, profile-right;\n"
-    "           default front) as for 'mien pose'. Progress goes to stderr.\n";
+    "           default front) as for 'mien pose'. Progress goes to stderr. --face FILE (with\n"
+    "           --landmarks, --save-landmarks as for 'mien pose') renders another head; it\n"
+    "           needs --out DIR, so that the dictionary's own pictures stay mien's head's.\n";
 
 constexpr OptionSpec kOptions[] = {
-    {"--lexicon", true}, {"--markdown"},   {"--width", true}, {"--json"},
-    {"--out", true},     {"--size", true}, {"--view", true},
+    {"--lexicon", true},   {"--markdown"},
+    {"--width", true},     {"--json"},
+    {"--out", true},       {"--size", true},
+    {"--view", true},      {"--face", true},
+    {"--landmarks", true}, {"--save-landmarks", true},
 };
 
 // Columns a terminal gives `text`: one per code point, two for the emoji blocks, which
@@ -460,7 +465,12 @@ int run_render(const Arguments& args, const std::string& directory, VerbContext&
     const std::optional<std::string> out_folder = args.value("--out");
 
     int code = kExitOk;
-    auto stills = HeadStills::create(context, "lexicon render", code);
+    if (args.has("--face") && !out_folder) {
+        // The pictures in docs/ are the default head's; another head's go where asked.
+        context.err << "mien lexicon render: with --face, say where the pictures go (--out DIR)\n";
+        return kExitUsage;
+    }
+    auto stills = HeadStills::create(args, context, "lexicon render", code);
     if (!stills)
         return code;
     StillOptions options;

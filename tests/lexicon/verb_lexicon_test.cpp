@@ -137,6 +137,27 @@ TEST(VerbLexicon, RenderWritesOnePicturePerEntry) {
     fs::remove_all(out);
 }
 
+TEST(VerbLexicon, RenderShowsAnotherFaceWhereAsked) {
+    const std::string ict = MIEN_SHARED_DIR "/faces/ict-facekit/generic_neutral_mesh.obj";
+    // Another head's pictures never replace the dictionary's own: --out is required.
+    const VerbRun unplaced =
+        run({"lexicon", "render", "smile", "--face", ict, "--lexicon", kLexicon});
+    if (unplaced.code == kExitUnavailable)
+        GTEST_SKIP() << "no rendering here: " << unplaced.err;
+    EXPECT_EQ(unplaced.code, kExitUsage);
+    EXPECT_NE(unplaced.err.find("--out DIR"), std::string::npos) << unplaced.err;
+    if (!fs::exists(ict))
+        GTEST_SKIP() << "../shared/faces/ict-facekit is absent";
+    const fs::path out = fs::path(testing::TempDir()) / "mien_lexicon_render_ict";
+    fs::remove_all(out);
+    const VerbRun r = run({"lexicon", "render", "smile", "--face", ict, "--out", out.string(),
+                           "--size", "64x64", "--lexicon", kLexicon});
+    ASSERT_EQ(r.code, kExitOk) << r.err;
+    EXPECT_NE(r.out.find("landmarks: fitted"), std::string::npos) << r.out;
+    EXPECT_TRUE(fs::exists(out / "smile.png"));
+    fs::remove_all(out);
+}
+
 TEST(VerbLexicon, RenderRejectsBadArguments) {
     EXPECT_EQ(run({"lexicon", "render", "--size", "big", "--lexicon", kLexicon}).code, kExitUsage);
     const VerbRun unknown =
