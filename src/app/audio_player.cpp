@@ -27,7 +27,7 @@ struct AudioPlayer::Device {
     std::thread thread;
     mutable std::mutex mutex;
     std::condition_variable wake;
-    std::shared_ptr<const PlaybackAudio> audio;
+    std::shared_ptr<const SynthesizedSpeech> audio;
     bool running = false;  // playing (or asked to)
     bool restart = false;  // the position moved: drop what the device still holds
     bool stopping = false;
@@ -70,7 +70,7 @@ struct AudioPlayer::Device {
                 wake.wait(lock, [&] { return stopping || restart || (running && audio); });
                 continue;
             }
-            const std::shared_ptr<const PlaybackAudio> playing = audio;
+            const std::shared_ptr<const SynthesizedSpeech> playing = audio;
             const std::size_t from = next;
             const std::uint64_t chunk_generation = generation;
             const std::size_t count = std::min<std::size_t>(kChunk, playing->samples.size() - from);
@@ -135,7 +135,7 @@ AudioPlayer::~AudioPlayer() {
     }
 }
 
-void AudioPlayer::set_audio(std::shared_ptr<const PlaybackAudio> audio) {
+void AudioPlayer::set_audio(std::shared_ptr<const SynthesizedSpeech> audio) {
     std::lock_guard lock(device_->mutex);
     device_->audio = std::move(audio);
     device_->running = false;

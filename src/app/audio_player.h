@@ -6,16 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "speech/synthesized_speech.h"
+
 // The player's sound: the performance's speech played through ALSA on a thread of its own. Its
 // position is the clock the face follows while it plays, so picture and sound never drift apart.
 // Without a sound device (a server, CI, a container) it stays silent and the player runs on its
 // own clock.
 namespace mien {
-
-struct PlaybackAudio {
-    int sample_rate = 22050;
-    std::vector<std::int16_t> samples;  // mono; sample 0 is performance time 0
-};
 
 class AudioPlayer {
   public:
@@ -26,8 +23,9 @@ class AudioPlayer {
     AudioPlayer(const AudioPlayer&) = delete;
     AudioPlayer& operator=(const AudioPlayer&) = delete;
 
-    // Replaces what plays (stopping it). Shared so that a reload does not copy the samples.
-    void set_audio(std::shared_ptr<const PlaybackAudio> audio);
+    // Replaces what plays (stopping it): mono samples, sample 0 at performance time 0. Shared
+    // with the loaded performance, so that a reload does not copy them.
+    void set_audio(std::shared_ptr<const SynthesizedSpeech> audio);
     // Starts (or moves) playback at `seconds` of the audio; past its end nothing sounds.
     void play_from(double seconds);
     void stop();

@@ -125,14 +125,11 @@ struct FrameStatistics {
     }
 };
 
-// The speech of a loaded performance, for the sound device.
-std::shared_ptr<const PlaybackAudio> playback_audio(const PerformanceFile* file) {
+// The speech of a loaded performance, for the sound device: shares the file's samples.
+std::shared_ptr<const SynthesizedSpeech> playback_audio(const PerformanceFile* file) {
     if (!file || !file->speech || file->speech->speech.samples.empty())
         return nullptr;
-    auto audio = std::make_shared<PlaybackAudio>();
-    audio->sample_rate = file->speech->speech.sample_rate;
-    audio->samples = file->speech->speech.samples;
-    return audio;
+    return {file->speech, &file->speech->speech};
 }
 
 // While the performance plays at normal speed inside its speech, the sound is the clock: the

@@ -13,6 +13,14 @@
 
 namespace mien::cli {
 
+std::string with_face_options(std::string_view usage) {
+    std::string text(usage);
+    const std::size_t at = text.find("%FACE%\n");
+    if (at != std::string::npos)
+        text.replace(at, 7, kFaceOptionsUsage);
+    return text;
+}
+
 void ChosenFace::pose_for(const AuFrame& frame, Pose& pose) const {
     if (!rig) {
         if (pose.positions.size() != model.parts.size())

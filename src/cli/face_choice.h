@@ -34,6 +34,9 @@ inline constexpr std::string_view kFaceOptionsUsage =
     "                      sidecar beside it or the fit\n"
     "  --save-landmarks FILE  write the landmarks used, in the sidecar format\n";
 
+// A verb's usage text with its "%FACE%" line replaced by kFaceOptionsUsage.
+std::string with_face_options(std::string_view usage);
+
 // Reads --face, --landmarks and --save-landmarks. Reports what it found on context.out and
 // problems on context.err (prefixed with "mien VERB: "); nullopt with `exit_code` set when the
 // face cannot be had. `expression_shown` says whether the pictures show an expression at all

@@ -27,15 +27,11 @@ constexpr std::string_view kUsage =
     "  --lexicon DIR       the dictionary to use (default: the script's @lexicon, else mien's)\n"
     "  --idle on|off       idle life (blinks, drift) regardless of the script's @idle\n"
     "  --rate WPM          speaking rate regardless of the script's @rate\n"
-    "%FACE%";
+    "%FACE%\n";
 
 // The usage with the face options every rendering verb shares.
 std::string_view usage() {
-    static const std::string text = [] {
-        std::string t(kUsage);
-        t.replace(t.find("%FACE%"), 6, kFaceOptionsUsage);
-        return t;
-    }();
+    static const std::string text = with_face_options(kUsage);
     return text;
 }
 

@@ -62,11 +62,7 @@ constexpr std::string_view kUsage =
 
 // The usage with the face options every rendering verb shares.
 std::string_view usage() {
-    static const std::string text = [] {
-        std::string t(kUsage);
-        t.replace(t.find("%FACE%\n"), 7, kFaceOptionsUsage);
-        return t;
-    }();
+    static const std::string text = with_face_options(kUsage);
     return text;
 }
 

@@ -17,6 +17,7 @@
 #include "face/default_head.h"
 #include "face/point_grid.h"
 #include "source/closest_names.h"
+#include "source/line_words.h"
 
 namespace mien {
 namespace {
@@ -582,27 +583,7 @@ LandmarkFit fit_landmarks(const FaceModel& target, const LandmarkFitOptions& opt
 
 namespace {
 
-struct Word {
-    std::string_view text;
-    std::size_t offset;
-};
-
-std::vector<Word> words_of_line(std::string_view line, std::size_t line_offset) {
-    std::vector<Word> words;
-    std::size_t i = 0;
-    while (i < line.size()) {
-        while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r'))
-            ++i;
-        if (i >= line.size() || line[i] == '#')
-            break;
-        const std::size_t start = i;
-        while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r' &&
-               line[i] != '#')
-            ++i;
-        words.push_back({line.substr(start, i - start), line_offset + start});
-    }
-    return words;
-}
+using Word = LineWord;
 
 std::optional<float> parse_number(std::string_view text) {
     try {
@@ -640,7 +621,8 @@ LandmarkFile parse_landmark_file(const SourceFilePtr& source, float metres_per_u
     };
     bool header = false;
     for (int line = 1; line <= source->line_count(); ++line) {
-        const std::vector<Word> words = words_of_line(source->line(line), source->line_start(line));
+        const std::vector<Word> words =
+            split_line_words(source->line(line), source->line_start(line));
         if (words.empty())
             continue;
         if (!header) {

@@ -8,35 +8,14 @@
 
 #include "facs/action_unit.h"
 #include "source/closest_names.h"
+#include "source/line_words.h"
 
 namespace mien {
 namespace {
 
 constexpr float kDegree = std::numbers::pi_v<float> / 180.0f;
 
-struct Word {
-    std::string_view text;
-    std::size_t offset = 0;  // byte offset in the file
-};
-
-std::vector<Word> split_words(std::string_view line, std::size_t line_offset) {
-    std::vector<Word> words;
-    std::size_t i = 0;
-    while (i < line.size()) {
-        if (line[i] == '#')
-            break;
-        if (line[i] == ' ' || line[i] == '\t' || line[i] == '\r') {
-            ++i;
-            continue;
-        }
-        const std::size_t start = i;
-        while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r' &&
-               line[i] != '#')
-            ++i;
-        words.push_back({line.substr(start, i - start), line_offset + start});
-    }
-    return words;
-}
+using Word = LineWord;
 
 class Parser {
   public:
@@ -52,7 +31,7 @@ class Parser {
             if (end == std::string_view::npos)
                 end = text.size();
             ++line_number;
-            words_ = split_words(text.substr(offset, end - offset), offset);
+            words_ = split_line_words(text.substr(offset, end - offset), offset);
             line_ = line_number;
             line_end_ = end;
             if (!words_.empty()) {

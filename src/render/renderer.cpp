@@ -302,27 +302,31 @@ bool Renderer::update(const Pose& pose) {
         if (pose.positions[i].size() != model_.parts[i].positions.size())
             return false;
     }
-    pose_ = pose;
-    pose_.normals.resize(pose_.positions.size());
+    // The pose goes straight to the GPU (it is a frame's worth of vertices: no copy is kept);
+    // only normals the pose lacks are computed, into a buffer kept between frames.
+    computed_normals_.resize(pose.positions.size());
     bounds_ = {};
     interior_ = {};
     for (std::size_t i = 0; i < model_.parts.size(); ++i) {
-        if (pose_.normals[i].size() != pose_.positions[i].size()) {
-            compute_normals(pose_.positions[i], model_.parts[i].indices, pose_.normals[i]);
+        const std::vector<glm::vec3>* normals =
+            i < pose.normals.size() ? &pose.normals[i] : nullptr;
+        if (!normals || normals->size() != pose.positions[i].size()) {
+            compute_normals(pose.positions[i], model_.parts[i].indices, computed_normals_[i]);
+            normals = &computed_normals_[i];
         }
-        for (const glm::vec3& p : pose_.positions[i]) {
+        for (const glm::vec3& p : pose.positions[i]) {
             bounds_.add(p);
             if (is_interior(model_.parts[i].kind))
                 interior_.add(p);
         }
-        const auto bytes = static_cast<GLsizeiptr>(pose_.positions[i].size() * sizeof(glm::vec3));
+        const auto bytes = static_cast<GLsizeiptr>(pose.positions[i].size() * sizeof(glm::vec3));
         glBindBuffer(GL_ARRAY_BUFFER, parts_[i].positions);
-        glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, pose_.positions[i].data());
+        glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, pose.positions[i].data());
         glBindBuffer(GL_ARRAY_BUFFER, parts_[i].normals);
-        glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, pose_.normals[i].data());
+        glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, normals->data());
     }
     glBindBuffer(GL_ARRAY_BUFFER, 0);
-    framing_ = head_bounds(model_, pose_);
+    framing_ = head_bounds(model_, pose);
     return true;
 }
 

@@ -62,7 +62,6 @@ class Renderer {
     const RenderQuality& quality() const { return quality_; }
 
     const FaceModel& model() const { return model_; }
-    const Pose& pose() const { return pose_; }
     // The box a camera should frame (render/camera.h head_bounds of the current pose).
     const Bounds& framing_bounds() const { return framing_; }
 
@@ -73,10 +72,10 @@ class Renderer {
     void release_parts();
 
     FaceModel model_;
-    Pose pose_;
-    Bounds bounds_;    // every part
-    Bounds framing_;   // the head
-    Bounds interior_;  // teeth, tongue and mouth cavity
+    std::vector<std::vector<glm::vec3>> computed_normals_;  // for parts whose pose has none
+    Bounds bounds_;                                         // every part
+    Bounds framing_;                                        // the head
+    Bounds interior_;                                       // teeth, tongue and mouth cavity
     std::vector<GpuPart> parts_;
     unsigned depth_program_ = 0, background_program_ = 0;
     unsigned empty_vertex_array_ = 0;

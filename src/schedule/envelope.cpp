@@ -10,13 +10,8 @@ double ease_slope(double x) {
 }  // namespace
 
 double Envelope::weight(Seconds t) const {
-    if (t <= start || t >= end)
-        return 0.0;
-    if (t < apex_start)
-        return ease((t - start) / (apex_start - start));
-    if (t <= apex_end)
-        return 1.0;
-    return 1.0 - ease((t - apex_end) / (end - apex_end));
+    return envelope_weight(t.count(), start.count(), apex_start.count(), apex_end.count(),
+                           end.count());
 }
 
 double Envelope::slope(Seconds t) const {

@@ -35,4 +35,16 @@ inline double ease(double x) {
     return x * x * (3.0 - 2.0 * x);
 }
 
+// Envelope::weight on plain seconds, for the sampling loops.
+inline double envelope_weight(double t, double start, double apex_start, double apex_end,
+                              double end) {
+    if (t <= start || t >= end)
+        return 0.0;
+    if (t < apex_start)
+        return ease((t - start) / (apex_start - start));
+    if (t <= apex_end)
+        return 1.0;
+    return 1.0 - ease((t - apex_end) / (end - apex_end));
+}
+
 }  // namespace mien

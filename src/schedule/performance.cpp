@@ -16,18 +16,6 @@ Seconds content_end(const PerformanceDraft& draft) {
     return end;
 }
 
-// Envelope::weight on plain doubles, for the sampling loop.
-inline double envelope_weight(double t, double start, double apex_start, double apex_end,
-                              double end) {
-    if (t <= start || t >= end)
-        return 0.0;
-    if (t < apex_start)
-        return ease((t - start) / (apex_start - start));
-    if (t <= apex_end)
-        return 1.0;
-    return 1.0 - ease((t - apex_end) / (end - apex_end));
-}
-
 Envelope ordered(Envelope e) {
     e.apex_start = std::max(e.apex_start, e.start);
     e.apex_end = std::max(e.apex_end, e.apex_start);

@@ -36,28 +36,24 @@ TimelineAnchor anchor_of_beat(const CheckedScript& checked, std::size_t beat_ind
         return end_anchor();
     const Beat& beat = checked.beats[beat_index];
     const Span span = beat_span(checked, beat);
-    if (beat.kind == BeatKind::word) {
+    // The first word at or after the beat (a word beat: the word itself).
+    auto word_from_here = [&] {
         const auto it = std::lower_bound(
             timeline.words.begin(), timeline.words.end(), span.begin,
             [](const TimedWord& w, std::size_t begin) { return w.source.begin < begin; });
-        if (it != timeline.words.end()) {
-            return word_anchor(static_cast<std::size_t>(it - timeline.words.begin()));
-        }
-        return end_anchor();
-    }
+        return it != timeline.words.end()
+                   ? word_anchor(static_cast<std::size_t>(it - timeline.words.begin()))
+                   : end_anchor();
+    };
+    if (beat.kind == BeatKind::word)
+        return word_from_here();
     for (std::size_t p = 0; p < timeline.pauses.size(); ++p) {
         const Span source = timeline.pauses[p].source;
         if (source.begin <= span.begin && span.begin < std::max(source.end, source.begin + 1)) {
             return pause_anchor(p);
         }
     }
-    const auto it = std::lower_bound(
-        timeline.words.begin(), timeline.words.end(), span.begin,
-        [](const TimedWord& w, std::size_t begin) { return w.source.begin < begin; });
-    if (it != timeline.words.end()) {
-        return word_anchor(static_cast<std::size_t>(it - timeline.words.begin()));
-    }
-    return end_anchor();
+    return word_from_here();
 }
 
 std::string stem_of(const Script& script) {

@@ -300,11 +300,13 @@ bool deserialise(const std::string& bytes, SynthesisResult& result) {
     return r.done();
 }
 
-bool write_all(int fd, const void* data, std::size_t size) {
-    const char* bytes = static_cast<const char*>(data);
+// Moves all `size` bytes through `fd` with ::read or ::write, resuming after signals and
+// partial transfers; false on an error or an early end.
+template <typename Byte, typename Transfer>
+bool transfer_all(int fd, Byte* bytes, std::size_t size, Transfer transfer) {
     std::size_t done = 0;
     while (done < size) {
-        const ssize_t n = ::write(fd, bytes + done, size - done);
+        const ssize_t n = transfer(fd, bytes + done, size - done);
         if (n < 0 && errno == EINTR)
             continue;
         if (n <= 0)
@@ -314,18 +316,12 @@ bool write_all(int fd, const void* data, std::size_t size) {
     return true;
 }
 
+bool write_all(int fd, const void* data, std::size_t size) {
+    return transfer_all(fd, static_cast<const char*>(data), size, ::write);
+}
+
 bool read_all(int fd, void* data, std::size_t size) {
-    char* bytes = static_cast<char*>(data);
-    std::size_t done = 0;
-    while (done < size) {
-        const ssize_t n = ::read(fd, bytes + done, size - done);
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n <= 0)
-            return false;
-        done += static_cast<std::size_t>(n);
-    }
-    return true;
+    return transfer_all(fd, static_cast<char*>(data), size, ::read);
 }
 
 // Reads the child's records into `result`; false when they stop short or make no sense.

@@ -7,33 +7,13 @@
 
 #include "facs/facs_diagnostics.h"
 #include "source/closest_names.h"
+#include "source/line_words.h"
 #include "source/utf8.h"
 
 namespace mien {
 namespace {
 
-struct Word {
-    std::string_view text;
-    std::size_t offset;  // in the file
-};
-
-std::vector<Word> split_line(std::string_view line, std::size_t line_offset) {
-    std::vector<Word> words;
-    std::size_t i = 0;
-    while (i < line.size()) {
-        if (line[i] == '#')
-            break;
-        if (std::isspace(static_cast<unsigned char>(line[i]))) {
-            ++i;
-            continue;
-        }
-        const std::size_t begin = i;
-        while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i])))
-            ++i;
-        words.push_back({line.substr(begin, i - begin), line_offset + begin});
-    }
-    return words;
-}
+using Word = LineWord;
 
 bool is_ipa_modifier(std::uint32_t cp) {
     return (cp >= 0x0300 && cp <= 0x036F) ||  // combining diacritics, tie bars
@@ -70,7 +50,7 @@ struct VisemeTableLoader {
         std::vector<Mapping> mappings;
 
         for (int n = 1; n <= file->line_count(); ++n) {
-            const std::vector<Word> words = split_line(file->line(n), file->line_start(n));
+            const std::vector<Word> words = split_line_words(file->line(n), file->line_start(n));
             if (words.empty())
                 continue;
             const Word& key = words[0];

@@ -18,8 +18,8 @@ std::unique_ptr<AudioPlayer> open_null_device(std::string& why_not) {
     return player;
 }
 
-std::shared_ptr<const PlaybackAudio> tone(double seconds) {
-    auto audio = std::make_shared<PlaybackAudio>();
+std::shared_ptr<const SynthesizedSpeech> tone(double seconds) {
+    auto audio = std::make_shared<SynthesizedSpeech>();
     audio->samples.resize(static_cast<std::size_t>(seconds * audio->sample_rate));
     for (std::size_t i = 0; i < audio->samples.size(); ++i)
         audio->samples[i] = static_cast<std::int16_t>((i % 50) * 200 - 5000);

@@ -20,7 +20,8 @@ for part in "$source_dir"/src/*/; do
   fi
 done
 
-if readelf -d "$build_dir/mien" | grep -Ei 'NEEDED.*(libGL|libglfw|libimgui|libEGL|libOpenGL)'; then
+# Case matters: Ceres brings libglog, which is no GL library.
+if readelf -d "$build_dir/mien" | grep -E 'NEEDED.*\[(libGL[.X]|libGLdispatch|libOpenGL|libEGL|libglfw|libimgui)'; then
   echo "error: the player-less mien links a GL/GLFW/ImGui library (above)"
   fail=1
 fi
