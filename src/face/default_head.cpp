@@ -30,8 +30,10 @@ vec3 mix(vec3 a, vec3 b, float t) {
 
 constexpr float kAxisZ = -0.050f;   // the vertical axis the rays leave from
 constexpr float kSphereY = 0.028f;  // above this height rows become elevations
-constexpr int kColumns = 160;       // even, so the midline is a column
-constexpr float kColumnWarp = 0.56f;
+// Even, so the midline is a column. The warp concentrates them on the face, where they are as
+// close as 160 columns under a weaker warp (0.56) were; the back of the head gets fewer.
+constexpr int kColumns = 136;
+constexpr float kColumnWarp = 0.63f;
 
 // Azimuth of column j (0 = straight back; kColumns/2 = the midline in front; increasing toward +X).
 float column_azimuth(int j) {
@@ -56,11 +58,13 @@ std::vector<Row> make_rows() {
         for (int i = 0; i < n; ++i)
             rows.push_back({false, from + (to - from) * i / n, 0.0f});
     };
-    add_range(head::kNeckBottomY, -0.160f, 0.0060f);
-    add_range(-0.160f, kMouthSlitY, 0.0022f);
+    // The neck is coarse and the cranium coarser than the face: the rows under the chin are
+    // respaced along the surface anyway (build_skin_surface), densest toward the chin.
+    add_range(head::kNeckBottomY, -0.140f, 0.0120f);
+    add_range(-0.140f, kMouthSlitY, 0.0023f);
     add_range(kMouthSlitY, kEyeSlitY, 0.0022f);
     add_range(kEyeSlitY, kSphereY, 0.0022f);
-    const int n_sphere = 34;
+    const int n_sphere = 16;
     for (int i = 0; i < n_sphere; ++i) {
         const float e = (0.5f * kPi - 0.045f) * i / (n_sphere - 1);
         rows.push_back({true, kSphereY, e});
@@ -289,8 +293,11 @@ SkinBuild build_skin_surface(const HeadSculpt& sculpt) {
                 along[k] = along[k - 1] + glm::length(run[k] - run[k - 1]);
             std::size_t seg = 0;
             for (int r = 1; r < first; ++r) {
+                // Rows crowd toward the chin (seven times as close as at the neck's base), where
+                // the surface turns; the neck's column needs few.
+                const float u = static_cast<float>(r) / static_cast<float>(first);
                 const float target =
-                    along.back() * static_cast<float>(r) / static_cast<float>(first);
+                    along.back() * (0.25f * u + 0.75f * (1.0f - (1.0f - u) * (1.0f - u)));
                 while (seg + 2 < run.size() && along[seg + 1] < target)
                     ++seg;
                 const float f =
@@ -495,7 +502,7 @@ void add_ear(const HeadSculpt& sculpt, MeshPart& part, float side) {
         back = -back;
     const vec3 centre = head_side - 0.0035f * outward + 0.0150f * plane_back;
 
-    constexpr int kRings = 12, kSegments = 40;
+    constexpr int kRings = 10, kSegments = 32;
     auto outline = [](float t, float& a, float& b) {
         const float c = std::cos(t), s = std::sin(t);
         b = 0.031f * s;
@@ -629,15 +636,17 @@ MeshPart make_eye(float side) {
     std::vector<int> colour_of;  // 0 pupil, 1 iris, 2 sclera
     rings.push_back(0.0f);
     colour_of.push_back(0);
-    for (int i = 1; i <= 3; ++i)
-        rings.push_back(pupil * i / 3), colour_of.push_back(0);
-    for (int i = 0; i <= 6; ++i)
-        rings.push_back(pupil + (iris - pupil) * i / 6), colour_of.push_back(1);
-    for (int i = 0; i <= 24; ++i)
-        rings.push_back(iris + (kPi - iris) * i / 24), colour_of.push_back(2);
+    // Few rings and segments (under 1,000 triangles): the colours are flat within each band, and
+    // the duplicated edge rings keep the iris and pupil crisp however coarse the bands are.
+    for (int i = 1; i <= 2; ++i)
+        rings.push_back(pupil * i / 2), colour_of.push_back(0);
+    for (int i = 0; i <= 3; ++i)
+        rings.push_back(pupil + (iris - pupil) * i / 3), colour_of.push_back(1);
+    for (int i = 0; i <= 8; ++i)
+        rings.push_back(iris + (kPi - iris) * i / 8), colour_of.push_back(2);
     const vec3 sclera(0.86f, 0.83f, 0.80f), iris_colour(0.22f, 0.14f, 0.08f),
         pupil_colour(0.02f, 0.02f, 0.02f);
-    constexpr int kSegments = 48;
+    constexpr int kSegments = 32;
     for (std::size_t r = 0; r < rings.size(); ++r) {
         const float a = rings[r];
         const int n = (r == 0 || r + 1 == rings.size()) ? 1 : kSegments;
@@ -832,9 +841,10 @@ MeshPart make_tongue() {
     MeshPart tongue;
     tongue.name = "tongue";
     tongue.kind = PartKind::tongue;
-    tongue.material.base_colour = vec3(0.58f, 0.24f, 0.24f);
+    tongue.material.base_colour = vec3(0.74f, 0.34f, 0.35f);
     tongue.material.roughness = 0.35f;
-    const vec3 c(0.0f, -0.0765f, -0.0075f), r(0.0195f, 0.0062f, 0.0255f);
+    // Its back rises to the level of the lower teeth's edges, so an open mouth shows it.
+    const vec3 c(0.0f, -0.0752f, -0.0075f), r(0.0195f, 0.0062f, 0.0255f);
     add_closed_surface(
         tongue, 20, 32,
         [&](vec3 d) {
@@ -854,7 +864,9 @@ MeshPart make_mouth_cavity() {
     MeshPart cavity;
     cavity.name = "mouth_cavity";
     cavity.kind = PartKind::mouth_cavity;
-    cavity.material.base_colour = vec3(0.10f, 0.025f, 0.025f);
+    // Mucosa, dark red-pink: the cavity is lit only through the open lips, so an albedo near
+    // black read as a hole rather than a mouth.
+    cavity.material.base_colour = vec3(0.42f, 0.12f, 0.13f);
     cavity.material.roughness = 0.9f;
     cavity.material.specular = 0.05f;
     // A box-like ellipsoid (|x/rx|^3 + (y/ry)^2 + (z/rz)^2 = 1) reaching the mouth corners; its
@@ -911,7 +923,7 @@ DefaultHead build_default_head() {
     // The inner lips are wet mucosa, darker than the vermilion, fading into the mouth.
     for (std::size_t i = inner_lips_first; i < face_vertices; ++i) {
         const float depth = std::clamp((skin.part.positions[i].z - 0.012f) / 0.012f, 0.0f, 1.0f);
-        skin.part.colours[i] = mix(vec3(0.16f, 0.045f, 0.045f), vec3(0.40f, 0.16f, 0.15f), depth);
+        skin.part.colours[i] = mix(vec3(0.34f, 0.10f, 0.10f), vec3(0.50f, 0.20f, 0.19f), depth);
     }
 
     DefaultHead head;

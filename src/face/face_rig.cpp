@@ -1,6 +1,7 @@
 #include "face/face_rig.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -36,13 +37,14 @@ float above_mouth(vec3 v, const FaceLandmarks& f) {
 }
 
 // The lower jaw's share of a skin point: the lower lip and chin fully, fading under the chin into
-// the neck and behind toward the jaw joints.
+// the neck and behind toward the jaw joints (over a wide band: a narrow one folded the skin below
+// the ear as the jaw opened).
 float jaw_weight_skin(vec3 v, const FaceLandmarks& f) {
     const float below = 1.0f - above_mouth(v, f);
     const float chin_y = f[L::chin].y;
     const float neck = 1.0f - smoothstep(chin_y - 0.10f, chin_y - 0.90f, v.y);
     const float pivot_z = f[L::jaw_pivot].z;
-    const float back = smoothstep(pivot_z - 0.25f, pivot_z + 0.40f, v.z);
+    const float back = smoothstep(pivot_z - 0.40f, pivot_z + 0.50f, v.z);
     return below * neck * back;
 }
 
@@ -433,10 +435,27 @@ void apply_motions(const FaceRig& rig, const FrameMotions& m, Pose& out, JawPass
     const float scale = rig.frame.scale;
     // Jaw: rotation about the jaw axis through the pivot, then translation, blended by weight.
     if (m.jaw_rotation != 0.0f || m.jaw_translation != vec3(0.0f)) {
-        const glm::mat3 r = to_model(rig, rotation_x(m.jaw_rotation));
+        // A partly weighted point turns by its share of the angle, rather than moving its share of
+        // the way to the fully turned point: that chord cuts toward the pivot, so skin between the
+        // jaw and the neck would shrink into a crease as the jaw opens. The turns come from a
+        // table (neighbouring entries interpolated) to keep trigonometry out of the loop.
+        constexpr int kSteps = 32;
+        std::array<glm::mat3, kSteps + 1> turn;
+        for (int k = 0; k <= kSteps; ++k)
+            turn[static_cast<std::size_t>(k)] =
+                to_model(rig, rotation_x(m.jaw_rotation * static_cast<float>(k) / kSteps));
         const vec3 pivot = rig.landmarks[L::jaw_pivot];
         const vec3 t = rig.frame.direction_to_model(m.jaw_translation) * scale;
-        jaw_pass([&](vec3& p, float w) { p += w * (r * (p - pivot) + pivot + t - p); });
+        jaw_pass([&](vec3& p, float w) {
+            const float at = std::clamp(w, 0.0f, 1.0f) * kSteps;
+            const int k = std::min(static_cast<int>(at), kSteps - 1);
+            const float f = at - static_cast<float>(k);
+            const vec3 d = p - pivot;
+            const vec3 turned = turn[static_cast<std::size_t>(k)] * d +
+                                f * (turn[static_cast<std::size_t>(k + 1)] * d -
+                                     turn[static_cast<std::size_t>(k)] * d);
+            p = pivot + turned + w * t;
+        });
     }
     // Tongue: its own motion, out of the jaw it rides on (in the opened jaw's frame).
     if (rig.tongue_part >= 0 && m.tongue_translation != vec3(0.0f)) {

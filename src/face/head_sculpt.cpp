@@ -66,15 +66,26 @@ float side_features(vec3 q) {
     // key light would turn into a dark smear down the cheek.
     d = smooth_union(d, ellipsoid(q, vec3(0.042f, -0.054f, -0.020f), vec3(0.018f, 0.027f, 0.028f)),
                      0.018f);
-    // Mandible body and ramus: a capsule from the chin to the jaw angle, then up to the joint.
+    // Mandible: the body curves from the chin along a broad arch to a jaw angle set low and wide
+    // (below the ear lobe, about level with the chin's underside at the back), then the ramus
+    // rises to the joint. A straight capsule from chin to angle left the sides of the lower face
+    // far behind the lips: a muzzle with a narrow, gaunt jaw.
     d = smooth_union(d,
-                     round_cone(q, vec3(0.012f, -0.100f, 0.006f), vec3(0.050f, -0.082f, -0.052f),
+                     round_cone(q, vec3(0.012f, -0.104f, 0.008f), vec3(0.032f, -0.101f, -0.010f),
                                 0.013f, 0.012f),
-                     0.016f);
+                     0.014f);
     d = smooth_union(d,
-                     round_cone(q, vec3(0.050f, -0.082f, -0.052f), vec3(0.056f, -0.020f, -0.066f),
-                                0.012f, 0.012f),
-                     0.010f);
+                     round_cone(q, vec3(0.032f, -0.101f, -0.010f), vec3(0.053f, -0.089f, -0.056f),
+                                0.012f, 0.011f),
+                     0.014f);
+    d = smooth_union(d,
+                     round_cone(q, vec3(0.053f, -0.089f, -0.056f), vec3(0.057f, -0.025f, -0.066f),
+                                0.011f, 0.012f),
+                     0.012f);
+    // Soft tissue over the jaw angle and the side of the cheek below the cheekbone (masseter
+    // and buccal fat): without it the cheek falls in above the jaw line.
+    d = smooth_union(d, ellipsoid(q, vec3(0.044f, -0.058f, -0.030f), vec3(0.020f, 0.036f, 0.032f)),
+                     0.016f);
     return d;
 }
 
@@ -101,9 +112,13 @@ float HeadSculpt::distance(vec3 p) const {
     // Wide enough to reach past the mouth corners, so the cheek meets it without a crease.
     d = smooth_union(d, ellipsoid(p, vec3(0.0f, -0.054f, 0.000f), vec3(0.037f, 0.025f, 0.021f)),
                      0.014f);
-    // Chin.
-    d = smooth_union(d, ellipsoid(p, vec3(0.0f, -0.101f, 0.0150f), vec3(0.0175f, 0.0140f, 0.0160f)),
-                     0.013f);
+    // The soft tissue around the mouth and over the front of the mandible, broad like the dental
+    // arches beneath it, so the lips stand only a little proud of the face around them.
+    d = smooth_union(d, ellipsoid(p, vec3(0.0f, -0.083f, -0.030f), vec3(0.055f, 0.027f, 0.050f)),
+                     0.014f);
+    // Chin: broad, with a solid pogonion.
+    d = smooth_union(
+        d, ellipsoid(p, vec3(0.0f, -0.1015f, 0.0135f), vec3(0.0210f, 0.0145f, 0.0160f)), 0.012f);
     // Brow ridge.
     d = smooth_union(
         d,
@@ -131,9 +146,15 @@ float HeadSculpt::distance(vec3 p) const {
         lips, ellipsoid(p, vec3(0.0f, -0.0757f, 0.0115f), vec3(0.024f, 0.0092f, 0.0172f)), 0.003f);
     d = smooth_union(d, lips, 0.008f);
 
-    // Neck.
-    d = smooth_union(d, neck_column(p, -0.076f, 0.049f, 0.057f, head::kNeckBottomY - 0.05f, -0.04f),
+    // Neck: as wide as the jaw angles where it meets them (a narrow column read as a pillar
+    // under a broad face), with the sternocleidomastoids running from behind the ears down and
+    // forward to the top of the sternum.
+    d = smooth_union(d, neck_column(p, -0.080f, 0.055f, 0.058f, head::kNeckBottomY - 0.05f, -0.04f),
                      0.025f);
+    d = smooth_union(d,
+                     round_cone(q, vec3(0.048f, -0.048f, -0.096f), vec3(0.013f, -0.205f, -0.052f),
+                                0.012f, 0.009f),
+                     0.016f);
     return d;
 }
 

@@ -194,8 +194,9 @@ TEST(FaceRig, AusMoveTheFaceTheWayFacsDescribes) {
     EXPECT_LT(moved(posed(single(54)), l[L::nose_tip]).y, -0.01f);
     EXPECT_GT(moved(posed(single(55)), glm::vec3(0.0f, 0.10f, -0.05f)).x, 0.01f);
     EXPECT_GT(moved(posed(single(57)), l[L::nose_tip]).z, 0.01f);
-    // The bottom of the neck stays put when the head turns.
-    EXPECT_LT(glm::length(moved(posed(single(51)), glm::vec3(0.0f, -0.195f, 0.0f))), 1e-4f);
+    // The bottom of the neck stays put when the head turns. (Its last row, at -0.2 m: the rows
+    // above it are a centimetre apart, and the next one already turns a little.)
+    EXPECT_LT(glm::length(moved(posed(single(51)), glm::vec3(0.0f, -0.200f, 0.0f))), 1e-4f);
 }
 
 // The pupil's position: the most forward vertex of the eyeball at rest.
