@@ -233,6 +233,10 @@ namespace {
 bool picture_button(const PictureShelf::Picture* picture, ImVec2 box) {
     const ImVec2 at = ImGui::GetCursorScreenPos();
     const bool clicked = ImGui::InvisibleButton("picture", box);
+    // Scrolled out of view: nothing to draw (ImGui culls its own items, not draw-list calls;
+    // each picture drawn is a draw call of its own).
+    if (!ImGui::IsItemVisible())
+        return clicked;
     ImDrawList& draw = *ImGui::GetWindowDrawList();
     const ImVec2 end(at.x + box.x, at.y + box.y);
     if (picture && picture->texture.valid()) {

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <imgui.h>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,6 +23,7 @@ struct TimelinePanel {
     // drawing the curves does not sample the performance thousands of times a frame.
     static constexpr float kCurveStep = 2.0f;
     std::vector<AuFrame> curve_frames;
+    std::vector<ImVec2> curve_points;  // one curve's points in view, kept to spare allocations
     int curve_generation = -1;
     float curve_pixels_per_second = 0.0f;
 };

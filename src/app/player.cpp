@@ -37,8 +37,38 @@ void place(float x, float y, float w, float h) {
     ImGui::SetNextWindowSize(ImVec2(w, h), ImGuiCond_Always);
 }
 
-constexpr ImGuiWindowFlags kPanelFlags =
-    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse;
+// The panels draw no background of their own: on llvmpipe a blended, textured quad over a third
+// of the window costs milliseconds a frame, a scissored glClear of the same rectangles almost
+// nothing (clear_panel_backgrounds).
+constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                         ImGuiWindowFlags_NoCollapse |
+                                         ImGuiWindowFlags_NoBackground;
+
+// Fills the panels' rectangles with the style's (opaque) window colour, where ImGui would have
+// drawn their backgrounds, and then the panels' own backdrops.
+void clear_panel_backgrounds(const Layout& layout,
+                             const std::vector<PlayerState::Backdrop>& backdrops, int width,
+                             int height) {
+    const ImVec4 bg = ImGui::GetStyleColorVec4(ImGuiCol_WindowBg);
+    glEnable(GL_SCISSOR_TEST);
+    // GL's window origin is the lower left corner; ImGui's the upper left.
+    auto fill = [&](float x0, float y0, float x1, float y1, float r, float g, float b) {
+        const int left = static_cast<int>(std::floor(x0)), right = static_cast<int>(std::ceil(x1));
+        const int top = static_cast<int>(std::floor(y0)), bottom = static_cast<int>(std::ceil(y1));
+        if (right <= left || bottom <= top)
+            return;
+        glScissor(left, height - bottom, right - left, bottom - top);
+        glClearColor(r, g, b, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+    };
+    const float w = static_cast<float>(width), h = static_cast<float>(height);
+    fill(0, h - layout.bottom, w, h, bg.x, bg.y, bg.z);
+    fill(0, layout.top, layout.left, h - layout.bottom, bg.x, bg.y, bg.z);
+    fill(w - layout.right, layout.top, w, h - layout.bottom, bg.x, bg.y, bg.z);
+    for (const PlayerState::Backdrop& b : backdrops)
+        fill(b.x0, b.y0, b.x1, b.y1, b.r, b.g, b.b);
+    glDisable(GL_SCISSOR_TEST);
+}
 
 Image read_window(int width, int height) {
     Image image(width, height);
@@ -271,6 +301,7 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
                 if (audio)
                     follow_audio(*audio, state);
 
+                state.backdrops.clear();
                 ImGui_ImplOpenGL3_NewFrame();
                 ImGui_ImplGlfw_NewFrame();
                 ImGui::NewFrame();
@@ -326,13 +357,15 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
                 glViewport(0, 0, width, height);
                 glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
                 glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+                clear_panel_backgrounds(layout, state.backdrops, width, height);
                 // A moving face gets the cheap shadows; a still one (paused, not being turned,
                 // or a screenshot) the stills' soft ones.
                 const ImGuiIO& io = ImGui::GetIO();
                 const bool moving = !options.screenshot_path &&
                                     (state.playing || io.MouseDown[0] || io.MouseDown[1] ||
                                      io.MouseDown[2] || io.MouseWheel != 0.0f);
-                renderer->set_quality(moving ? RenderQuality::motion() : RenderQuality::still());
+                renderer->set_quality(moving ? RenderQuality::interactive()
+                                             : RenderQuality::still());
                 renderer->update(session.pose_for(state.face_frame()));
                 const Camera camera =
                     viewport_camera(state, renderer->framing_bounds(), view.aspect());

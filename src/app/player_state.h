@@ -62,6 +62,15 @@ struct PlayerState {
     std::vector<int> plotted_aus{12, 6, 1, 4};
     bool show_help = false;
 
+    // Large flat areas the panels leave to the player to fill with glClear before the UI is drawn
+    // (window coordinates, top-left origin; RGB): llvmpipe blends big ImGui rectangles slowly.
+    // Filled in while the panels draw, emptied at the start of every frame.
+    struct Backdrop {
+        float x0, y0, x1, y1;
+        float r, g, b;
+    };
+    std::vector<Backdrop> backdrops;
+
     // Messages for the status bar ("saved lexicon/x.exp").
     std::string status;
     // Where the sound goes: "sound: default" or why it is silent.

@@ -71,10 +71,22 @@ void ScriptPanel::draw(PlayerState& state) {
     // A pending jump or insertion needs the editor focused for its callback to run.
     if (state.jump_to || !state.insert_text.empty())
         ImGui::SetKeyboardFocusHere();
-    if (ImGui::InputTextMultiline(
-            "##script", &state.editor_text, ImVec2(-1, -diagnostics_height),
-            ImGuiInputTextFlags_AllowTabInput | ImGuiInputTextFlags_CallbackAlways, editor_callback,
-            &request)) {
+    // The editor's field is a large translucent rectangle; the player fills it with the same
+    // colour by glClear instead (PlayerState::backdrops).
+    const ImVec4 field = ImGui::GetStyleColorVec4(ImGuiCol_FrameBg);
+    const ImVec4 panel = ImGui::GetStyleColorVec4(ImGuiCol_WindowBg);
+    ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(0, 0, 0, 0));
+    const bool edited = ImGui::InputTextMultiline(
+        "##script", &state.editor_text, ImVec2(-1, -diagnostics_height),
+        ImGuiInputTextFlags_AllowTabInput | ImGuiInputTextFlags_CallbackAlways, editor_callback,
+        &request);
+    ImGui::PopStyleColor();
+    const ImVec2 field_min = ImGui::GetItemRectMin(), field_max = ImGui::GetItemRectMax();
+    auto over_panel = [&](float f, float p) { return f * field.w + p * (1.0f - field.w); };
+    state.backdrops.push_back({field_min.x, field_min.y, field_max.x, field_max.y,
+                               over_panel(field.x, panel.x), over_panel(field.y, panel.y),
+                               over_panel(field.z, panel.z)});
+    if (edited) {
         state.editor_dirty = true;
         last_edit_time = ImGui::GetTime();
     }

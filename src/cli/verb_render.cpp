@@ -431,29 +431,50 @@ int render_performance(const RenderRequest& request, const Arguments& args, View
                          1.0 / request.fps);
     const InterruptScope interrupt_scope;
     const auto started = std::chrono::steady_clock::now();
-    int rendered = 0;
+    int rendered = 0;   // frames drawn
+    int delivered = 0;  // frames handed to the encoder or the image writer
     StageTimes times;
-    for (; rendered < frame_count && !interrupted; ++rendered) {
+    // Frames are pipelined (HeadlessRenderer::render_next): each call draws one frame and hands
+    // back the one before, so frame `delivered` is always the one that comes back.
+    enum class Delivery { ok, no_picture, not_written };
+    auto deliver = [&](std::optional<Image> frame) {
+        if (!frame)
+            return Delivery::ok;
+        if (frame->empty())
+            return Delivery::no_picture;
+        const bool written = images ? sequence->write(std::move(*frame), delivered, error)
+                                    : encoder->write(std::move(*frame));
+        times.lap(images ? "queue for PNG" : "queue for ffmpeg");
+        if (!written)
+            return Delivery::not_written;  // finish() below says why
+        ++delivered;
+        progress.update(delivered);
+        return Delivery::ok;
+    };
+    Delivery delivery = Delivery::ok;
+    for (; rendered < frame_count && !interrupted && delivery == Delivery::ok; ++rendered) {
         const double t = from + rendered / request.fps;
         times.start();
         face->pose_for(sampler.sample(Seconds(t)), pose);
         times.lap("sample + deform");
         renderer->set_pose(pose);
         times.lap("upload");
-        Image frame = renderer->render(still, camera, lights);
+        std::optional<Image> previous = renderer->render_next(still, camera, lights);
         times.lap("draw + read back");
-        if (frame.empty()) {
-            context.err << "mien render: the OpenGL driver cannot make a " << request.width << "x"
-                        << request.height << " picture; try a smaller --size\n";
-            return kExitUnavailable;
-        }
-        const bool written = images ? sequence->write(std::move(frame), rendered, error)
-                                    : encoder->write(std::move(frame));
-        times.lap(images ? "queue for PNG" : "queue for ffmpeg");
-        if (!written)
-            break;
-        progress.update(rendered + 1);
+        delivery = deliver(std::move(previous));
     }
+    if (delivery == Delivery::ok) {
+        times.start();
+        std::optional<Image> last = renderer->finish_sequence();
+        times.lap("draw + read back");
+        delivery = deliver(std::move(last));
+    }
+    if (delivery == Delivery::no_picture) {
+        context.err << "mien render: the OpenGL driver cannot make a " << request.width << "x"
+                    << request.height << " picture; try a smaller --size\n";
+        return kExitUnavailable;
+    }
+    rendered = delivered;
     const bool stopped_early = rendered < frame_count;
     if (images ? !sequence->wait(error) : !encoder->finish(error)) {
         progress.clear();

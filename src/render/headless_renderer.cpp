@@ -24,6 +24,8 @@ HeadlessRenderer::~HeadlessRenderer() {
     if (context_)
         context_->make_current();
     target_.reset();
+    sequence_targets_[0].reset();
+    sequence_targets_[1].reset();
     renderer_.reset();
 }
 
@@ -59,6 +61,42 @@ Image HeadlessRenderer::render(const StillOptions& options, const Camera& camera
     target_->bind();
     renderer_->draw(camera, lights, Viewport{0, 0, width, height}, options.background);
     return downsample(target_->read(), factor);
+}
+
+std::optional<Image> HeadlessRenderer::render_next(const StillOptions& options,
+                                                   const Camera& camera, const Lights& lights) {
+    context_->make_current();
+    const int factor = std::clamp(options.supersample, 1, 4);
+    const int width = std::max(options.width, 1) * factor;
+    const int height = std::max(options.height, 1) * factor;
+    const int samples = std::clamp(options.samples, 1, context_->max_samples());
+    std::unique_ptr<RenderTarget>& target = sequence_targets_[sequence_next_];
+    if (!target || target->width() != width || target->height() != height ||
+        target->samples() != samples) {
+        target.reset();
+        target = std::make_unique<RenderTarget>(width, height, options.samples);
+    }
+    if (!target->complete())
+        return Image{};
+    renderer_->set_shadow_maps(2);
+    target->bind();
+    renderer_->draw(camera, lights, Viewport{0, 0, width, height}, options.background);
+    // Reading the last frame back now waits only for its own rasterisation, while this frame's
+    // triangles queue up behind it.
+    std::optional<Image> previous = finish_sequence();
+    sequence_factor_ = factor;
+    sequence_pending_ = true;
+    sequence_next_ = 1 - sequence_next_;
+    return previous;
+}
+
+std::optional<Image> HeadlessRenderer::finish_sequence() {
+    if (!sequence_pending_)
+        return std::nullopt;
+    context_->make_current();
+    sequence_pending_ = false;
+    RenderTarget& last = *sequence_targets_[1 - sequence_next_];
+    return downsample(last.read(), sequence_factor_);
 }
 
 }  // namespace mien

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "face/face_model.h"
@@ -43,6 +44,15 @@ class HeadlessRenderer {
     // The same with a camera and lights of the caller's choosing.
     Image render(const StillOptions& options, const Camera& camera, const Lights& lights);
 
+    // Frames of a sequence (a video), pipelined: draws this frame and returns the one drawn by
+    // the call before (nullopt on the first call), so that llvmpipe's threads rasterise a frame
+    // while the caller deforms and submits the next. finish_sequence() returns the last frame
+    // drawn (nullopt when there is none) and ends the sequence. An empty image when the driver
+    // cannot make a picture of that size.
+    std::optional<Image> render_next(const StillOptions& options, const Camera& camera,
+                                     const Lights& lights);
+    std::optional<Image> finish_sequence();
+
     Renderer& renderer() { return *renderer_; }
     const OffscreenContext& context() const { return *context_; }
 
@@ -51,6 +61,11 @@ class HeadlessRenderer {
     std::unique_ptr<OffscreenContext> context_;
     std::unique_ptr<Renderer> renderer_;
     std::unique_ptr<RenderTarget> target_;
+    // render_next's two pictures: one being drawn, one waiting to be read back.
+    std::unique_ptr<RenderTarget> sequence_targets_[2];
+    int sequence_next_ = 0;
+    bool sequence_pending_ = false;  // sequence_targets_[1 - sequence_next_] awaits reading
+    int sequence_factor_ = 1;
 };
 
 }  // namespace mien

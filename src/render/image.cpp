@@ -68,7 +68,7 @@ std::optional<Image> read_png(const std::string& path, std::string& error) {
     return image;
 }
 
-Image downsample(const Image& image, int factor) {
+Image downsample(Image image, int factor) {
     if (factor <= 1)
         return image;
     Image out(image.width / factor, image.height / factor);

@@ -34,7 +34,7 @@ std::optional<Image> read_png(const std::string& path, std::string& error);
 
 // Averages each factor x factor block of pixels into one (a box filter): the last step of
 // supersampled anti-aliasing. Width and height must be multiples of `factor`.
-Image downsample(const Image& image, int factor);
+Image downsample(Image image, int factor);  // by value: factor 1 hands the picture back
 
 // How two images of the same size differ. Channel differences are in 0..255 levels.
 struct ImageDifference {

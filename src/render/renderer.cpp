@@ -159,28 +159,35 @@ std::unique_ptr<Renderer> Renderer::create(std::vector<Diagnostic>& diagnostics)
     }
     glGenVertexArrays(1, &r->empty_vertex_array_);
 
-    // The key light's shadow map: depth compared in the sampler, filtered, and "lit" outside.
-    glGenTextures(1, &r->shadow_texture_);
-    r->allocate_shadow_map();
-    glBindTexture(GL_TEXTURE_2D, r->shadow_texture_);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
-    const float border[4] = {1.0f, 1.0f, 1.0f, 1.0f};
-    glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-    glBindTexture(GL_TEXTURE_2D, 0);
+    // The key light's shadow maps: depth compared in the sampler, filtered, and "lit" outside.
+    // Two, so that a frame's shadow pass need not wait for the last frame to be rasterised
+    // (set_shadow_maps); the second gets its storage only when asked for.
+    glGenTextures(2, r->shadow_textures_);
+    glGenFramebuffers(2, r->shadow_framebuffers_);
     GLint previous = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
-    glGenFramebuffers(1, &r->shadow_framebuffer_);
-    glBindFramebuffer(GL_FRAMEBUFFER, r->shadow_framebuffer_);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, r->shadow_texture_,
-                           0);
-    glDrawBuffer(GL_NONE);
-    glReadBuffer(GL_NONE);
-    const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    bool complete = true;
+    for (int i = 0; i < 2; ++i) {
+        glBindTexture(GL_TEXTURE_2D, r->shadow_textures_[i]);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+        const float border[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+        glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+    r->allocate_shadow_maps();
+    for (int i = 0; i < r->shadow_maps_; ++i) {
+        glBindFramebuffer(GL_FRAMEBUFFER, r->shadow_framebuffers_[i]);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D,
+                               r->shadow_textures_[i], 0);
+        glDrawBuffer(GL_NONE);
+        glReadBuffer(GL_NONE);
+        complete = complete && glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
     if (!complete) {
         diagnostics.push_back(
@@ -212,11 +219,33 @@ GLuint Renderer::mesh_program_for(int shadow_taps, bool per_vertex, std::string*
     return program;
 }
 
-void Renderer::allocate_shadow_map() {
-    glBindTexture(GL_TEXTURE_2D, shadow_texture_);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, quality_.shadow_map_size,
-                 quality_.shadow_map_size, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
+void Renderer::allocate_shadow_maps() {
+    for (int i = 0; i < shadow_maps_; ++i) {
+        glBindTexture(GL_TEXTURE_2D, shadow_textures_[i]);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, quality_.shadow_map_size,
+                     quality_.shadow_map_size, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
+    }
     glBindTexture(GL_TEXTURE_2D, 0);
+    shadow_.valid = false;
+}
+
+void Renderer::set_shadow_maps(int count) {
+    const int wanted = std::clamp(count, 1, 2);
+    if (wanted == shadow_maps_)
+        return;
+    shadow_maps_ = wanted;
+    allocate_shadow_maps();
+    GLint previous = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
+    for (int i = 0; i < shadow_maps_; ++i) {
+        glBindFramebuffer(GL_FRAMEBUFFER, shadow_framebuffers_[i]);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D,
+                               shadow_textures_[i], 0);
+        glDrawBuffer(GL_NONE);
+        glReadBuffer(GL_NONE);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+    shadow_current_ = 0;
 }
 
 void Renderer::set_quality(const RenderQuality& quality) {
@@ -224,9 +253,11 @@ void Renderer::set_quality(const RenderQuality& quality) {
     wanted.shadow_map_size = std::clamp(wanted.shadow_map_size, 256, 4096);
     wanted.shadow_taps = wanted.shadow_taps <= 4 ? 4 : 16;
     const bool resize = wanted.shadow_map_size != quality_.shadow_map_size;
+    if (resize || wanted.interior_casts_shadows != quality_.interior_casts_shadows)
+        shadow_.valid = false;
     quality_ = wanted;
     if (resize)
-        allocate_shadow_map();
+        allocate_shadow_maps();
 }
 
 Renderer::~Renderer() {
@@ -236,8 +267,8 @@ Renderer::~Renderer() {
     glDeleteProgram(depth_program_);
     glDeleteProgram(background_program_);
     glDeleteVertexArrays(1, &empty_vertex_array_);
-    glDeleteFramebuffers(1, &shadow_framebuffer_);
-    glDeleteTextures(1, &shadow_texture_);
+    glDeleteFramebuffers(2, shadow_framebuffers_);
+    glDeleteTextures(2, shadow_textures_);
 }
 
 void Renderer::release_parts() {
@@ -251,6 +282,7 @@ void Renderer::release_parts() {
 
 void Renderer::upload(const FaceModel& model) {
     release_parts();
+    shadow_.valid = false;
     model_ = model;
     for (const MeshPart& part : model_.parts) {
         GpuPart gpu;
@@ -331,7 +363,7 @@ bool Renderer::update(const Pose& pose) {
 }
 
 void Renderer::draw_shadow_map(const glm::mat4& light_view_projection) {
-    glBindFramebuffer(GL_FRAMEBUFFER, shadow_framebuffer_);
+    glBindFramebuffer(GL_FRAMEBUFFER, shadow_framebuffers_[shadow_current_]);
     glViewport(0, 0, quality_.shadow_map_size, quality_.shadow_map_size);
     glDisable(GL_SCISSOR_TEST);
     glClear(GL_DEPTH_BUFFER_BIT);
@@ -343,7 +375,10 @@ void Renderer::draw_shadow_map(const glm::mat4& light_view_projection) {
     glUseProgram(depth_program_);
     glUniformMatrix4fv(location(depth_program_, "u_light_view_projection"), 1, GL_FALSE,
                        glm::value_ptr(light_view_projection));
-    for (const GpuPart& p : parts_) {
+    for (std::size_t i = 0; i < parts_.size(); ++i) {
+        if (!quality_.interior_casts_shadows && is_interior(model_.parts[i].kind))
+            continue;
+        const GpuPart& p = parts_[i];
         set_culling(p.cull_back_faces);
         glBindVertexArray(p.vertex_array);
         glDrawElements(GL_TRIANGLES, p.index_count, GL_UNSIGNED_INT, nullptr);
@@ -361,18 +396,27 @@ void Renderer::draw(const Camera& camera, const Lights& lights, const Viewport& 
 
     // The key light's view: an orthographic box around the head (around everything when there
     // is no head to find), so the shadow map's texels go where the picture looks.
-    const Bounds& focus = framing_.empty() ? bounds_ : framing_;
-    const float radius = std::max(focus.radius(), 1e-3f) * 1.15f;
-    const glm::vec3 centre = focus.centre();
     const glm::vec3 l = glm::normalize(lights.key.towards_light);
-    const glm::vec3 helper_up = std::abs(l.y) > 0.95f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
-    const float reach = std::max(bounds_.radius(), radius) * 2.0f;
-    const glm::mat4 light_view = glm::lookAt(centre + l * reach, centre, helper_up);
-    const glm::mat4 light_projection =
-        glm::ortho(-radius, radius, -radius, radius, 0.0f, reach * 2.0f);
-    const glm::mat4 light_view_projection = light_projection * light_view;
-    if (!parts_.empty())
-        draw_shadow_map(light_view_projection);
+    const bool reuse_shadow = shadow_.valid && shadow_.frames_old + 1 < quality_.shadow_refresh &&
+                              glm::dot(l, shadow_.towards_light) > 0.99999f;
+    if (reuse_shadow) {
+        ++shadow_.frames_old;  // drawn with its own view, so only late, never misplaced
+    } else {
+        const Bounds& focus = framing_.empty() ? bounds_ : framing_;
+        const float radius = std::max(focus.radius(), 1e-3f) * 1.15f;
+        const glm::vec3 centre = focus.centre();
+        const glm::vec3 helper_up = std::abs(l.y) > 0.95f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+        const float reach = std::max(bounds_.radius(), radius) * 2.0f;
+        const glm::mat4 light_view = glm::lookAt(centre + l * reach, centre, helper_up);
+        const glm::mat4 light_projection =
+            glm::ortho(-radius, radius, -radius, radius, 0.0f, reach * 2.0f);
+        shadow_ = {light_projection * light_view, l, radius, reach, 0, !parts_.empty()};
+        shadow_current_ = (shadow_current_ + 1) % shadow_maps_;
+        if (!parts_.empty())
+            draw_shadow_map(shadow_.view_projection);
+    }
+    const glm::mat4& light_view_projection = shadow_.view_projection;
+    const float radius = shadow_.radius, reach = shadow_.reach;
 
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
     glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
@@ -427,7 +471,7 @@ void Renderer::draw(const Camera& camera, const Lights& lights, const Viewport& 
             glUniform1f(location(program, "u_interior_front"), interior_front);
             glUniform1f(location(program, "u_interior_depth"), interior_depth);
             glActiveTexture(GL_TEXTURE0);
-            glBindTexture(GL_TEXTURE_2D, shadow_texture_);
+            glBindTexture(GL_TEXTURE_2D, shadow_textures_[shadow_current_]);
             glUniform1i(location(program, "u_shadow_map"), 0);
             glUniform1f(location(program, "u_shadow_texel"),
                         2.0f * radius / float(quality_.shadow_map_size));
@@ -440,7 +484,7 @@ void Renderer::draw(const Camera& camera, const Lights& lights, const Viewport& 
         const GLuint per_pixel = mesh_program_for(quality_.shadow_taps, false);
         const GLuint per_vertex = motion ? mesh_program_for(quality_.shadow_taps, true) : 0;
         glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_2D, shadow_texture_);
+        glBindTexture(GL_TEXTURE_2D, shadow_textures_[shadow_current_]);
         for (const GpuPart& p : parts_) {
             const bool lit_per_vertex =
                 per_vertex != 0 && p.cull_back_faces && p.shading != shaders::kShadingEye;

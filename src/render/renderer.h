@@ -28,12 +28,21 @@ struct Viewport {
 // How much the renderer spends on a frame. Stills can afford the soft 16-tap shadow; a face in
 // motion (the player, videos) cannot on a software rasteriser, where those taps are most of a
 // frame's cost, and the eye does not see the grain of fewer taps while it moves.
+//
+// The shadow pass is a second trip of every triangle through llvmpipe's single-threaded vertex
+// stage, a quarter of a motion frame. So in motion the teeth, tongue and mouth cavity cast no
+// shadow (the skin around them is what darkens the mouth), and the interactive player redraws
+// the map only every other frame while the light stays put (a shadow one frame late at 60 fps
+// does not show; videos redraw it every frame, so each frame depends on its time alone).
 struct RenderQuality {
     int shadow_map_size = 2048;  // texels per side of the key light's shadow map
     int shadow_taps = 16;        // filter taps per pixel: 4 (fixed) or 16 (turned per pixel)
+    bool interior_casts_shadows = true;  // teeth, tongue, mouth cavity in the shadow pass
+    int shadow_refresh = 1;              // draw the shadow map on every n-th frame (1: always)
 
     static RenderQuality still() { return {}; }
-    static RenderQuality motion() { return {512, 4}; }
+    static RenderQuality motion() { return {512, 4, false, 1}; }
+    static RenderQuality interactive() { return {512, 4, false, 2}; }
 };
 
 class Renderer {
@@ -59,6 +68,10 @@ class Renderer {
               const Background& background = {});
 
     void set_quality(const RenderQuality& quality);
+    // 2 when frames are drawn while earlier ones are still being rasterised (pipelined video
+    // frames, HeadlessRenderer::render_next): each frame's shadow pass then draws into the map the
+    // frame before last used, instead of waiting for the last frame to finish with its map.
+    void set_shadow_maps(int count);
     const RenderQuality& quality() const { return quality_; }
 
     const FaceModel& model() const { return model_; }
@@ -69,6 +82,16 @@ class Renderer {
     Renderer() = default;
     struct GpuPart;
     void draw_shadow_map(const glm::mat4& light_view_projection);
+    // The key light's view of the last shadow map drawn, reused while it still applies.
+    struct ShadowView {
+        glm::mat4 view_projection{1.0f};
+        glm::vec3 towards_light{0.0f};
+        float radius = 0.0f;
+        float reach = 0.0f;
+        int frames_old = 0;
+        bool valid = false;
+    };
+    ShadowView shadow_;
     void release_parts();
 
     FaceModel model_;
@@ -79,9 +102,10 @@ class Renderer {
     std::vector<GpuPart> parts_;
     unsigned depth_program_ = 0, background_program_ = 0;
     unsigned empty_vertex_array_ = 0;
-    unsigned shadow_framebuffer_ = 0, shadow_texture_ = 0;
+    unsigned shadow_framebuffers_[2] = {}, shadow_textures_[2] = {};
+    int shadow_maps_ = 1, shadow_current_ = 0;
     RenderQuality quality_;
-    void allocate_shadow_map();
+    void allocate_shadow_maps();
     // The mesh shader compiled for a tap count, lit per pixel or per vertex (0 when it does not
     // compile), made on first use.
     unsigned mesh_program_for(int shadow_taps, bool per_vertex, std::string* error = nullptr);

@@ -67,6 +67,11 @@ std::vector<std::string> ffmpeg_arguments(const VideoOptions& options, const std
         args.insert(args.end(), {"-i", *options.audio_path});
     }
     args.insert(args.end(), {"-map", "0:v:0"});
+    // RGB to YUV with HD's matrix (BT.709, limited range), and the file says so: players read
+    // untagged HD video as BT.709, but swscale's default matrix is SD's, which shifts skin hues.
+    args.insert(args.end(),
+                {"-vf", "scale=out_color_matrix=bt709:out_range=tv", "-colorspace", "bt709",
+                 "-color_primaries", "bt709", "-color_trc", "bt709", "-color_range", "tv"});
     if (audio)
         args.insert(args.end(), {"-map", "1:a:0"});
     if (lowercase_extension(options.path) == ".webm") {

@@ -43,7 +43,8 @@ std::string command_output(const std::string& command) {
 std::map<std::string, std::string> probe(const fs::path& file) {
     const std::string text = command_output(
         "ffprobe -v error -count_frames -show_entries "
-        "stream=codec_type,codec_name,width,height,nb_read_frames,duration -of "
+        "stream=codec_type,codec_name,width,height,nb_read_frames,duration,color_space,"
+        "color_range -of "
         "default=noprint_wrappers=0 '" +
         file.string() + "' 2>&1");
     std::map<std::string, std::string> values;
@@ -81,6 +82,9 @@ TEST(VerbRender, VideoHasTheFramesSizeDurationAndSpeechAsked) {
     EXPECT_EQ(info.at("video.height"), "240");
     EXPECT_EQ(info.at("video.nb_read_frames"), "9");  // (1.0 - 0.25) s x 12 fps
     EXPECT_NEAR(std::stod(info.at("video.duration")), 0.75, 1.0 / 12 + 1e-6);
+    // Converted with HD's matrix and tagged so that players do not guess.
+    EXPECT_EQ(info.at("video.color_space"), "bt709");
+    EXPECT_EQ(info.at("video.color_range"), "tv");
     if (r.out.find("with speech") != std::string::npos) {
         ASSERT_EQ(info.count("audio.codec_name"), 1u) << "the speech track is missing";
         EXPECT_EQ(info.at("audio.codec_name"), "aac");
@@ -121,6 +125,59 @@ TEST(VerbRender, PatternWritesOnePictureAFrame) {
     EXPECT_EQ(count, 4);
     EXPECT_TRUE(fs::exists(folder / "f000.png"));
     EXPECT_TRUE(fs::exists(folder / "f003.png"));
+}
+
+// Frames are pipelined (one drawn while the last is read back): each written picture must still
+// be the picture of its own time, exactly as when that frame is rendered alone.
+TEST(VerbRender, EachFrameIsThePictureOfItsTime) {
+    const fs::path folder = fresh_folder("order");
+    auto render_range = [&](const std::string& pattern, const std::string& from,
+                            const std::string& to) {
+        return run({"render", kScript, "-o", (folder / pattern).string(), "--size", "96x96",
+                    "--fps", "8", "--from", from, "--to", to, "--no-speech"});
+    };
+    ASSERT_EQ(render_range("all%02d.png", "0.25", "0.75").code, 0);  // frames at 0.25 .. 0.625
+    ASSERT_EQ(render_range("one%02d.png", "0.5", "0.625").code, 0);  // the third alone
+    std::string error;
+    const auto third = read_png((folder / "all02.png").string(), error);
+    const auto alone = read_png((folder / "one00.png").string(), error);
+    const auto second = read_png((folder / "all01.png").string(), error);
+    ASSERT_TRUE(third && alone && second) << error;
+    EXPECT_EQ(compare_images(*alone, *third, 0).max, 0);
+    EXPECT_GT(compare_images(*alone, *second, 0).max, 0) << "the smile should move between frames";
+    EXPECT_FALSE(fs::exists(folder / "all04.png"));
+}
+
+// The video's frames are those pictures, in their colours (HD's matrix, as the file declares).
+TEST(VerbRender, VideoFramesKeepTheirColours) {
+    if (!have_ffmpeg())
+        GTEST_SKIP() << "ffmpeg/ffprobe are not installed";
+    const fs::path folder = fresh_folder("colours");
+    const std::vector<std::string> range = {"--size",      "160x160",   "--fps", "8",
+                                            "--from",      "0.2",       "--to",  "0.7",
+                                            "--no-speech", "--quality", "0"};
+    std::vector<std::string> video_args = {"render", kScript, "-o", (folder / "v.mp4").string()};
+    std::vector<std::string> image_args = {"render", kScript, "-o",
+                                           (folder / "f%02d.png").string()};
+    video_args.insert(video_args.end(), range.begin(), range.end());
+    image_args.insert(image_args.end(), range.begin(), range.end());
+    ASSERT_EQ(run(video_args).code, 0);
+    ASSERT_EQ(run(image_args).code, 0);
+    const std::string decode = "ffmpeg -v error -y -i '" + (folder / "v.mp4").string() +
+                               "' -vf scale=in_color_matrix=bt709:in_range=tv '" +
+                               (folder / "d%02d.png").string() + "' 2>&1";
+    ASSERT_EQ(std::system(decode.c_str()), 0);
+    for (int k = 0; k < 4; ++k) {
+        char decoded[16], picture[16];
+        std::snprintf(decoded, sizeof decoded, "d%02d.png", k + 1);  // ffmpeg counts from 1
+        std::snprintf(picture, sizeof picture, "f%02d.png", k);
+        std::string error;
+        const auto video = read_png((folder / decoded).string(), error);
+        const auto image = read_png((folder / picture).string(), error);
+        ASSERT_TRUE(video && image) << error;
+        // Lossless H.264 still halves the chroma resolution: about 1.5 levels on average.
+        EXPECT_LT(compare_images(*image, *video, 8).mean, 2.0) << "frame " << k;
+    }
 }
 
 TEST(VerbRender, MissingFfmpegIsAClearError) {

@@ -1,0 +1,103 @@
+// What the cheaper ways of drawing frames may and may not change: pipelined sequences give the
+// very pictures single renders give; the player's reused shadow map follows a moved light at once
+// and is never older than one frame.
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+
+#include "render/image.h"
+#include "render/lights.h"
+#include "render/reference_images.h"
+#include "render/renderer.h"
+#include "render/test_scene.h"
+
+namespace mien {
+namespace {
+
+using testing::small_still;
+
+struct Scene {
+    HeadlessRenderer& renderer = testing::shared_renderer();
+    FaceModel bust = testing::make_test_bust();
+    Pose rest = rest_pose(bust);
+    Pose posed = testing::make_test_bust_pose(bust);
+    StillOptions options = small_still(ViewPreset::three_quarter_left);
+    Camera camera;
+    Lights lights;
+
+    explicit Scene(const RenderQuality& quality) {
+        options.samples = 1;
+        options.supersample = 1;
+        renderer.set_model(bust);
+        renderer.renderer().set_quality(quality);
+        camera = frame_view(renderer.renderer().framing_bounds(), options.view, 1.0f);
+        lights = studio_lights(camera);
+    }
+    ~Scene() { renderer.renderer().set_quality(RenderQuality::still()); }
+
+    Image single(const Pose& pose, const Lights& l) {
+        EXPECT_TRUE(renderer.set_pose(pose));
+        return renderer.render(options, camera, l);
+    }
+};
+
+bool identical(const Image& a, const Image& b) {
+    return a.width == b.width && a.height == b.height && a.rgba == b.rgba;
+}
+
+TEST(PipelinedFrames, AreTheSinglePicturesInOrder) {
+    Scene scene(RenderQuality::motion());
+    const Image rest = scene.single(scene.rest, scene.lights);
+    const Image posed = scene.single(scene.posed, scene.lights);
+    ASSERT_FALSE(identical(rest, posed));
+
+    const Pose* poses[] = {&scene.rest, &scene.posed, &scene.posed, &scene.rest};
+    std::vector<Image> frames;
+    for (const Pose* pose : poses) {
+        ASSERT_TRUE(scene.renderer.set_pose(*pose));
+        if (auto previous = scene.renderer.render_next(scene.options, scene.camera, scene.lights))
+            frames.push_back(std::move(*previous));
+        else
+            EXPECT_TRUE(frames.empty()) << "only the first call has no frame to give back";
+    }
+    auto last = scene.renderer.finish_sequence();
+    ASSERT_TRUE(last);
+    frames.push_back(std::move(*last));
+    EXPECT_FALSE(scene.renderer.finish_sequence()) << "the sequence has ended";
+    ASSERT_EQ(frames.size(), 4u);
+    EXPECT_TRUE(identical(frames[0], rest));
+    EXPECT_TRUE(identical(frames[1], posed));
+    EXPECT_TRUE(identical(frames[2], posed));
+    EXPECT_TRUE(identical(frames[3], rest));
+}
+
+TEST(InteractiveQuality, ReusesTheShadowForOneFrameOnly) {
+    Scene motion(RenderQuality::motion());
+    const Image posed_fresh = motion.single(motion.posed, motion.lights);
+    const Image rest_fresh = motion.single(motion.rest, motion.lights);
+
+    Scene interactive(RenderQuality::interactive());
+    const Image first = interactive.single(interactive.rest, interactive.lights);
+    EXPECT_TRUE(identical(first, rest_fresh)) << "the first frame draws its own shadow";
+    // The next frame may keep the rest pose's shadow map; the one after must not.
+    const Image second = interactive.single(interactive.posed, interactive.lights);
+    EXPECT_FALSE(identical(second, posed_fresh)) << "the shadow map was not reused";
+    const Image third = interactive.single(interactive.posed, interactive.lights);
+    EXPECT_TRUE(identical(third, posed_fresh)) << "a shadow older than one frame was shown";
+}
+
+TEST(InteractiveQuality, AMovedLightGetsItsShadowAtOnce) {
+    Scene motion(RenderQuality::motion());
+    Lights moved = motion.lights;
+    moved.key.towards_light = glm::normalize(moved.key.towards_light + glm::vec3(0.6f, 0, 0));
+    const Image moved_fresh = motion.single(motion.rest, moved);
+
+    Scene interactive(RenderQuality::interactive());
+    interactive.single(interactive.rest, interactive.lights);
+    const Image lit =
+        interactive.single(interactive.rest, moved);  // would reuse, but the light moved
+    EXPECT_TRUE(identical(lit, moved_fresh));
+}
+
+}  // namespace
+}  // namespace mien
