@@ -25,6 +25,7 @@ add_library(mien_render STATIC
   shaders.cpp
   texture.cpp
   video_encoder.cpp
+  yuv420.cpp
 )
 target_include_directories(mien_render PUBLIC ${MIEN_SOURCE_ROOT}/src)
 # glvnd's libOpenGL exports every core entry point and libEGL makes the context: no loader.

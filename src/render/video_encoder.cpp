@@ -18,6 +18,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "render/yuv420.h"
+
 extern char** environ;
 
 namespace mien {
@@ -51,7 +53,7 @@ std::vector<std::string> ffmpeg_arguments(const VideoOptions& options, const std
         "-f",
         "rawvideo",
         "-pix_fmt",
-        "rgba",
+        "yuv420p",
         "-video_size",
         std::to_string(options.width) + "x" + std::to_string(options.height),
         "-framerate",
@@ -67,11 +69,10 @@ std::vector<std::string> ffmpeg_arguments(const VideoOptions& options, const std
         args.insert(args.end(), {"-i", *options.audio_path});
     }
     args.insert(args.end(), {"-map", "0:v:0"});
-    // RGB to YUV with HD's matrix (BT.709, limited range), and the file says so: players read
-    // untagged HD video as BT.709, but swscale's default matrix is SD's, which shifts skin hues.
-    args.insert(args.end(),
-                {"-vf", "scale=out_color_matrix=bt709:out_range=tv", "-colorspace", "bt709",
-                 "-color_primaries", "bt709", "-color_trc", "bt709", "-color_range", "tv"});
+    // The frames come converted (render/yuv420.h: BT.709, limited range), and the file says so:
+    // players read untagged HD video as BT.709 anyway.
+    args.insert(args.end(), {"-colorspace", "bt709", "-color_primaries", "bt709", "-color_trc",
+                             "bt709", "-color_range", "tv"});
     if (audio)
         args.insert(args.end(), {"-map", "1:a:0"});
     if (lowercase_extension(options.path) == ".webm") {
@@ -133,6 +134,7 @@ struct VideoEncoder::Shared {
     std::mutex mutex;
     std::condition_variable changed;
     std::deque<Image> queue;
+    std::vector<std::uint8_t> planes;  // the frame being written, converted (writer thread only)
     bool closing = false;
     bool failed = false;
     bool finished = false;
@@ -150,7 +152,8 @@ struct VideoEncoder::Shared {
                 queue.pop_front();
             }
             changed.notify_all();
-            if (!write_all(frame.rgba.data(), frame.rgba.size())) {
+            rgba_to_yuv420(frame, planes);
+            if (!write_all(planes.data(), planes.size())) {
                 std::lock_guard lock(mutex);
                 failed = true;
                 queue.clear();
@@ -186,6 +189,11 @@ struct VideoEncoder::Shared {
 };
 
 std::unique_ptr<VideoEncoder> VideoEncoder::open(const VideoOptions& options, std::string& error) {
+    if (options.width <= 0 || options.height <= 0 || options.width % 2 || options.height % 2) {
+        error = "a video needs an even width and height, not " + std::to_string(options.width) +
+                "x" + std::to_string(options.height);
+        return nullptr;
+    }
     const auto program = find_program(options.ffmpeg);
     if (!program) {
         error = "cannot find the program '" + options.ffmpeg +

@@ -6,9 +6,10 @@
 
 #include "render/image.h"
 
-// Frames to a video file through the ffmpeg program (Debian's ffmpeg binary): raw RGBA frames are
-// piped into its standard input while a second thread feeds the pipe, so rendering the next frame
-// overlaps ffmpeg's encoding of the last. An audio file, when given, is muxed in.
+// Frames to a video file through the ffmpeg program (Debian's ffmpeg binary): a second thread
+// converts each frame to yuv420p (render/yuv420.h) and pipes it into ffmpeg's standard input, so
+// rendering the next frame overlaps converting and encoding the last. An audio file, when given,
+// is muxed in.
 namespace mien {
 
 struct VideoOptions {
@@ -32,7 +33,8 @@ std::optional<std::string> find_program(const std::string& name);
 
 class VideoEncoder {
   public:
-    // Starts ffmpeg. nullptr with `error` set when ffmpeg is missing or cannot be started.
+    // Starts ffmpeg. nullptr with `error` set when ffmpeg is missing or cannot be started, or the
+    // size is odd (yuv420p halves both).
     static std::unique_ptr<VideoEncoder> open(const VideoOptions& options, std::string& error);
     ~VideoEncoder();  // abandons an unfinished video (kills ffmpeg, removes the file)
     VideoEncoder(const VideoEncoder&) = delete;
