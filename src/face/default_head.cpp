@@ -30,15 +30,81 @@ vec3 mix(vec3 a, vec3 b, float t) {
 
 constexpr float kAxisZ = -0.050f;   // the vertical axis the rays leave from
 constexpr float kSphereY = 0.028f;  // above this height rows become elevations
-// Even, so the midline is a column. The warp concentrates them on the face, where they are as
-// close as 160 columns under a weaker warp (0.56) were; the back of the head gets fewer.
-constexpr int kColumns = 136;
-constexpr float kColumnWarp = 0.63f;
+// How finely the head is sampled. Only counts and spacings live here: the shape, the slit
+// heights and the landmark rules are shared, so both details are the same head.
+struct Density {
+    // The template's columns: even, so the midline is a column. The warp concentrates them on
+    // the face; the back of the head gets fewer.
+    int columns = 0;
+    float column_warp = 0.0f;
+    // Every stride-th template column is kept (and the slits' corners and middles).
+    int column_stride = 1;
+    // Row spacing (metres) on the neck, from the neck to the mouth slit, from the mouth slit to
+    // the eye slit and from the eye slit to the cranium; then the cranium's elevation rows.
+    float neck_step = 0.0f, lower_face_step = 0.0f, mid_face_step = 0.0f, upper_face_step = 0.0f;
+    int cranium_rows = 0;
+    int ear_rings = 0, ear_segments = 0;
+    int eye_segments = 0, eye_sclera_rings = 0;
+    int teeth_per_tooth = 0, teeth_section = 0;
+    int tongue_rings = 0, tongue_segments = 0;
+    int cavity_rings = 0, cavity_segments = 0;
+};
 
-// Azimuth of column j (0 = straight back; kColumns/2 = the midline in front; increasing toward +X).
-float column_azimuth(int j) {
-    const float s = 2.0f * kPi * static_cast<float>(j) / kColumns - kPi;
-    return s - kColumnWarp * std::sin(s);
+// The full head's columns are as close over the face as 160 columns under a weaker warp (0.56)
+// were.
+constexpr Density kFullDensity{
+    .columns = 136,
+    .column_warp = 0.63f,
+    .column_stride = 1,
+    .neck_step = 0.0120f,
+    .lower_face_step = 0.0023f,
+    .mid_face_step = 0.0022f,
+    .upper_face_step = 0.0022f,
+    .cranium_rows = 16,
+    .ear_rings = 10,
+    .ear_segments = 32,
+    .eye_segments = 32,
+    .eye_sclera_rings = 8,
+    .teeth_per_tooth = 6,
+    .teeth_section = 12,
+    .tongue_rings = 20,
+    .tongue_segments = 32,
+    .cavity_rings = 18,
+    .cavity_segments = 36,
+};
+// Half the columns of the same template (so every kept node, slit corner and lid centre is
+// where the full head has it) but the face's rows unchanged: the nose tip, lips and chin
+// landmarks are the most forward row nodes on the midline, and the lids and lips need their
+// rows to bend when they close. Fewer rows only over the cranium, whose curve is gentle.
+constexpr Density kLightDensity{
+    .columns = 136,
+    .column_warp = 0.63f,
+    .column_stride = 2,
+    .neck_step = 0.0120f,
+    .lower_face_step = 0.0023f,
+    .mid_face_step = 0.0022f,
+    .upper_face_step = 0.0022f,
+    .cranium_rows = 12,
+    .ear_rings = 8,
+    .ear_segments = 20,
+    .eye_segments = 20,
+    .eye_sclera_rings = 8,
+    .teeth_per_tooth = 4,
+    .teeth_section = 8,
+    .tongue_rings = 12,
+    .tongue_segments = 20,
+    .cavity_rings = 12,
+    .cavity_segments = 24,
+};
+
+const Density& density_of(HeadDetail detail) {
+    return detail == HeadDetail::light ? kLightDensity : kFullDensity;
+}
+
+// Azimuth of column j (0 = straight back; columns/2 = the midline in front; increasing toward +X).
+float column_azimuth(const Density& d, int j) {
+    const float s = 2.0f * kPi * static_cast<float>(j) / d.columns - kPi;
+    return s - d.column_warp * std::sin(s);
 }
 
 struct Row {
@@ -51,7 +117,7 @@ struct Row {
 constexpr float kEyeSlitY = -0.0025f;
 constexpr float kMouthSlitY = head::kMouthY;
 
-std::vector<Row> make_rows() {
+std::vector<Row> make_rows(const Density& d) {
     std::vector<Row> rows;
     auto add_range = [&](float from, float to, float step) {
         const int n = std::max(1, static_cast<int>(std::lround((to - from) / step)));
@@ -60,11 +126,11 @@ std::vector<Row> make_rows() {
     };
     // The neck is coarse and the cranium coarser than the face: the rows under the chin are
     // respaced along the surface anyway (build_skin_surface), densest toward the chin.
-    add_range(head::kNeckBottomY, -0.140f, 0.0120f);
-    add_range(-0.140f, kMouthSlitY, 0.0023f);
-    add_range(kMouthSlitY, kEyeSlitY, 0.0022f);
-    add_range(kEyeSlitY, kSphereY, 0.0022f);
-    const int n_sphere = 16;
+    add_range(head::kNeckBottomY, -0.140f, d.neck_step);
+    add_range(-0.140f, kMouthSlitY, d.lower_face_step);
+    add_range(kMouthSlitY, kEyeSlitY, d.mid_face_step);
+    add_range(kEyeSlitY, kSphereY, d.upper_face_step);
+    const int n_sphere = d.cranium_rows;
     for (int i = 0; i < n_sphere; ++i) {
         const float e = (0.5f * kPi - 0.045f) * i / (n_sphere - 1);
         rows.push_back({true, kSphereY, e});
@@ -79,10 +145,11 @@ int find_row(const std::vector<Row>& rows, float y) {
     return -1;
 }
 
-int nearest_column(float azimuth) {
+int nearest_column(const Density& d, float azimuth) {
     int best = 0;
-    for (int j = 0; j < kColumns; ++j)
-        if (std::fabs(column_azimuth(j) - azimuth) < std::fabs(column_azimuth(best) - azimuth))
+    for (int j = 0; j < d.columns; ++j)
+        if (std::fabs(column_azimuth(d, j) - azimuth) <
+            std::fabs(column_azimuth(d, best) - azimuth))
             best = j;
     return best;
 }
@@ -122,6 +189,7 @@ vec3 ray_direction(const Row& row, float azimuth) {
 struct Slit {
     int row = 0;
     int first = 0, last = 0;  // corner columns (shared by both sides)
+    int middle = 0;           // the column of the lid centre or the stomion
     float azimuth_first = 0.0f, azimuth_last = 0.0f;
     // Parameter across the slit, 0 at `first`, 1 at `last`.
     float across(float azimuth) const {
@@ -180,6 +248,8 @@ struct SkinTemplate {
 
 struct SkinBuild {
     MeshPart part;
+    std::vector<float> azimuth;    // of each kept column
+    int midline = 0;               // the kept column straight ahead
     std::vector<SlitShape> slits;  // left eye, right eye, mouth
     std::vector<SkinTemplate::SlitIds> slit_ids;
     std::vector<std::vector<std::uint32_t>> node;
@@ -217,9 +287,9 @@ vec3 place_node(const HeadSculpt& sculpt, const std::vector<SlitShape>& shapes, 
     return project(sculpt, ray_origin(bent), ray_direction(bent, azimuth));
 }
 
-SkinBuild build_skin_surface(const HeadSculpt& sculpt) {
+SkinBuild build_skin_surface(const HeadSculpt& sculpt, const Density& d) {
     SkinBuild b;
-    b.rows = make_rows();
+    b.rows = make_rows(d);
     const int n_rows = static_cast<int>(b.rows.size());
     b.part.name = "skin";
     b.part.kind = PartKind::skin;
@@ -230,13 +300,13 @@ SkinBuild build_skin_surface(const HeadSculpt& sculpt) {
     const int mouth_row = find_row(b.rows, kMouthSlitY);
     for (int side : {+1, -1}) {  // subject's left eye (+X), then right
         SlitShape e;
-        const int inner = nearest_column(side * azimuth_of(head::kEyeInnerX, 0.006f));
-        const int outer = nearest_column(side * azimuth_of(head::kEyeOuterX, -0.004f));
+        const int inner = nearest_column(d, side * azimuth_of(head::kEyeInnerX, 0.006f));
+        const int outer = nearest_column(d, side * azimuth_of(head::kEyeOuterX, -0.004f));
         e.slit.row = eye_row;
         e.slit.first = std::min(inner, outer);
         e.slit.last = std::max(inner, outer);
-        e.slit.azimuth_first = column_azimuth(e.slit.first);
-        e.slit.azimuth_last = column_azimuth(e.slit.last);
+        e.slit.azimuth_first = column_azimuth(d, e.slit.first);
+        e.slit.azimuth_last = column_azimuth(d, e.slit.last);
         // `first` is the corner with the smaller azimuth: inner for the left eye, outer for the
         // right.
         const bool first_is_inner = side > 0;
@@ -255,10 +325,10 @@ SkinBuild build_skin_surface(const HeadSculpt& sculpt) {
         SlitShape m;
         const float a = azimuth_of(head::kMouthCornerX, 0.017f);
         m.slit.row = mouth_row;
-        m.slit.first = nearest_column(-a);
-        m.slit.last = nearest_column(a);
-        m.slit.azimuth_first = column_azimuth(m.slit.first);
-        m.slit.azimuth_last = column_azimuth(m.slit.last);
+        m.slit.first = nearest_column(d, -a);
+        m.slit.last = nearest_column(d, a);
+        m.slit.azimuth_first = column_azimuth(d, m.slit.first);
+        m.slit.azimuth_last = column_azimuth(d, m.slit.last);
         m.y_first = m.y_last = head::kMouthCornerY;
         m.y_middle = kMouthSlitY;
         m.open_up = 0.00015f;  // a hair's gap: the lips are two surfaces that the rig presses
@@ -269,12 +339,37 @@ SkinBuild build_skin_surface(const HeadSculpt& sculpt) {
         m.row_y = kMouthSlitY;
         b.slits.push_back(m);
     }
+    for (SlitShape& s : b.slits)
+        s.slit.middle = s.slit.first + (s.slit.last - s.slit.first + 1) / 2;
 
-    b.node.assign(n_rows, std::vector<std::uint32_t>(kColumns));
+    // Every detail keeps the slits' corners and middles, so the slits, the lid centres and the
+    // stomion are the same template nodes (and the same landmarks) whatever the detail.
+    std::vector<int> kept;
+    for (int j = 0; j < d.columns; ++j) {
+        bool keep = j % d.column_stride == 0;
+        for (const SlitShape& s : b.slits)
+            keep = keep || j == s.slit.first || j == s.slit.last || j == s.slit.middle;
+        if (keep) {
+            kept.push_back(j);
+            b.azimuth.push_back(column_azimuth(d, j));
+        }
+    }
+    auto kept_index = [&](int j) {
+        return static_cast<int>(std::find(kept.begin(), kept.end(), j) - kept.begin());
+    };
+    for (SlitShape& s : b.slits) {
+        s.slit.first = kept_index(s.slit.first);
+        s.slit.last = kept_index(s.slit.last);
+        s.slit.middle = kept_index(s.slit.middle);
+    }
+    b.midline = kept_index(d.columns / 2);
+    const int n_columns = static_cast<int>(kept.size());
+
+    b.node.assign(n_rows, std::vector<std::uint32_t>(n_columns));
     for (int r = 0; r < n_rows; ++r) {
-        for (int j = 0; j < kColumns; ++j) {
+        for (int j = 0; j < n_columns; ++j) {
             b.node[r][j] =
-                add_vertex(b.part, place_node(sculpt, b.slits, b.rows[r], column_azimuth(j), 0));
+                add_vertex(b.part, place_node(sculpt, b.slits, b.rows[r], b.azimuth[j], 0));
         }
     }
     // Below the lips, horizontal rays meet the underside of the chin and jaw at a grazing angle:
@@ -284,7 +379,7 @@ SkinBuild build_skin_surface(const HeadSculpt& sculpt) {
         int first = 0;
         while (first < n_rows && !b.rows[first].spherical && b.rows[first].y < -0.092f)
             ++first;
-        for (int j = 0; j < kColumns; ++j) {
+        for (int j = 0; j < n_columns; ++j) {
             std::vector<vec3> run;
             for (int r = 0; r <= first; ++r)
                 run.push_back(b.part.positions[b.node[r][j]]);
@@ -318,10 +413,10 @@ SkinBuild build_skin_surface(const HeadSculpt& sculpt) {
         if (row.spherical || row.y < -0.056f || row.y > 0.014f)
             continue;
         const float reach = 0.27f;  // radians of azimuth: past the nose wings, short of the eyes
-        const int mid = kColumns / 2;
+        const int mid = b.midline;
         for (int side : {+1, -1}) {
             int last = mid;
-            while (std::fabs(column_azimuth(last + side)) < reach)
+            while (std::fabs(b.azimuth[last + side]) < reach)
                 last += side;
             const int n = std::abs(last - mid);
             if (n < 3)
@@ -357,7 +452,7 @@ SkinBuild build_skin_surface(const HeadSculpt& sculpt) {
                 ids.lower.push_back(b.node[s.slit.row][j]);
                 continue;
             }
-            const float az = column_azimuth(j);
+            const float az = b.azimuth[j];
             b.part.positions[b.node[s.slit.row][j]] =
                 place_node(sculpt, b.slits, b.rows[s.slit.row], az, +1);
             ids.upper.push_back(b.node[s.slit.row][j]);
@@ -377,24 +472,24 @@ SkinBuild build_skin_surface(const HeadSculpt& sculpt) {
         return b.node[r][j];
     };
     for (int r = 0; r + 1 < n_rows; ++r) {
-        for (int j = 0; j < kColumns; ++j) {
-            const int k = (j + 1) % kColumns;
+        for (int j = 0; j < n_columns; ++j) {
+            const int k = (j + 1) % n_columns;
             add_quad(b.part, b.node[r][j], b.node[r][k], lower_copy(r + 1, k),
                      lower_copy(r + 1, j));
         }
     }
     // Poles: the crown and the bottom of the neck.
     vec3 top(0.0f), bottom(0.0f);
-    for (int j = 0; j < kColumns; ++j) {
+    for (int j = 0; j < n_columns; ++j) {
         top += b.part.positions[b.node[n_rows - 1][j]];
         bottom += b.part.positions[b.node[0][j]];
     }
-    top /= static_cast<float>(kColumns);
-    bottom /= static_cast<float>(kColumns);
+    top /= static_cast<float>(n_columns);
+    bottom /= static_cast<float>(n_columns);
     b.top = add_vertex(b.part, project(sculpt, vec3(0.0f, kSphereY, kAxisZ), vec3(0, 1, 0)));
     b.bottom = add_vertex(b.part, bottom);
-    for (int j = 0; j < kColumns; ++j) {
-        const int k = (j + 1) % kColumns;
+    for (int j = 0; j < n_columns; ++j) {
+        const int k = (j + 1) % n_columns;
         b.part.indices.insert(b.part.indices.end(),
                               {b.node[n_rows - 1][j], b.node[n_rows - 1][k], b.top});
         b.part.indices.insert(b.part.indices.end(), {b.node[0][k], b.node[0][j], b.bottom});
@@ -488,7 +583,7 @@ void add_inner_lips(SkinBuild& b, int slit_index) {
 // Ears: closed shells (a front with helix rim, antihelix and concha; a domed back) whose front
 // edge sinks into the side of the head.
 
-void add_ear(const HeadSculpt& sculpt, MeshPart& part, float side) {
+void add_ear(const HeadSculpt& sculpt, const Density& d, MeshPart& part, float side) {
     const float y_centre = -0.010f;
     const float z_front = -0.060f;
     const vec3 head_side = project(sculpt, vec3(0.0f, y_centre, z_front), vec3(side, 0.0f, 0.0f));
@@ -502,7 +597,7 @@ void add_ear(const HeadSculpt& sculpt, MeshPart& part, float side) {
         back = -back;
     const vec3 centre = head_side - 0.0035f * outward + 0.0150f * plane_back;
 
-    constexpr int kRings = 10, kSegments = 32;
+    const int rings = d.ear_rings, segments = d.ear_segments;
     auto outline = [](float t, float& a, float& b) {
         const float c = std::cos(t), s = std::sin(t);
         b = 0.031f * s;
@@ -530,14 +625,14 @@ void add_ear(const HeadSculpt& sculpt, MeshPart& part, float side) {
     };
     const std::uint32_t front_centre = add_vertex(part, place(0.0f, 0.0f, true));
     const std::uint32_t back_centre = add_vertex(part, place(0.0f, 0.0f, false));
-    std::vector<std::uint32_t> front(kRings * kSegments), rear(kRings * kSegments);
-    for (int i = 1; i <= kRings; ++i) {
-        const float s = static_cast<float>(i) / kRings;
-        for (int k = 0; k < kSegments; ++k) {
-            const float t = 2.0f * kPi * k / kSegments;
-            const std::size_t at = static_cast<std::size_t>((i - 1) * kSegments + k);
+    std::vector<std::uint32_t> front(rings * segments), rear(rings * segments);
+    for (int i = 1; i <= rings; ++i) {
+        const float s = static_cast<float>(i) / rings;
+        for (int k = 0; k < segments; ++k) {
+            const float t = 2.0f * kPi * k / segments;
+            const std::size_t at = static_cast<std::size_t>((i - 1) * segments + k);
             front[at] = add_vertex(part, place(s, t, true));
-            rear[at] = i == kRings ? front[at] : add_vertex(part, place(s, t, false));
+            rear[at] = i == rings ? front[at] : add_vertex(part, place(s, t, false));
         }
     }
     // Triangles wound so the front faces `outward` and the back faces the head.
@@ -548,13 +643,13 @@ void add_ear(const HeadSculpt& sculpt, MeshPart& part, float side) {
         else
             part.indices.insert(part.indices.end(), {a, c, b});
     };
-    for (int k = 0; k < kSegments; ++k) {
-        const int k1 = (k + 1) % kSegments;
+    for (int k = 0; k < segments; ++k) {
+        const int k1 = (k + 1) % segments;
         tri(front_centre, front[k], front[k1], true);
         tri(back_centre, rear[k1], rear[k], true == false);
-        for (int i = 0; i + 1 < kRings; ++i) {
-            const auto a = static_cast<std::size_t>(i * kSegments);
-            const auto c = static_cast<std::size_t>((i + 1) * kSegments);
+        for (int i = 0; i + 1 < rings; ++i) {
+            const auto a = static_cast<std::size_t>(i * segments);
+            const auto c = static_cast<std::size_t>((i + 1) * segments);
             tri(front[a + k], front[c + k], front[c + k1], true);
             tri(front[a + k], front[c + k1], front[a + k1], true);
             tri(rear[a + k], rear[c + k1], rear[c + k], false);
@@ -623,7 +718,7 @@ void colour_skin(MeshPart& skin, std::size_t face_vertices) {
 // ---------------------------------------------------------------------------------------------
 // Eyeballs: a sphere with its pole on +Z; duplicated rings make the iris and pupil edges crisp.
 
-MeshPart make_eye(float side) {
+MeshPart make_eye(const Density& density, float side) {
     MeshPart eye;
     eye.name = side > 0 ? "eye_left" : "eye_right";
     eye.kind = side > 0 ? PartKind::eye_left : PartKind::eye_right;
@@ -642,16 +737,17 @@ MeshPart make_eye(float side) {
         rings.push_back(pupil * i / 2), colour_of.push_back(0);
     for (int i = 0; i <= 3; ++i)
         rings.push_back(pupil + (iris - pupil) * i / 3), colour_of.push_back(1);
-    for (int i = 0; i <= 8; ++i)
-        rings.push_back(iris + (kPi - iris) * i / 8), colour_of.push_back(2);
+    const int sclera_rings = density.eye_sclera_rings;
+    for (int i = 0; i <= sclera_rings; ++i)
+        rings.push_back(iris + (kPi - iris) * i / sclera_rings), colour_of.push_back(2);
     const vec3 sclera(0.86f, 0.83f, 0.80f), iris_colour(0.22f, 0.14f, 0.08f),
         pupil_colour(0.02f, 0.02f, 0.02f);
-    constexpr int kSegments = 32;
+    const int segments = density.eye_segments;
     for (std::size_t r = 0; r < rings.size(); ++r) {
         const float a = rings[r];
-        const int n = (r == 0 || r + 1 == rings.size()) ? 1 : kSegments;
+        const int n = (r == 0 || r + 1 == rings.size()) ? 1 : segments;
         for (int k = 0; k < n; ++k) {
-            const float phi = 2.0f * kPi * k / kSegments;
+            const float phi = 2.0f * kPi * k / segments;
             vec3 d(std::sin(a) * std::cos(phi), std::sin(a) * std::sin(phi), std::cos(a));
             // The cornea bulges slightly in front of the iris.
             const float bulge = a < iris ? 0.0005f * (1.0f - a / iris) : 0.0f;
@@ -665,13 +761,13 @@ MeshPart make_eye(float side) {
     }
     // Faces: ring r has start index s(r); the first and last rings are single poles.
     auto start = [&](std::size_t r) -> std::uint32_t {
-        return r == 0 ? 0u : static_cast<std::uint32_t>(1 + (r - 1) * kSegments);
+        return r == 0 ? 0u : static_cast<std::uint32_t>(1 + (r - 1) * segments);
     };
     const std::uint32_t last = static_cast<std::uint32_t>(eye.positions.size() - 1);
     for (std::size_t r = 0; r + 1 < rings.size(); ++r) {
-        for (int k = 0; k < kSegments; ++k) {
+        for (int k = 0; k < segments; ++k) {
             const auto k0 = static_cast<std::uint32_t>(k),
-                       k1 = static_cast<std::uint32_t>((k + 1) % kSegments);
+                       k1 = static_cast<std::uint32_t>((k + 1) % segments);
             if (r == 0) {
                 eye.indices.insert(eye.indices.end(), {0u, start(1) + k0, start(1) + k1});
             } else if (r + 2 == rings.size()) {
@@ -689,7 +785,7 @@ MeshPart make_eye(float side) {
 // ---------------------------------------------------------------------------------------------
 // Teeth: a rounded band swept along a parabolic arch, notched between teeth, with a gum strip.
 
-MeshPart make_teeth(bool upper) {
+MeshPart make_teeth(const Density& density, bool upper) {
     MeshPart teeth;
     teeth.name = upper ? "teeth_upper" : "teeth_lower";
     teeth.kind = upper ? PartKind::teeth_upper : PartKind::teeth_lower;
@@ -704,7 +800,7 @@ MeshPart make_teeth(bool upper) {
     // Tooth widths from the midline back (incisors to second molar), scaled to the arch.
     const std::array<float, 7> widths{8.5f, 6.5f, 7.5f, 7.0f, 6.5f, 10.0f, 9.0f};
     const float width_sum = 55.0f;
-    constexpr int kPerTooth = 6, kSection = 12;
+    const int per_tooth = density.teeth_per_tooth, section = density.teeth_section;
     // Arch samples from the right end (w=-1) to the left end (w=+1).
     std::vector<float> ws;
     std::vector<float> notch;
@@ -714,9 +810,9 @@ MeshPart make_teeth(bool upper) {
             float before = 0.0f;
             for (int q = 0; q < tooth; ++q)
                 before += widths[q];
-            for (int s = 0; s < kPerTooth; ++s) {
-                const float f = side < 0 ? 1.0f - static_cast<float>(s) / kPerTooth
-                                         : static_cast<float>(s) / kPerTooth;
+            for (int s = 0; s < per_tooth; ++s) {
+                const float f = side < 0 ? 1.0f - static_cast<float>(s) / per_tooth
+                                         : static_cast<float>(s) / per_tooth;
                 const float along = (before + f * widths[tooth]) / width_sum;
                 ws.push_back(side * along);
                 notch.push_back(s == 0 ? 1.0f : 0.0f);
@@ -755,9 +851,9 @@ MeshPart make_teeth(bool upper) {
         const float crown = (y_edge - y_gum) * (1.0f - 0.25f * back);  // height
         const float squeeze = is_boundary(w) && std::fabs(w) < 0.999f ? 0.80f : 1.0f;
         const vec3 base = vec3(x, 0.0f, z) - 0.5f * thickness * out;
-        for (int k = 0; k < kSection; ++k) {
+        for (int k = 0; k < section; ++k) {
             // Rounded rectangle around the cross-section, counter-clockwise in (out, up).
-            const float a = 2.0f * kPi * k / kSection;
+            const float a = 2.0f * kPi * k / section;
             const float cu = std::cos(a), su = std::sin(a);
             const float sx = std::copysign(std::pow(std::fabs(cu), 0.5f), cu);
             const float sy = std::copysign(std::pow(std::fabs(su), 0.5f), su);
@@ -775,25 +871,25 @@ MeshPart make_teeth(bool upper) {
     }
     const int n = static_cast<int>(ws.size());
     for (int i = 0; i + 1 < n; ++i) {
-        for (int k = 0; k < kSection; ++k) {
-            const auto a = static_cast<std::uint32_t>(i * kSection + k);
-            const auto b = static_cast<std::uint32_t>(i * kSection + (k + 1) % kSection);
-            const auto c = static_cast<std::uint32_t>((i + 1) * kSection + (k + 1) % kSection);
-            const auto d = static_cast<std::uint32_t>((i + 1) * kSection + k);
+        for (int k = 0; k < section; ++k) {
+            const auto a = static_cast<std::uint32_t>(i * section + k);
+            const auto b = static_cast<std::uint32_t>(i * section + (k + 1) % section);
+            const auto c = static_cast<std::uint32_t>((i + 1) * section + (k + 1) % section);
+            const auto d = static_cast<std::uint32_t>((i + 1) * section + k);
             teeth.indices.insert(teeth.indices.end(), {a, b, c, a, c, d});
         }
     }
     // Cap the two ends with fans.
     for (int end : {0, n - 1}) {
         vec3 c(0.0f);
-        for (int k = 0; k < kSection; ++k)
-            c += teeth.positions[static_cast<std::size_t>(end * kSection + k)];
-        teeth.positions.push_back(c / static_cast<float>(kSection));
+        for (int k = 0; k < section; ++k)
+            c += teeth.positions[static_cast<std::size_t>(end * section + k)];
+        teeth.positions.push_back(c / static_cast<float>(section));
         teeth.colours.push_back(enamel);
         const auto centre = static_cast<std::uint32_t>(teeth.positions.size() - 1);
-        for (int k = 0; k < kSection; ++k) {
-            const auto a = static_cast<std::uint32_t>(end * kSection + k);
-            const auto b = static_cast<std::uint32_t>(end * kSection + (k + 1) % kSection);
+        for (int k = 0; k < section; ++k) {
+            const auto a = static_cast<std::uint32_t>(end * section + k);
+            const auto b = static_cast<std::uint32_t>(end * section + (k + 1) % section);
             if (end == 0)
                 teeth.indices.insert(teeth.indices.end(), {centre, b, a});
             else
@@ -837,7 +933,7 @@ void add_closed_surface(MeshPart& part, int rings, int segments, Shape shape, bo
     }
 }
 
-MeshPart make_tongue() {
+MeshPart make_tongue(const Density& density) {
     MeshPart tongue;
     tongue.name = "tongue";
     tongue.kind = PartKind::tongue;
@@ -846,7 +942,7 @@ MeshPart make_tongue() {
     // Its back rises to the level of the lower teeth's edges, so an open mouth shows it.
     const vec3 c(0.0f, -0.0752f, -0.0075f), r(0.0195f, 0.0062f, 0.0255f);
     add_closed_surface(
-        tongue, 20, 32,
+        tongue, density.tongue_rings, density.tongue_segments,
         [&](vec3 d) {
             vec3 p = c + d * r;
             // A shallow median groove on top; the tip narrows.
@@ -860,7 +956,7 @@ MeshPart make_tongue() {
     return tongue;
 }
 
-MeshPart make_mouth_cavity() {
+MeshPart make_mouth_cavity(const Density& density) {
     MeshPart cavity;
     cavity.name = "mouth_cavity";
     cavity.kind = PartKind::mouth_cavity;
@@ -873,7 +969,7 @@ MeshPart make_mouth_cavity() {
     // triangles face inward, since it is only ever seen from inside.
     const vec3 c(0.0f, -0.0690f, -0.0160f), r(0.0300f, 0.0230f, 0.0310f);
     add_closed_surface(
-        cavity, 18, 36,
+        cavity, density.cavity_rings, density.cavity_segments,
         [&](vec3 d) {
             auto f = [&](float s) {
                 const vec3 q = s * d;
@@ -908,17 +1004,18 @@ std::uint32_t nearest_vertex(const MeshPart& part, vec3 p, std::size_t limit) {
 
 }  // namespace
 
-DefaultHead build_default_head() {
+DefaultHead build_default_head(HeadDetail detail) {
+    const Density& d = density_of(detail);
     const HeadSculpt sculpt;
-    SkinBuild skin = build_skin_surface(sculpt);
+    SkinBuild skin = build_skin_surface(sculpt, d);
     const vec3 eye_left(head::kEyeX, 0.0f, 0.0f), eye_right(-head::kEyeX, 0.0f, 0.0f);
     add_lid_margins(skin, 0, eye_left);
     add_lid_margins(skin, 1, eye_right);
     const std::size_t inner_lips_first = skin.part.positions.size();
     add_inner_lips(skin, 2);
     const std::size_t face_vertices = skin.part.positions.size();
-    add_ear(sculpt, skin.part, 1.0f);
-    add_ear(sculpt, skin.part, -1.0f);
+    add_ear(sculpt, d, skin.part, 1.0f);
+    add_ear(sculpt, d, skin.part, -1.0f);
     colour_skin(skin.part, face_vertices);
     // The inner lips are wet mucosa, darker than the vermilion, fading into the mouth.
     for (std::size_t i = inner_lips_first; i < face_vertices; ++i) {
@@ -929,12 +1026,12 @@ DefaultHead build_default_head() {
     DefaultHead head;
     head.model.name = "mien default head";
     head.model.parts.push_back(std::move(skin.part));
-    head.model.parts.push_back(make_eye(1.0f));
-    head.model.parts.push_back(make_eye(-1.0f));
-    head.model.parts.push_back(make_teeth(true));
-    head.model.parts.push_back(make_teeth(false));
-    head.model.parts.push_back(make_tongue());
-    head.model.parts.push_back(make_mouth_cavity());
+    head.model.parts.push_back(make_eye(d, 1.0f));
+    head.model.parts.push_back(make_eye(d, -1.0f));
+    head.model.parts.push_back(make_teeth(d, true));
+    head.model.parts.push_back(make_teeth(d, false));
+    head.model.parts.push_back(make_tongue(d));
+    head.model.parts.push_back(make_mouth_cavity(d));
     for (MeshPart& p : head.model.parts) {
         compute_normals(p.positions, p.indices, p.normals);
         // Skin, eyes, teeth and tongue are shells looked at from outside; the cavity is seen
@@ -958,21 +1055,20 @@ DefaultHead build_default_head() {
     l[Landmark::eye_outer_left] = pos(le.upper.back());
     l[Landmark::eye_inner_right] = pos(re.upper.back());
     l[Landmark::eye_outer_right] = pos(re.upper.front());
-    (void)left_eye;
-    (void)right_eye;
     // Lid centres: the margin node in the middle column of each slit.
-    l[Landmark::lid_upper_left] = pos(le.upper[le.upper.size() / 2]);
-    l[Landmark::lid_lower_left] = pos(le.lower[le.lower.size() / 2]);
-    l[Landmark::lid_upper_right] = pos(re.upper[re.upper.size() / 2]);
-    l[Landmark::lid_lower_right] = pos(re.lower[re.lower.size() / 2]);
+    const auto le_mid = static_cast<std::size_t>(left_eye.slit.middle - left_eye.slit.first);
+    const auto re_mid = static_cast<std::size_t>(right_eye.slit.middle - right_eye.slit.first);
+    l[Landmark::lid_upper_left] = pos(le.upper[le_mid]);
+    l[Landmark::lid_lower_left] = pos(le.lower[le_mid]);
+    l[Landmark::lid_upper_right] = pos(re.upper[re_mid]);
+    l[Landmark::lid_lower_right] = pos(re.lower[re_mid]);
     l[Landmark::eye_centre_left] = eye_left;
     l[Landmark::eye_centre_right] = eye_right;
     l[Landmark::mouth_corner_left] = pos(mo.upper.back());
     l[Landmark::mouth_corner_right] = pos(mo.upper.front());
-    l[Landmark::stomion] =
-        0.5f * (pos(mo.upper[mo.upper.size() / 2]) + pos(mo.lower[mo.lower.size() / 2]));
-    (void)mouth;
-    const int mid = kColumns / 2;
+    const auto mo_mid = static_cast<std::size_t>(mouth.slit.middle - mouth.slit.first);
+    l[Landmark::stomion] = 0.5f * (pos(mo.upper[mo_mid]) + pos(mo.lower[mo_mid]));
+    const int mid = skin.midline;
     auto midline_max_z = [&](float y0, float y1) {
         vec3 best(0.0f, 0.0f, -1.0f);
         for (std::size_t r = 0; r < skin.rows.size(); ++r) {
@@ -1003,9 +1099,13 @@ DefaultHead build_default_head() {
     return head;
 }
 
-const DefaultHead& default_head() {
-    static const DefaultHead head = build_default_head();
-    return head;
+const DefaultHead& default_head(HeadDetail detail) {
+    if (detail == HeadDetail::light) {
+        static const DefaultHead light = build_default_head(HeadDetail::light);
+        return light;
+    }
+    static const DefaultHead full = build_default_head(HeadDetail::full);
+    return full;
 }
 
 }  // namespace mien

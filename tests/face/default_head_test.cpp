@@ -7,6 +7,9 @@
 #include <glm/geometric.hpp>
 
 #include "face/default_head.h"
+#include "face/face_rig.h"
+#include "face/rig_data.h"
+#include "facs/action_unit.h"
 
 namespace mien {
 namespace {
@@ -39,19 +42,40 @@ bool is_closed(const MeshPart& part) {
     return true;
 }
 
-TEST(DefaultHead, HasEveryPartAndAPlausibleTriangleCount) {
-    const FaceModel& model = default_head().model;
-    for (PartKind kind :
-         {PartKind::skin, PartKind::eye_left, PartKind::eye_right, PartKind::teeth_upper,
-          PartKind::teeth_lower, PartKind::tongue, PartKind::mouth_cavity}) {
-        EXPECT_FALSE(part_of(model, kind).indices.empty());
+// The tests that hold for the head at either detail.
+class DefaultHeadAt : public testing::TestWithParam<HeadDetail> {
+  protected:
+    const DefaultHead& head() const { return default_head(GetParam()); }
+};
+
+INSTANTIATE_TEST_SUITE_P(Details, DefaultHeadAt,
+                         testing::Values(HeadDetail::full, HeadDetail::light),
+                         [](const testing::TestParamInfo<HeadDetail>& detail) {
+                             return detail.param == HeadDetail::full ? "full" : "light";
+                         });
+
+TEST_P(DefaultHeadAt, HasEveryPartInOrderAndAPlausibleTriangleCount) {
+    const FaceModel& model = head().model;
+    const std::vector<PartKind> kinds{
+        PartKind::skin,        PartKind::eye_left, PartKind::eye_right,   PartKind::teeth_upper,
+        PartKind::teeth_lower, PartKind::tongue,   PartKind::mouth_cavity};
+    ASSERT_EQ(model.parts.size(), kinds.size());
+    for (std::size_t p = 0; p < kinds.size(); ++p) {
+        EXPECT_EQ(model.parts[p].kind, kinds[p]);
+        EXPECT_FALSE(model.parts[p].indices.empty());
     }
-    EXPECT_GE(model.triangle_count(), 20000u);
-    EXPECT_LE(model.triangle_count(), 60000u);
+    if (GetParam() == HeadDetail::full) {
+        EXPECT_GE(model.triangle_count(), 20000u);
+        EXPECT_LE(model.triangle_count(), 60000u);
+    } else {
+        // What the software rasteriser can draw while the face moves (docs/face.md).
+        EXPECT_GE(model.triangle_count(), 18000u);
+        EXPECT_LE(model.triangle_count(), 22000u);
+    }
 }
 
-TEST(DefaultHead, IndicesValidNoNaNsUnitNormals) {
-    for (const MeshPart& p : default_head().model.parts) {
+TEST_P(DefaultHeadAt, IndicesValidNoNaNsUnitNormals) {
+    for (const MeshPart& p : head().model.parts) {
         ASSERT_EQ(p.normals.size(), p.positions.size()) << p.name;
         ASSERT_EQ(p.indices.size() % 3, 0u);
         for (std::uint32_t i : p.indices)
@@ -64,18 +88,18 @@ TEST(DefaultHead, IndicesValidNoNaNsUnitNormals) {
     }
 }
 
-TEST(DefaultHead, EyeballsTeethTongueAndCavityAreClosed) {
-    const FaceModel& model = default_head().model;
+TEST_P(DefaultHeadAt, EyeballsTeethTongueAndCavityAreClosed) {
+    const FaceModel& model = head().model;
     for (PartKind kind : {PartKind::eye_left, PartKind::eye_right, PartKind::teeth_upper,
                           PartKind::teeth_lower, PartKind::tongue, PartKind::mouth_cavity}) {
         EXPECT_TRUE(is_closed(part_of(model, kind))) << part_of(model, kind).name;
     }
 }
 
-TEST(DefaultHead, SkinNormalsPointOutward) {
+TEST_P(DefaultHeadAt, SkinNormalsPointOutward) {
     // Outward normals: at the nose tip, forehead and back of the head they point away from the
     // head's middle.
-    const MeshPart& skin = part_of(default_head().model, PartKind::skin);
+    const MeshPart& skin = part_of(head().model, PartKind::skin);
     const glm::vec3 middle(0.0f, 0.0f, -0.06f);
     int outward = 0, total = 0;
     for (std::size_t i = 0; i < skin.positions.size(); i += 7) {
@@ -89,9 +113,9 @@ TEST(DefaultHead, SkinNormalsPointOutward) {
     EXPECT_GT(outward, total * 98 / 100);
 }
 
-TEST(DefaultHead, IsDeterministic) {
-    const DefaultHead a = build_default_head();
-    const DefaultHead b = build_default_head();
+TEST_P(DefaultHeadAt, IsDeterministic) {
+    const DefaultHead a = build_default_head(GetParam());
+    const DefaultHead b = build_default_head(GetParam());
     ASSERT_EQ(a.model.parts.size(), b.model.parts.size());
     for (std::size_t p = 0; p < a.model.parts.size(); ++p) {
         EXPECT_EQ(a.model.parts[p].positions, b.model.parts[p].positions);
@@ -99,10 +123,9 @@ TEST(DefaultHead, IsDeterministic) {
     }
 }
 
-TEST(DefaultHead, FollowsFacialProportions) {
-    const DefaultHead& head = default_head();
-    const FaceLandmarks& l = head.landmarks;
-    const MeshPart& skin = part_of(head.model, PartKind::skin);
+TEST_P(DefaultHeadAt, FollowsFacialProportions) {
+    const FaceLandmarks& l = head().landmarks;
+    const MeshPart& skin = part_of(head().model, PartKind::skin);
     float top = -1.0f;
     for (const glm::vec3& p : skin.positions)
         top = std::max(top, p.y);
@@ -122,9 +145,8 @@ TEST(DefaultHead, FollowsFacialProportions) {
         EXPECT_LE(p.z, l[Landmark::nose_tip].z + 1e-6f);
 }
 
-TEST(DefaultHead, SlitsAreRealEdgesAndTheFrameIsUpright) {
-    const DefaultHead& head = default_head();
-    const FaceLandmarks& l = head.landmarks;
+TEST_P(DefaultHeadAt, SlitsAreRealEdgesAndTheFrameIsUpright) {
+    const FaceLandmarks& l = head().landmarks;
     // The eye is open at rest: its lid centres are apart; the lips touch but are two surfaces.
     EXPECT_GT(l[Landmark::lid_upper_left].y - l[Landmark::lid_lower_left].y, 0.007f);
     // The frame of the default head is the model's own (by construction of the frame's lean).
@@ -132,6 +154,116 @@ TEST(DefaultHead, SlitsAreRealEdgesAndTheFrameIsUpright) {
     EXPECT_NEAR(frame.scale, 0.063f, 1e-5f);
     EXPECT_NEAR(frame.axes[1].y, 1.0f, 1e-3f);
     EXPECT_NEAR(frame.axes[2].z, 1.0f, 1e-3f);
+}
+
+// The rig carried to the head by its landmarks, posed by `frame`.
+struct Posed {
+    FaceRig rig;
+    Pose pose;
+};
+
+Posed posed(const DefaultHead& head, const AuFrame& frame) {
+    EXPECT_TRUE(default_rig_data().ok());
+    Posed p{FaceRig::build(head.model, head.landmarks, default_rig_data().data), {}};
+    p.pose = make_pose(p.rig);
+    deform(p.rig, frame, p.pose);
+    return p;
+}
+
+AuFrame frame_of(std::initializer_list<int> aus) {
+    AuFrame f;
+    for (int au : aus)
+        f.set(au, Side::both, 1.0f);
+    return f;
+}
+
+// Whether a ray from p toward +Z meets one of the posed skin's triangles.
+bool covered_by_skin(const Posed& p, glm::vec3 q) {
+    const auto& ps = p.pose.positions[static_cast<std::size_t>(p.rig.skin_part)];
+    const auto& idx = p.rig.indices[static_cast<std::size_t>(p.rig.skin_part)];
+    for (std::size_t t = 0; t < idx.size(); t += 3) {
+        const glm::vec3 a = ps[idx[t]], b = ps[idx[t + 1]], c = ps[idx[t + 2]];
+        if (std::max({a.z, b.z, c.z}) < q.z)
+            continue;
+        if (std::min({a.x, b.x, c.x}) > q.x || std::max({a.x, b.x, c.x}) < q.x)
+            continue;
+        if (std::min({a.y, b.y, c.y}) > q.y || std::max({a.y, b.y, c.y}) < q.y)
+            continue;
+        const float d = (b.y - c.y) * (a.x - c.x) + (c.x - b.x) * (a.y - c.y);
+        if (std::fabs(d) < 1e-14f)
+            continue;
+        const float w0 = ((b.y - c.y) * (q.x - c.x) + (c.x - b.x) * (q.y - c.y)) / d;
+        const float w1 = ((c.y - a.y) * (q.x - c.x) + (a.x - c.x) * (q.y - c.y)) / d;
+        const float w2 = 1.0f - w0 - w1;
+        if (w0 < 0 || w1 < 0 || w2 < 0)
+            continue;
+        if (w0 * a.z + w1 * b.z + w2 * c.z > q.z)
+            return true;
+    }
+    return false;
+}
+
+// Front eyeball vertices no lid covers, seen from straight ahead.
+int visible_eyeball_vertices(const Posed& p) {
+    int visible = 0;
+    for (std::size_t part = 0; part < p.rig.kinds.size(); ++part) {
+        const PartKind kind = p.rig.kinds[part];
+        if (kind != PartKind::eye_left && kind != PartKind::eye_right)
+            continue;
+        const glm::vec3 centre = p.rig.eyes[kind == PartKind::eye_left ? 0 : 1].centre;
+        for (const glm::vec3& q : p.pose.positions[part])
+            if (q.z >= centre.z + 0.002f && !covered_by_skin(p, q))
+                ++visible;
+    }
+    return visible;
+}
+
+// Vertical gap between the lips at the midline, among skin vertices in front of the teeth.
+float lip_gap(const Posed& p) {
+    const auto& rest = p.rig.rest_positions[static_cast<std::size_t>(p.rig.skin_part)];
+    const auto& ps = p.pose.positions[static_cast<std::size_t>(p.rig.skin_part)];
+    const float st = p.rig.landmarks[Landmark::stomion].y;
+    float upper = 1.0f, lower = -1.0f;
+    for (std::size_t i = 0; i < rest.size(); ++i) {
+        if (std::fabs(rest[i].x) > 0.001f || rest[i].z < 0.02f || std::fabs(rest[i].y - st) > 0.01f)
+            continue;
+        if (rest[i].y >= st)
+            upper = std::min(upper, ps[i].y);
+        else
+            lower = std::max(lower, ps[i].y);
+    }
+    return upper - lower;
+}
+
+TEST_P(DefaultHeadAt, RigOpensTheMouthClosesTheLidsWithoutNaNs) {
+    const Posed open = posed(head(), frame_of({26, 27, 43}));
+    for (const auto& part : open.pose.positions)
+        for (const glm::vec3& q : part)
+            ASSERT_TRUE(std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z));
+    EXPECT_GT(lip_gap(open), 0.006f);
+    EXPECT_EQ(visible_eyeball_vertices(open), 0);
+
+    const Posed rest = posed(head(), AuFrame{});
+    EXPECT_GT(visible_eyeball_vertices(rest), 50);
+    EXPECT_GT(lip_gap(rest), 0.0f);
+    EXPECT_LT(lip_gap(rest), 0.0005f);
+    const float pressed = lip_gap(posed(head(), frame_of({24})));
+    EXPECT_LE(pressed, 0.00002f);
+    EXPECT_GT(pressed, -0.0005f);
+}
+
+TEST(LightHead, HasTheFullHeadsPartsAndLandmarks) {
+    const DefaultHead& full = default_head(HeadDetail::full);
+    const DefaultHead& light = default_head(HeadDetail::light);
+    ASSERT_EQ(light.model.parts.size(), full.model.parts.size());
+    for (std::size_t p = 0; p < full.model.parts.size(); ++p) {
+        EXPECT_EQ(light.model.parts[p].name, full.model.parts[p].name);
+        EXPECT_EQ(light.model.parts[p].kind, full.model.parts[p].kind);
+        EXPECT_LT(light.model.parts[p].indices.size(), full.model.parts[p].indices.size());
+    }
+    for (std::size_t i = 0; i < kLandmarkCount; ++i)
+        EXPECT_LT(glm::length(light.landmarks.position[i] - full.landmarks.position[i]), 0.001f)
+            << landmark_name(static_cast<Landmark>(i));
 }
 
 }  // namespace
