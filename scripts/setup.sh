@@ -14,6 +14,7 @@ packages=(
   googletest libgtest-dev libbenchmark-dev
   # run time: offscreen GL, video, a display for the player tests, real models for the tests
   libegl-mesa0 libgl1-mesa-dri ffmpeg xvfb xauth assimp-testmodels
+  xdotool x11-utils  # the player driven by real clicks and keys in its tests (xdpyinfo)
 )
 
 missing=()

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <ostream>
 #include <vector>
 
@@ -141,6 +142,15 @@ void handle_shortcuts(PlayerState& state) {
         state.show_help = !state.show_help;
 }
 
+// What a still face's picture depends on (its size is the target's).
+struct StillFrame {
+    AuFrame frame;
+    Camera camera;
+    Lights lights;
+    Background background;
+    friend bool operator==(const StillFrame&, const StillFrame&) = default;
+};
+
 struct FrameStatistics {
     std::vector<double> milliseconds;
     void report(std::ostream& out) const {
@@ -224,6 +234,7 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
         std::vector<Diagnostic> diagnostics;
         std::unique_ptr<Renderer> renderer = Renderer::create(diagnostics);
         std::unique_ptr<RenderTarget> still_target;  // multisampled, for a face at rest
+        std::optional<StillFrame> last_still;        // what still_target holds
         if (!renderer) {
             err << format_diagnostics(diagnostics);
             code = 4;
@@ -241,6 +252,12 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
                 out << "mien play: no sound (" << why_silent
                     << "); the face plays on its own clock\n";
             renderer->upload(session.model());
+            std::unique_ptr<Renderer> motion_renderer;
+            if (session.motion_model()) {
+                motion_renderer = Renderer::create(diagnostics);
+                if (motion_renderer)
+                    motion_renderer->upload(*session.motion_model());
+            }
 
             TransportPanel transport;
             TimelinePanel timeline;
@@ -364,25 +381,36 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
                 const bool moving = !options.screenshot_path &&
                                     (state.playing || io.MouseDown[0] || io.MouseDown[1] ||
                                      io.MouseDown[2] || io.MouseWheel != 0.0f);
-                renderer->set_quality(moving ? RenderQuality::interactive()
-                                             : RenderQuality::still());
-                renderer->update(session.pose_for(state.face_frame()));
-                const Camera camera =
-                    viewport_camera(state, renderer->framing_bounds(), view.aspect());
+                // A moving default head is drawn from its light version (HeadDetail::light).
+                const bool use_light_head = moving && motion_renderer;
+                Renderer& face = use_light_head ? *motion_renderer : *renderer;
+                face.set_quality(moving ? RenderQuality::interactive() : RenderQuality::still());
+                const AuFrame shown = state.face_frame();
+                face.update(use_light_head ? session.motion_pose_for(shown)
+                                           : session.pose_for(shown));
+                const Camera camera = viewport_camera(state, face.framing_bounds(), view.aspect());
                 const Lights lights = state.lights_custom ? state.lights : studio_lights(camera);
                 if (!state.lights_custom)
                     state.lights = lights;
                 if (moving) {
-                    renderer->draw(camera, lights, view, state.background);
+                    face.draw(camera, lights, view, state.background);
                 } else {
                     if (!still_target || still_target->width() != view.width ||
                         still_target->height() != view.height) {
                         still_target.reset();
                         still_target = std::make_unique<RenderTarget>(view.width, view.height, 4);
+                        last_still.reset();
                     }
-                    still_target->bind();
-                    renderer->draw(camera, lights, Viewport{0, 0, view.width, view.height},
-                                   state.background);
+                    // A still face costs a lot to draw (soft shadows, 4x MSAA): drawn once, it
+                    // is only copied into the window again until something changes, so that a
+                    // paused player stays quick to answer.
+                    const StillFrame wanted{shown, camera, lights, state.background};
+                    if (last_still != wanted) {
+                        still_target->bind();
+                        face.draw(camera, lights, Viewport{0, 0, view.width, view.height},
+                                  state.background);
+                        last_still = wanted;
+                    }
                     still_target->resolve_into(0, view.x, view.y);
                 }
                 glViewport(0, 0, width, height);

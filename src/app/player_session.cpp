@@ -77,6 +77,11 @@ PlayerSession::PlayerSession(Options options) : options_(std::move(options)) {
         model_ = std::shared_ptr<const FaceModel>(&head.model, [](const FaceModel*) {});
         rig_ = std::make_shared<const FaceRig>(
             FaceRig::build(head.model, head.landmarks, default_rig_data().data));
+        const DefaultHead& light = default_head(HeadDetail::light);
+        motion_model_ = std::shared_ptr<const FaceModel>(&light.model, [](const FaceModel*) {});
+        motion_rig_ = std::make_shared<const FaceRig>(
+            FaceRig::build(light.model, light.landmarks, default_rig_data().data));
+        motion_pose_ = make_pose(*motion_rig_);
     }
     pose_ = rig_ ? make_pose(*rig_) : rest_pose(*model_);
     worker_ = std::thread([this] { worker_loop(); });
@@ -289,6 +294,12 @@ const Pose& PlayerSession::pose_for(const AuFrame& frame) {
     if (rig_)
         deform(*rig_, frame, pose_);
     return pose_;
+}
+
+const Pose& PlayerSession::motion_pose_for(const AuFrame& frame) {
+    if (motion_rig_)
+        deform(*motion_rig_, frame, motion_pose_);
+    return motion_pose_;
 }
 
 }  // namespace mien

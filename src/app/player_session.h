@@ -100,6 +100,13 @@ class PlayerSession {
     // Deforms the face by `frame` into the session's pose and returns it.
     const Pose& pose_for(const AuFrame& frame);
 
+    // The face to draw while it moves: mien's default head at HeadDetail::light (the player is
+    // bound by llvmpipe's cost per triangle, and a moving face does not show the difference).
+    // Null for another head (`--face`), which has no lighter version: draw model() then.
+    const FaceModel* motion_model() const { return motion_model_.get(); }
+    // Deforms motion_model() by `frame` (only when there is one).
+    const Pose& motion_pose_for(const AuFrame& frame);
+
   private:
     void worker_loop();
     // Samples current_ with its rules in mixer_order_ (when edited) and its speech.
@@ -109,6 +116,9 @@ class PlayerSession {
     std::shared_ptr<const FaceModel> model_;
     std::shared_ptr<const FaceRig> rig_;  // null: the face stays at rest
     Pose pose_;
+    std::shared_ptr<const FaceModel> motion_model_;  // null: model() is drawn in motion too
+    std::shared_ptr<const FaceRig> motion_rig_;
+    Pose motion_pose_;
 
     std::shared_ptr<const PerformanceFile> current_;
     std::unique_ptr<PerformanceSampler> sampler_;

@@ -54,6 +54,8 @@ struct Camera {
     glm::mat4 view() const;
     glm::mat4 projection(float aspect) const;  // aspect = width / height
     glm::vec3 forward() const;                 // unit, from eye to target
+
+    friend bool operator==(const Camera&, const Camera&) = default;
 };
 
 // The box to frame for a head: every part's box; when the model has eyes it is cut to about a

@@ -57,6 +57,36 @@ TEST(PlayerSession, LoadsAScriptAndSamplesItsFace) {
     EXPECT_NE(rest, moved);
 }
 
+// While it moves, mien's head is drawn from its light version: the same face with fewer
+// triangles, deformed by its own rig.
+TEST(PlayerSession, AMovingDefaultHeadHasALightVersionThatPerforms) {
+    TempDir dir("session_light");
+    write(dir.path / "a.mien", "@idle off\nHello.\n");
+    PlayerSession session({(dir.path / "a.mien").string(), {}});
+    const FaceModel* light = session.motion_model();
+    ASSERT_NE(light, nullptr);
+    auto triangles = [](const FaceModel& model) {
+        std::size_t n = 0;
+        for (const MeshPart& part : model.parts)
+            n += part.indices.size() / 3;
+        return n;
+    };
+    EXPECT_LT(triangles(*light), triangles(session.model()) * 2 / 3);
+    ASSERT_EQ(light->parts.size(), session.model().parts.size());
+    AuFrame open;
+    open.set(26, Side::both, 1.0f);
+    open.set(43, Side::both, 1.0f);
+    const Pose& moved = session.motion_pose_for(open);
+    ASSERT_EQ(moved.positions.size(), light->parts.size());
+    ASSERT_EQ(moved.positions[0].size(), light->parts[0].positions.size());
+    EXPECT_NE(moved.positions[0], light->parts[0].positions) << "the jaw and lids should move";
+
+    // Another head has no light version.
+    auto other = std::make_shared<const FaceModel>(session.model());
+    PlayerSession with_face({(dir.path / "a.mien").string(), {}, other, nullptr});
+    EXPECT_EQ(with_face.motion_model(), nullptr);
+}
+
 TEST(PlayerSession, FollowsEditsOnDiskAndInTheEditor) {
     TempDir dir("session_reload");
     const fs::path script = dir.path / "b.mien";

@@ -196,5 +196,127 @@ TEST(PlayerWindow, PlaysAnotherFaceWithTheRigCarriedToIt) {
     EXPECT_GT(face, viewport.width * viewport.height / 18);
 }
 
+bool have(const std::string& program) {
+    return std::system(("command -v " + program + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+// The text a shell command prints.
+std::string output_of(const std::string& command) {
+    std::string text;
+    if (FILE* pipe = popen(command.c_str(), "r")) {
+        char buffer[512];
+        while (std::fgets(buffer, sizeof buffer, pipe))
+            text += buffer;
+        pclose(pipe);
+    }
+    return text;
+}
+
+// An X server of its own and a player running in it, driven as a user drives it: real pointer
+// and key events through the XTEST extension (xdotool), pictures of the screen (ffmpeg's x11grab).
+class DrivenPlayer {
+  public:
+    explicit DrivenPlayer(const std::string& script) {
+        for (int n = 90; n < 140 && display_.empty(); ++n) {
+            if (fs::exists("/tmp/.X" + std::to_string(n) + "-lock"))
+                continue;
+            const std::string pid = output_of(
+                "Xvfb :" + std::to_string(n) + " -screen 0 " + std::to_string(kWidth) + "x" +
+                std::to_string(kHeight) + "x24 -nolisten tcp >/dev/null 2>&1 & echo $!");
+            server_ = std::atoi(pid.c_str());
+            display_ = ":" + std::to_string(n);
+        }
+        // Wait for the server, then start the player in it.
+        for (int i = 0; i < 100 && run(on_display("xdpyinfo")) != 0 &&
+                        run(on_display("xdotool getmouselocation")) != 0;
+             ++i)
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        const std::string pid = output_of(
+            on_display(MIEN_BINARY " play " + script + " --size " + std::to_string(kWidth) + "x" +
+                       std::to_string(kHeight) + " >/dev/null 2>&1 & echo $!"));
+        player_ = std::atoi(pid.c_str());
+        window_ready_ = run(on_display("timeout 60 xdotool search --sync --name '^mien - '")) == 0;
+    }
+    ~DrivenPlayer() {
+        if (player_ > 0)
+            run("kill " + std::to_string(player_));
+        if (server_ > 0)
+            run("kill " + std::to_string(server_));
+    }
+    bool ready() const { return window_ready_; }
+    int act(const std::string& xdotool_arguments) {
+        return run(on_display("xdotool " + xdotool_arguments));
+    }
+    // Dear ImGui 1.86 samples keys once a frame: a press and release within one frame (xdotool's
+    // `key`) can go unseen, so the key is held for a fifth of a second.
+    int press(const std::string& key) {
+        if (act("keydown " + key) != 0)
+            return 1;
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        return act("keyup " + key);
+    }
+    // True once the face moves (the script has loaded and plays), within half a minute.
+    bool wait_until_playing() {
+        Image last = face_now(testing::TempDir() + "/driven-wait.png");
+        for (int i = 0; i < 60; ++i) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(500));
+            Image now = face_now(testing::TempDir() + "/driven-wait.png");
+            if (!last.empty() && !now.empty() && compare_images(last, now, 8).fraction_over > 0.001)
+                return true;
+            last = std::move(now);
+        }
+        return false;
+    }
+    // The screen's face viewport, once the player has had a second to draw what it was told.
+    Image face_after_a_second(const std::string& png) {
+        std::this_thread::sleep_for(std::chrono::seconds(1));
+        return face_now(png);
+    }
+    Image face_now(const std::string& png) {
+        fs::remove(png);
+        run(on_display("ffmpeg -v error -y -f x11grab -video_size " + std::to_string(kWidth) + "x" +
+                       std::to_string(kHeight) + " -i " + display_ + " -frames:v 1 " + png));
+        return viewport_of(png);
+    }
+
+  private:
+    std::string on_display(const std::string& command) const {
+        return "DISPLAY=" + display_ + " " + command;
+    }
+    std::string display_;
+    int server_ = 0, player_ = 0;
+    bool window_ready_ = false;
+};
+
+TEST(PlayerWindow, ClickingADictionaryEntryShowsItOnTheFace) {
+    if (!have("Xvfb") || !have("xdotool") || !have("ffmpeg"))
+        GTEST_SKIP() << "Xvfb, xdotool or ffmpeg not installed (scripts/setup.sh installs them)";
+    const std::string script = testing::TempDir() + "/driven.mien";
+    std::ofstream(script) << "@idle off\nHello there, my friend. How are you today?\n";
+    DrivenPlayer player(script);
+    ASSERT_TRUE(player.ready()) << "the player's window did not appear";
+    ASSERT_TRUE(player.wait_until_playing()) << "the face did not start to move";
+    // Pause with the transport's button (the bottom panel's first), and check that it holds.
+    ASSERT_EQ(player.act("mousemove 38 507 click 1"), 0);
+    const Image paused = player.face_after_a_second(testing::TempDir() + "/driven-paused.png");
+    const Image still = player.face_after_a_second(testing::TempDir() + "/driven-still.png");
+    // The first entry's picture ("agreement": a nod and a smile) in the dictionary column.
+    ASSERT_EQ(player.act("mousemove 40 105 click 1"), 0);
+    const Image preview = player.face_after_a_second(testing::TempDir() + "/driven-preview.png");
+    // Escape (to the window given the keyboard: there is no window manager to do it) goes back
+    // to the performance, where it was paused.
+    ASSERT_EQ(player.act("mousemove 600 300 search --name '^mien - ' windowfocus --sync"), 0);
+    ASSERT_EQ(player.press("Escape"), 0);
+    const Image back = player.face_after_a_second(testing::TempDir() + "/driven-back.png");
+    ASSERT_FALSE(paused.empty());
+    ASSERT_FALSE(still.empty());
+    ASSERT_FALSE(preview.empty());
+    ASSERT_FALSE(back.empty());
+    EXPECT_LT(compare_images(paused, still, 8).fraction_over, 0.001) << "the button did not pause";
+    EXPECT_GT(compare_images(paused, preview, 40).fraction_over, 0.01)
+        << "clicking the entry did not change the face";
+    EXPECT_LT(compare_images(paused, back, 8).fraction_over, 0.001) << "Escape did not go back";
+}
+
 }  // namespace
 }  // namespace mien
