@@ -48,7 +48,8 @@ constexpr std::string_view kUsage =
     "  --from T, --to T    the part to render: 2.5, 2.5s, 2500ms or 1:02.5 (default: all)\n"
     "  --view VIEW         front (default), 3q-left, 3q-right, profile-left, profile-right\n"
     "  --samples N         MSAA samples per pixel (default 1; 4 smooths edges at half the speed)\n"
-    "  --preset P          libx264 preset, ultrafast .. veryslow (default veryfast)\n"
+    "  --preset P          libx264 preset, ultrafast .. veryslow (default ultrafast;\n"
+    "                      veryfast makes files about 4x smaller, 10 % slower)\n"
     "  --quality CRF       constant rate factor, 0 (lossless) to 51 (default 20)\n"
     "  --best              the soft shadows of stills (slower; default: the player's)\n"
     "  --no-audio          leave the sound track out\n"
@@ -136,7 +137,7 @@ struct RenderRequest {
     int width = 1280, height = 720, samples = 1, quality = 20;
     double fps = 30.0;
     std::optional<double> from, to;
-    std::string preset = "veryfast";
+    std::string preset = "ultrafast";
     bool audio = true;
     bool stats = false;
     bool best = false;

@@ -17,9 +17,10 @@ struct VideoOptions {
     int width = 1280;
     int height = 720;
     double fps = 30.0;
-    // libx264's speed/size trade-off. "veryfast" leaves the second core to the renderer on a
-    // two-core machine while keeping files small; "ultrafast" is for when encoding is the limit.
-    std::string preset = "veryfast";
+    // libx264's speed/size trade-off. Rendering and encoding share this machine's two cores:
+    // "ultrafast" leaves the renderer the most and made 2x real time at 1280x720 (about
+    // 1.25 Mbit/s at the default quality); "veryfast" makes files about 4x smaller, 10 % slower.
+    std::string preset = "ultrafast";
     int quality = 20;  // constant rate factor: lower is better and larger
     // A WAV file to mux, from `audio_offset` seconds into it for the video's length.
     std::optional<std::string> audio_path;
