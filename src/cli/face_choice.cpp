@@ -32,6 +32,14 @@ void ChosenFace::pose_for(const AuFrame& frame, Pose& pose) const {
     deform(*rig, frame, pose);
 }
 
+void ChosenFace::caster_pose_for(const AuFrame& frame, Pose& pose) const {
+    if (!caster_rig)
+        return;
+    if (pose.positions.size() != caster_rig->rest_positions.size())
+        pose = make_pose(*caster_rig);
+    deform_positions(*caster_rig, frame, pose);
+}
+
 std::optional<ChosenFace> choose_face(const Arguments& args, VerbContext& context,
                                       std::string_view verb, bool expression_shown,
                                       int& exit_code) {
@@ -49,6 +57,9 @@ std::optional<ChosenFace> choose_face(const Arguments& args, VerbContext& contex
         chosen.model = head.model;
         chosen.rig = FaceRig::build(head.model, head.landmarks, rig_data.data);
         chosen.name = "mien's default head";
+        const DefaultHead& light = default_head(HeadDetail::light);
+        chosen.caster = light.model;
+        chosen.caster_rig = FaceRig::build(light.model, light.landmarks, rig_data.data);
         return chosen;
     }
 

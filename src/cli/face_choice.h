@@ -24,6 +24,13 @@ struct ChosenFace {
 
     // The face showing `frame` (at rest without a rig). `pose` is reused between calls.
     void pose_for(const AuFrame& frame, Pose& pose) const;
+
+    // For mien's default head, its light version (HeadDetail::light) and that version's rig: a
+    // coarser shadow caster for videos (Renderer::set_shadow_caster). Empty for another head.
+    std::optional<FaceModel> caster;
+    std::optional<FaceRig> caster_rig;
+    // The caster showing `frame`, positions only. `pose` is reused between calls.
+    void caster_pose_for(const AuFrame& frame, Pose& pose) const;
 };
 
 // The options' help text, for the verbs' usage.

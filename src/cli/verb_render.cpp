@@ -361,6 +361,7 @@ int render_performance(const RenderRequest& request, const Arguments& args, View
     if (!face)
         return exit_code;
     Pose pose;
+    Pose caster_pose;
 
     std::vector<Diagnostic> diagnostics;
     auto renderer = HeadlessRenderer::create(diagnostics);
@@ -369,6 +370,10 @@ int render_performance(const RenderRequest& request, const Arguments& args, View
         return kExitUnavailable;
     }
     renderer->set_model(face->model);
+    // The shadow pass from the light head halves its triangles (llvmpipe's cost is per
+    // triangle); --best keeps the full head's own shadow.
+    if (face->caster && !request.best)
+        renderer->renderer().set_shadow_caster(&*face->caster);
     renderer->renderer().set_quality(request.best ? RenderQuality::still()
                                                   : RenderQuality::motion());
     // One camera for the whole video, framed on the head at rest, so that head movements show
@@ -456,9 +461,13 @@ int render_performance(const RenderRequest& request, const Arguments& args, View
     for (; rendered < frame_count && !interrupted && delivery == Delivery::ok; ++rendered) {
         const double t = from + rendered / request.fps;
         times.start();
-        face->pose_for(sampler.sample(Seconds(t)), pose);
+        const AuFrame frame = sampler.sample(Seconds(t));
+        face->pose_for(frame, pose);
+        face->caster_pose_for(frame, caster_pose);
         times.lap("sample + deform");
         renderer->set_pose(pose);
+        if (face->caster && !request.best)
+            renderer->renderer().update_shadow_caster(caster_pose);
         times.lap("upload");
         std::optional<Image> previous = renderer->render_next(still, camera, lights);
         times.lap("draw + read back");

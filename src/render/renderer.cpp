@@ -262,6 +262,7 @@ void Renderer::set_quality(const RenderQuality& quality) {
 
 Renderer::~Renderer() {
     release_parts();
+    release_caster();
     for (const auto& [taps, program] : mesh_programs_)
         glDeleteProgram(program);
     glDeleteProgram(depth_program_);
@@ -269,6 +270,64 @@ Renderer::~Renderer() {
     glDeleteVertexArrays(1, &empty_vertex_array_);
     glDeleteFramebuffers(2, shadow_framebuffers_);
     glDeleteTextures(2, shadow_textures_);
+}
+
+void Renderer::release_caster() {
+    for (CasterPart& p : caster_) {
+        glDeleteVertexArrays(1, &p.vertex_array);
+        const GLuint buffers[2] = {p.positions, p.indices};
+        glDeleteBuffers(2, buffers);
+    }
+    caster_.clear();
+}
+
+void Renderer::set_shadow_caster(const FaceModel* caster) {
+    release_caster();
+    shadow_.valid = false;
+    if (!caster)
+        return;
+    for (const MeshPart& part : caster->parts) {
+        CasterPart gpu;
+        glGenVertexArrays(1, &gpu.vertex_array);
+        glBindVertexArray(gpu.vertex_array);
+        glGenBuffers(1, &gpu.positions);
+        glBindBuffer(GL_ARRAY_BUFFER, gpu.positions);
+        glBufferData(GL_ARRAY_BUFFER,
+                     static_cast<GLsizeiptr>(part.positions.size() * sizeof(glm::vec3)),
+                     part.positions.data(), GL_DYNAMIC_DRAW);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+        glGenBuffers(1, &gpu.indices);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.indices);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                     static_cast<GLsizeiptr>(part.indices.size() * sizeof(std::uint32_t)),
+                     part.indices.data(), GL_STATIC_DRAW);
+        gpu.index_count = static_cast<int>(part.indices.size());
+        gpu.vertex_count = part.positions.size();
+        gpu.cull_back_faces =
+            part.seen_from_outside || outward_and_consistent(part.positions, part.indices);
+        gpu.interior = is_interior(part.kind);
+        glBindVertexArray(0);
+        caster_.push_back(gpu);
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+bool Renderer::update_shadow_caster(const Pose& pose) {
+    if (pose.positions.size() != caster_.size())
+        return false;
+    for (std::size_t i = 0; i < caster_.size(); ++i) {
+        if (pose.positions[i].size() != caster_[i].vertex_count)
+            return false;
+    }
+    for (std::size_t i = 0; i < caster_.size(); ++i) {
+        glBindBuffer(GL_ARRAY_BUFFER, caster_[i].positions);
+        glBufferSubData(GL_ARRAY_BUFFER, 0,
+                        static_cast<GLsizeiptr>(pose.positions[i].size() * sizeof(glm::vec3)),
+                        pose.positions[i].data());
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    return true;
 }
 
 void Renderer::release_parts() {
@@ -375,7 +434,16 @@ void Renderer::draw_shadow_map(const glm::mat4& light_view_projection) {
     glUseProgram(depth_program_);
     glUniformMatrix4fv(location(depth_program_, "u_light_view_projection"), 1, GL_FALSE,
                        glm::value_ptr(light_view_projection));
-    for (std::size_t i = 0; i < parts_.size(); ++i) {
+    if (!caster_.empty()) {
+        for (const CasterPart& p : caster_) {
+            if (!quality_.interior_casts_shadows && p.interior)
+                continue;
+            set_culling(p.cull_back_faces);
+            glBindVertexArray(p.vertex_array);
+            glDrawElements(GL_TRIANGLES, p.index_count, GL_UNSIGNED_INT, nullptr);
+        }
+    }
+    for (std::size_t i = 0; i < parts_.size() && caster_.empty(); ++i) {
         if (!quality_.interior_casts_shadows && is_interior(model_.parts[i].kind))
             continue;
         const GpuPart& p = parts_[i];

@@ -67,6 +67,13 @@ class Renderer {
     void draw(const Camera& camera, const Lights& lights, const Viewport& viewport,
               const Background& background = {});
 
+    // A coarser stand-in for the model in the shadow pass (mien's default head's light version:
+    // its nodes lie on the full head's surface, so the shadows are the same), which halves that
+    // pass's triangles; nullptr: the model casts its own shadow. Its pose comes with
+    // update_shadow_caster() (positions only), laid out as its parts.
+    void set_shadow_caster(const FaceModel* caster);
+    bool update_shadow_caster(const Pose& pose);
+
     void set_quality(const RenderQuality& quality);
     // 2 when frames are drawn while earlier ones are still being rasterised (pipelined video
     // frames, HeadlessRenderer::render_next): each frame's shadow pass then draws into the map the
@@ -100,6 +107,16 @@ class Renderer {
     Bounds framing_;                                        // the head
     Bounds interior_;                                       // teeth, tongue and mouth cavity
     std::vector<GpuPart> parts_;
+    // The shadow caster's parts (set_shadow_caster): positions and triangles only.
+    struct CasterPart {
+        unsigned vertex_array = 0, positions = 0, indices = 0;
+        int index_count = 0;
+        std::size_t vertex_count = 0;
+        bool cull_back_faces = false;
+        bool interior = false;
+    };
+    std::vector<CasterPart> caster_;
+    void release_caster();
     unsigned depth_program_ = 0, background_program_ = 0;
     unsigned empty_vertex_array_ = 0;
     unsigned shadow_framebuffers_[2] = {}, shadow_textures_[2] = {};

@@ -99,5 +99,25 @@ TEST(InteractiveQuality, AMovedLightGetsItsShadowAtOnce) {
     EXPECT_TRUE(identical(lit, moved_fresh));
 }
 
+// A shadow caster that is the model itself gives the very same picture; one of another layout is
+// refused.
+TEST(ShadowCaster, StandsInForTheModelInTheShadowPass) {
+    Scene scene(RenderQuality::motion());
+    const Image own = scene.single(scene.posed, scene.lights);
+    Renderer& renderer = scene.renderer.renderer();
+    renderer.set_shadow_caster(&scene.bust);
+    EXPECT_TRUE(renderer.update_shadow_caster(scene.posed));
+    const Image cast = scene.single(scene.posed, scene.lights);
+    // At rest, the caster's shadow no longer matches the posed face's.
+    EXPECT_TRUE(renderer.update_shadow_caster(scene.rest));
+    const Image stale = scene.single(scene.posed, scene.lights);
+    Pose wrong = scene.rest;
+    wrong.positions.pop_back();
+    EXPECT_FALSE(renderer.update_shadow_caster(wrong));
+    renderer.set_shadow_caster(nullptr);
+    EXPECT_TRUE(identical(own, cast));
+    EXPECT_FALSE(identical(own, stale)) << "the caster's pose did not reach the shadow pass";
+}
+
 }  // namespace
 }  // namespace mien
