@@ -18,8 +18,8 @@ struct VideoOptions {
     int height = 720;
     double fps = 30.0;
     // libx264's speed/size trade-off. Rendering and encoding share this machine's two cores:
-    // "ultrafast" leaves the renderer the most and made 2x real time at 1280x720 (about
-    // 1.25 Mbit/s at the default quality); "veryfast" makes files about 4x smaller, 10 % slower.
+    // "ultrafast" leaves the renderer the most (about 1.25 Mbit/s at 1280x720 and the default
+    // quality); "veryfast" makes files about 4x smaller and was up to 10 % slower.
     std::string preset = "ultrafast";
     int quality = 20;  // constant rate factor: lower is better and larger
     // A WAV file to mux, from `audio_offset` seconds into it for the video's length.
