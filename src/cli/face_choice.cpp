@@ -32,6 +32,14 @@ void ChosenFace::pose_for(const AuFrame& frame, Pose& pose) const {
     deform(*rig, frame, pose);
 }
 
+void ChosenFace::add_light_caster() {
+    if (!is_default_head || caster)
+        return;
+    const DefaultHead& light = default_head(HeadDetail::light);
+    caster = light.model;
+    caster_rig = FaceRig::build(light.model, light.landmarks, default_rig_data().data);
+}
+
 void ChosenFace::caster_pose_for(const AuFrame& frame, Pose& pose) const {
     if (!caster_rig)
         return;
@@ -57,9 +65,7 @@ std::optional<ChosenFace> choose_face(const Arguments& args, VerbContext& contex
         chosen.model = head.model;
         chosen.rig = FaceRig::build(head.model, head.landmarks, rig_data.data);
         chosen.name = "mien's default head";
-        const DefaultHead& light = default_head(HeadDetail::light);
-        chosen.caster = light.model;
-        chosen.caster_rig = FaceRig::build(light.model, light.landmarks, rig_data.data);
+        chosen.is_default_head = true;
         return chosen;
     }
 

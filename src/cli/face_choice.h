@@ -25,10 +25,13 @@ struct ChosenFace {
     // The face showing `frame` (at rest without a rig). `pose` is reused between calls.
     void pose_for(const AuFrame& frame, Pose& pose) const;
 
-    // For mien's default head, its light version (HeadDetail::light) and that version's rig: a
-    // coarser shadow caster for videos (Renderer::set_shadow_caster). Empty for another head.
+    bool is_default_head = false;
+    // A coarser shadow caster for videos (Renderer::set_shadow_caster): for mien's default head,
+    // its light version (HeadDetail::light) and that version's rig, made by add_light_caster()
+    // (only `mien render` asks: it costs a head and a rig). Empty for another head.
     std::optional<FaceModel> caster;
     std::optional<FaceRig> caster_rig;
+    void add_light_caster();
     // The caster showing `frame`, positions only. `pose` is reused between calls.
     void caster_pose_for(const AuFrame& frame, Pose& pose) const;
 };

@@ -357,7 +357,7 @@ int render_performance(const RenderRequest& request, const Arguments& args, View
     const double video_seconds = frame_count / request.fps;
 
     int exit_code = kExitOk;
-    const std::optional<ChosenFace> face = choose_face(args, context, "render", true, exit_code);
+    std::optional<ChosenFace> face = choose_face(args, context, "render", true, exit_code);
     if (!face)
         return exit_code;
     Pose pose;
@@ -372,7 +372,9 @@ int render_performance(const RenderRequest& request, const Arguments& args, View
     renderer->set_model(face->model);
     // The shadow pass from the light head halves its triangles (llvmpipe's cost is per
     // triangle); --best keeps the full head's own shadow.
-    if (face->caster && !request.best)
+    if (!request.best)
+        face->add_light_caster();
+    if (face->caster)
         renderer->renderer().set_shadow_caster(&*face->caster);
     renderer->renderer().set_quality(request.best ? RenderQuality::still()
                                                   : RenderQuality::motion());
@@ -466,7 +468,7 @@ int render_performance(const RenderRequest& request, const Arguments& args, View
         face->caster_pose_for(frame, caster_pose);
         times.lap("sample + deform");
         renderer->set_pose(pose);
-        if (face->caster && !request.best)
+        if (face->caster)
             renderer->renderer().update_shadow_caster(caster_pose);
         times.lap("upload");
         std::optional<Image> previous = renderer->render_next(still, camera, lights);

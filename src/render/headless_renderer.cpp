@@ -45,42 +45,42 @@ Image HeadlessRenderer::render(const StillOptions& options) {
     return render(options, camera, studio_lights(camera));
 }
 
+RenderTarget* HeadlessRenderer::target_for(std::unique_ptr<RenderTarget>& target,
+                                           const StillOptions& options, int factor) {
+    const int width = std::max(options.width, 1) * factor;
+    const int height = std::max(options.height, 1) * factor;
+    if (!target || target->width() != width || target->height() != height ||
+        target->samples() != std::clamp(options.samples, 1, context_->max_samples())) {
+        target.reset();
+        target = std::make_unique<RenderTarget>(width, height, options.samples);
+    }
+    return target->complete() ? target.get() : nullptr;
+}
+
 Image HeadlessRenderer::render(const StillOptions& options, const Camera& camera,
                                const Lights& lights) {
     context_->make_current();
     const int factor = std::clamp(options.supersample, 1, 4);
-    const int width = std::max(options.width, 1) * factor;
-    const int height = std::max(options.height, 1) * factor;
-    if (!target_ || target_->width() != width || target_->height() != height ||
-        target_->samples() != std::clamp(options.samples, 1, context_->max_samples())) {
-        target_.reset();
-        target_ = std::make_unique<RenderTarget>(width, height, options.samples);
-    }
-    if (!target_->complete())
+    RenderTarget* target = target_for(target_, options, factor);
+    if (!target)
         return {};
-    target_->bind();
-    renderer_->draw(camera, lights, Viewport{0, 0, width, height}, options.background);
-    return downsample(target_->read(), factor);
+    target->bind();
+    renderer_->draw(camera, lights, Viewport{0, 0, target->width(), target->height()},
+                    options.background);
+    return downsample(target->read(), factor);
 }
 
 std::optional<Image> HeadlessRenderer::render_next(const StillOptions& options,
                                                    const Camera& camera, const Lights& lights) {
     context_->make_current();
     const int factor = std::clamp(options.supersample, 1, 4);
-    const int width = std::max(options.width, 1) * factor;
-    const int height = std::max(options.height, 1) * factor;
-    const int samples = std::clamp(options.samples, 1, context_->max_samples());
-    std::unique_ptr<RenderTarget>& target = sequence_targets_[sequence_next_];
-    if (!target || target->width() != width || target->height() != height ||
-        target->samples() != samples) {
-        target.reset();
-        target = std::make_unique<RenderTarget>(width, height, options.samples);
-    }
-    if (!target->complete())
+    RenderTarget* target = target_for(sequence_targets_[sequence_next_], options, factor);
+    if (!target)
         return Image{};
     renderer_->set_shadow_maps(2);
     target->bind();
-    renderer_->draw(camera, lights, Viewport{0, 0, width, height}, options.background);
+    renderer_->draw(camera, lights, Viewport{0, 0, target->width(), target->height()},
+                    options.background);
     // Reading the last frame back now waits only for its own rasterisation, while this frame's
     // triangles queue up behind it.
     std::optional<Image> previous = finish_sequence();

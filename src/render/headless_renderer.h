@@ -66,6 +66,11 @@ class HeadlessRenderer {
     int sequence_next_ = 0;
     bool sequence_pending_ = false;  // sequence_targets_[1 - sequence_next_] awaits reading
     int sequence_factor_ = 1;
+
+    // `target`, made anew when the picture's size or samples change; nullptr when the driver
+    // cannot make it.
+    RenderTarget* target_for(std::unique_ptr<RenderTarget>& target, const StillOptions& options,
+                             int factor);
 };
 
 }  // namespace mien

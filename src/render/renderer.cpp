@@ -139,6 +139,34 @@ bool outward_and_consistent(const std::vector<glm::vec3>& positions,
     return std::adjacent_find(edges.begin(), edges.end()) == edges.end() && volume > 0.0;
 }
 
+// Back faces are skipped where its maker says they cannot be seen or its winding proves it.
+bool culls_back_faces(const MeshPart& part) {
+    return part.seen_from_outside || outward_and_consistent(part.positions, part.indices);
+}
+
+// A vertex attribute of three floats per vertex, in a buffer of its own bound to the vertex
+// array being made; `data` may be null (storage only).
+GLuint attribute_buffer(GLuint location, const glm::vec3* data, std::size_t count, GLenum usage) {
+    GLuint buffer = 0;
+    glGenBuffers(1, &buffer);
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(count * sizeof(glm::vec3)), data, usage);
+    glEnableVertexAttribArray(location);
+    glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    return buffer;
+}
+
+// The triangles' indices, bound to the vertex array being made.
+GLuint index_buffer(const std::vector<std::uint32_t>& indices) {
+    GLuint buffer = 0;
+    glGenBuffers(1, &buffer);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffer);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
+                 GL_STATIC_DRAW);
+    return buffer;
+}
+
 }  // namespace
 
 std::unique_ptr<Renderer> Renderer::create(std::vector<Diagnostic>& diagnostics) {
@@ -290,22 +318,12 @@ void Renderer::set_shadow_caster(const FaceModel* caster) {
         CasterPart gpu;
         glGenVertexArrays(1, &gpu.vertex_array);
         glBindVertexArray(gpu.vertex_array);
-        glGenBuffers(1, &gpu.positions);
-        glBindBuffer(GL_ARRAY_BUFFER, gpu.positions);
-        glBufferData(GL_ARRAY_BUFFER,
-                     static_cast<GLsizeiptr>(part.positions.size() * sizeof(glm::vec3)),
-                     part.positions.data(), GL_DYNAMIC_DRAW);
-        glEnableVertexAttribArray(0);
-        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-        glGenBuffers(1, &gpu.indices);
-        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.indices);
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-                     static_cast<GLsizeiptr>(part.indices.size() * sizeof(std::uint32_t)),
-                     part.indices.data(), GL_STATIC_DRAW);
+        gpu.positions =
+            attribute_buffer(0, part.positions.data(), part.positions.size(), GL_DYNAMIC_DRAW);
+        gpu.indices = index_buffer(part.indices);
         gpu.index_count = static_cast<int>(part.indices.size());
         gpu.vertex_count = part.positions.size();
-        gpu.cull_back_faces =
-            part.seen_from_outside || outward_and_consistent(part.positions, part.indices);
+        gpu.cull_back_faces = culls_back_faces(part);
         gpu.interior = is_interior(part.kind);
         glBindVertexArray(0);
         caster_.push_back(gpu);
@@ -347,39 +365,21 @@ void Renderer::upload(const FaceModel& model) {
         GpuPart gpu;
         glGenVertexArrays(1, &gpu.vertex_array);
         glBindVertexArray(gpu.vertex_array);
-        const auto bytes = static_cast<GLsizeiptr>(part.positions.size() * sizeof(glm::vec3));
         // Positions and normals change every frame when the face moves.
-        glGenBuffers(1, &gpu.positions);
-        glBindBuffer(GL_ARRAY_BUFFER, gpu.positions);
-        glBufferData(GL_ARRAY_BUFFER, bytes, part.positions.data(), GL_DYNAMIC_DRAW);
-        glEnableVertexAttribArray(0);
-        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-        glGenBuffers(1, &gpu.normals);
-        glBindBuffer(GL_ARRAY_BUFFER, gpu.normals);
-        glBufferData(GL_ARRAY_BUFFER, bytes, nullptr, GL_DYNAMIC_DRAW);
-        glEnableVertexAttribArray(1);
-        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-        gpu.has_colours = part.colours.size() == part.positions.size() && !part.colours.empty();
-        if (gpu.has_colours) {
-            glGenBuffers(1, &gpu.colours);
-            glBindBuffer(GL_ARRAY_BUFFER, gpu.colours);
-            glBufferData(GL_ARRAY_BUFFER, bytes, part.colours.data(), GL_STATIC_DRAW);
-            glEnableVertexAttribArray(2);
-            glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-        }
-        glGenBuffers(1, &gpu.indices);
-        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.indices);
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-                     static_cast<GLsizeiptr>(part.indices.size() * sizeof(std::uint32_t)),
-                     part.indices.data(), GL_STATIC_DRAW);
+        const std::size_t n = part.positions.size();
+        gpu.positions = attribute_buffer(0, part.positions.data(), n, GL_DYNAMIC_DRAW);
+        gpu.normals = attribute_buffer(1, nullptr, n, GL_DYNAMIC_DRAW);
+        gpu.has_colours = part.colours.size() == n && !part.colours.empty();
+        if (gpu.has_colours)
+            gpu.colours = attribute_buffer(2, part.colours.data(), n, GL_STATIC_DRAW);
+        gpu.indices = index_buffer(part.indices);
         gpu.index_count = static_cast<GLsizei>(part.indices.size());
         gpu.shading = shading_for(part.kind);
         gpu.base_colour = part.material.base_colour;
         gpu.roughness = std::clamp(part.material.roughness, 0.02f, 1.0f);
         // Material::specular 0.5 means a reflectance of 4 % (water, skin, enamel are 2-5 %).
         gpu.f0 = std::clamp(part.material.specular, 0.0f, 1.0f) * 0.08f;
-        gpu.cull_back_faces =
-            part.seen_from_outside || outward_and_consistent(part.positions, part.indices);
+        gpu.cull_back_faces = culls_back_faces(part);
         glBindVertexArray(0);
         parts_.push_back(gpu);
     }

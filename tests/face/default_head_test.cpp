@@ -9,6 +9,7 @@
 #include "face/default_head.h"
 #include "face/face_rig.h"
 #include "face/rig_data.h"
+#include "face/skin_cover.h"
 #include "facs/action_unit.h"
 
 namespace mien {
@@ -43,14 +44,14 @@ bool is_closed(const MeshPart& part) {
 }
 
 // The tests that hold for the head at either detail.
-class DefaultHeadAt : public testing::TestWithParam<HeadDetail> {
+class DefaultHeadAt : public ::testing::TestWithParam<HeadDetail> {
   protected:
     const DefaultHead& head() const { return default_head(GetParam()); }
 };
 
 INSTANTIATE_TEST_SUITE_P(Details, DefaultHeadAt,
-                         testing::Values(HeadDetail::full, HeadDetail::light),
-                         [](const testing::TestParamInfo<HeadDetail>& detail) {
+                         ::testing::Values(HeadDetail::full, HeadDetail::light),
+                         [](const ::testing::TestParamInfo<HeadDetail>& detail) {
                              return detail.param == HeadDetail::full ? "full" : "light";
                          });
 
@@ -179,28 +180,8 @@ AuFrame frame_of(std::initializer_list<int> aus) {
 
 // Whether a ray from p toward +Z meets one of the posed skin's triangles.
 bool covered_by_skin(const Posed& p, glm::vec3 q) {
-    const auto& ps = p.pose.positions[static_cast<std::size_t>(p.rig.skin_part)];
-    const auto& idx = p.rig.indices[static_cast<std::size_t>(p.rig.skin_part)];
-    for (std::size_t t = 0; t < idx.size(); t += 3) {
-        const glm::vec3 a = ps[idx[t]], b = ps[idx[t + 1]], c = ps[idx[t + 2]];
-        if (std::max({a.z, b.z, c.z}) < q.z)
-            continue;
-        if (std::min({a.x, b.x, c.x}) > q.x || std::max({a.x, b.x, c.x}) < q.x)
-            continue;
-        if (std::min({a.y, b.y, c.y}) > q.y || std::max({a.y, b.y, c.y}) < q.y)
-            continue;
-        const float d = (b.y - c.y) * (a.x - c.x) + (c.x - b.x) * (a.y - c.y);
-        if (std::fabs(d) < 1e-14f)
-            continue;
-        const float w0 = ((b.y - c.y) * (q.x - c.x) + (c.x - b.x) * (q.y - c.y)) / d;
-        const float w1 = ((c.y - a.y) * (q.x - c.x) + (a.x - c.x) * (q.y - c.y)) / d;
-        const float w2 = 1.0f - w0 - w1;
-        if (w0 < 0 || w1 < 0 || w2 < 0)
-            continue;
-        if (w0 * a.z + w1 * b.z + w2 * c.z > q.z)
-            return true;
-    }
-    return false;
+    const auto skin = static_cast<std::size_t>(p.rig.skin_part);
+    return testing::covered_by(p.pose.positions[skin], p.rig.indices[skin], q);
 }
 
 // Front eyeball vertices no lid covers, seen from straight ahead.

@@ -8,6 +8,7 @@
 #include "face/default_head.h"
 #include "face/face_rig.h"
 #include "face/ict_head.h"
+#include "face/skin_cover.h"
 #include "facs/action_unit.h"
 
 namespace mien {
@@ -229,28 +230,8 @@ TEST(FaceRig, EyeAusRotateTheEyeballs) {
 
 // Whether a ray from p toward +Z meets one of the skin's triangles.
 bool covered_by_skin(const Pose& pose, glm::vec3 p) {
-    const auto& ps = pose.positions[static_cast<std::size_t>(rig().skin_part)];
-    const auto& idx = rig().indices[static_cast<std::size_t>(rig().skin_part)];
-    for (std::size_t t = 0; t < idx.size(); t += 3) {
-        const glm::vec3 a = ps[idx[t]], b = ps[idx[t + 1]], c = ps[idx[t + 2]];
-        if (std::max({a.z, b.z, c.z}) < p.z)
-            continue;
-        if (std::min({a.x, b.x, c.x}) > p.x || std::max({a.x, b.x, c.x}) < p.x)
-            continue;
-        if (std::min({a.y, b.y, c.y}) > p.y || std::max({a.y, b.y, c.y}) < p.y)
-            continue;
-        const float d = (b.y - c.y) * (a.x - c.x) + (c.x - b.x) * (a.y - c.y);
-        if (std::fabs(d) < 1e-14f)
-            continue;
-        const float w0 = ((b.y - c.y) * (p.x - c.x) + (c.x - b.x) * (p.y - c.y)) / d;
-        const float w1 = ((c.y - a.y) * (p.x - c.x) + (a.x - c.x) * (p.y - c.y)) / d;
-        const float w2 = 1.0f - w0 - w1;
-        if (w0 < 0 || w1 < 0 || w2 < 0)
-            continue;
-        if (w0 * a.z + w1 * b.z + w2 * c.z > p.z)
-            return true;
-    }
-    return false;
+    const auto skin = static_cast<std::size_t>(rig().skin_part);
+    return testing::covered_by(pose.positions[skin], rig().indices[skin], p);
 }
 
 int visible_eyeball_vertices(const Pose& pose) {
