@@ -64,10 +64,33 @@ Image HeadlessRenderer::render(const StillOptions& options, const Camera& camera
     RenderTarget* target = target_for(target_, options, factor);
     if (!target)
         return {};
+    background_for(*target, options);
     target->bind();
-    renderer_->draw(camera, lights, Viewport{0, 0, target->width(), target->height()},
-                    options.background);
-    return downsample(target->read(), factor);
+    const Viewport covered =
+        renderer_->draw_face(camera, lights, Viewport{0, 0, target->width(), target->height()});
+    return read_picture(*target, covered, factor);
+}
+
+const Image& HeadlessRenderer::background_for(RenderTarget& target, const StillOptions& options) {
+    if (background_picture_.width != target.width() ||
+        background_picture_.height != target.height() ||
+        !(background_drawn_ == options.background)) {
+        target.bind();
+        renderer_->draw_background(Viewport{0, 0, target.width(), target.height()},
+                                   options.background);
+        background_picture_ = target.read();
+        background_drawn_ = options.background;
+    }
+    return background_picture_;
+}
+
+Image HeadlessRenderer::read_picture(RenderTarget& target, const Viewport& covered, int factor) {
+    Image picture = background_picture_;
+    if (covered.width > 0 && covered.height > 0) {
+        const Image face = target.read(covered.x, covered.y, covered.width, covered.height);
+        composite_over(face, picture, covered.x, target.height() - covered.y - covered.height);
+    }
+    return downsample(std::move(picture), factor);
 }
 
 std::optional<Image> HeadlessRenderer::render_next(const StillOptions& options,
@@ -78,9 +101,11 @@ std::optional<Image> HeadlessRenderer::render_next(const StillOptions& options,
     if (!target)
         return Image{};
     renderer_->set_shadow_maps(2);
+    // Drawn into this frame's picture, not the one waiting to be read back.
+    background_for(*target, options);
     target->bind();
-    renderer_->draw(camera, lights, Viewport{0, 0, target->width(), target->height()},
-                    options.background);
+    sequence_covered_[sequence_next_] =
+        renderer_->draw_face(camera, lights, Viewport{0, 0, target->width(), target->height()});
     // Reading the last frame back now waits only for its own rasterisation, while this frame's
     // triangles queue up behind it.
     std::optional<Image> previous = finish_sequence();
@@ -95,8 +120,8 @@ std::optional<Image> HeadlessRenderer::finish_sequence() {
         return std::nullopt;
     context_->make_current();
     sequence_pending_ = false;
-    RenderTarget& last = *sequence_targets_[1 - sequence_next_];
-    return downsample(last.read(), sequence_factor_);
+    const int last = 1 - sequence_next_;
+    return read_picture(*sequence_targets_[last], sequence_covered_[last], sequence_factor_);
 }
 
 }  // namespace mien

@@ -8,6 +8,7 @@
 #include "render/camera.h"
 #include "render/image.h"
 #include "render/lights.h"
+#include "render/renderer.h"
 #include "source/diagnostic.h"
 
 // Stills without a display: an offscreen context, the renderer and a picture to draw into, kept
@@ -65,7 +66,18 @@ class HeadlessRenderer {
     std::unique_ptr<RenderTarget> sequence_targets_[2];
     int sequence_next_ = 0;
     bool sequence_pending_ = false;  // sequence_targets_[1 - sequence_next_] awaits reading
+    Viewport sequence_covered_[2];   // what the face covers in each
     int sequence_factor_ = 1;
+
+    // The background drawn once, at the size pictures are drawn (before any downsampling), for
+    // laying the face over: llvmpipe would otherwise shade every pixel of it again each frame.
+    Image background_picture_;
+    Background background_drawn_;
+    // The background for `options` at `target`'s size, drawn into `target` when it is not the
+    // one already kept (which overwrites what `target` held).
+    const Image& background_for(RenderTarget& target, const StillOptions& options);
+    // Reads `covered` of `target` back, lays it over the background, then downsamples.
+    Image read_picture(RenderTarget& target, const Viewport& covered, int factor);
 
     // `target`, made anew when the picture's size or samples change; nullptr when the driver
     // cannot make it.

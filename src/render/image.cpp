@@ -91,6 +91,35 @@ Image downsample(Image image, int factor) {
     return out;
 }
 
+void composite_over(const Image& premultiplied, Image& picture, int x, int y) {
+    const int left = std::max(0, -x), top = std::max(0, -y);
+    const int right = std::min(premultiplied.width, picture.width - x);
+    const int bottom = std::min(premultiplied.height, picture.height - y);
+    for (int row = top; row < bottom; ++row) {
+        const std::uint8_t* over = premultiplied.pixel(left, row);
+        std::uint8_t* out = picture.pixel(x + left, y + row);
+        // Nearly every pixel is the face's alone or the background's alone; the loop is about
+        // telling them apart quickly (a video frame pays it).
+        for (int column = left; column < right; ++column, over += 4, out += 4) {
+            const unsigned alpha = over[3];
+            if (alpha == 0u)
+                continue;
+            if (alpha == 255u) {
+                std::memcpy(out, over, 4);
+                continue;
+            }
+            const unsigned uncovered = 255u - alpha;
+            for (int c = 0; c < 3; ++c) {
+                // x / 255 rounded, exactly, as (x + (x >> 8)) >> 8 with x = product + 128.
+                const unsigned product = out[c] * uncovered + 128u;
+                const unsigned sum = over[c] + ((product + (product >> 8)) >> 8);
+                out[c] = static_cast<std::uint8_t>(sum > 255u ? 255u : sum);
+            }
+            out[3] = 255;
+        }
+    }
+}
+
 ImageDifference compare_images(const Image& expected, const Image& actual, int tolerance) {
     ImageDifference d;
     if (expected.width != actual.width || expected.height != actual.height) {

@@ -36,6 +36,12 @@ std::optional<Image> read_png(const std::string& path, std::string& error);
 // supersampled anti-aliasing. Width and height must be multiples of `factor`.
 Image downsample(Image image, int factor);  // by value: factor 1 hands the picture back
 
+// Lays `premultiplied` (colour already multiplied by its alpha, as a face drawn over
+// transparent black and resolved comes back) over the opaque `picture`, its top-left corner at
+// (x, y) there, in place; the parts outside `picture` are left out. What the GPU gives when it
+// draws the face over the background itself, to within a level (the resolve rounds first).
+void composite_over(const Image& premultiplied, Image& picture, int x, int y);
+
 // How two images of the same size differ. Channel differences are in 0..255 levels.
 struct ImageDifference {
     double mean = 0.0;           // mean absolute difference over every RGB channel

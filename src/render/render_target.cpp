@@ -61,21 +61,30 @@ void RenderTarget::resolve_into(unsigned framebuffer, int x, int y) {
 }
 
 Image RenderTarget::read() {
+    return read(0, 0, width_, height_);
+}
+
+Image RenderTarget::read(int x, int y, int width, int height) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_framebuffer_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_framebuffer_);
-    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_framebuffer_);
-    Image bottom_up(width_, height_);
+    // Without samples there is nothing to resolve, and the copy would cost llvmpipe a pass
+    // over every pixel.
+    if (samples_ > 1) {
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_framebuffer_);
+        glBlitFramebuffer(x, y, x + width, y + height, x, y, x + width, y + height,
+                          GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_framebuffer_);
+    }
+    if (bottom_up_.size() != std::size_t(width) * std::size_t(height) * 4)
+        bottom_up_.resize(std::size_t(width) * std::size_t(height) * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.rgba.data());
+    glReadPixels(x, y, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up_.data());
     glBindFramebuffer(GL_FRAMEBUFFER, draw_framebuffer_);
     // OpenGL's rows start at the bottom; pictures start at the top.
-    Image image(width_, height_);
-    const std::size_t row = static_cast<std::size_t>(width_) * 4;
-    for (int y = 0; y < height_; ++y) {
-        std::memcpy(&image.rgba[static_cast<std::size_t>(y) * row],
-                    &bottom_up.rgba[static_cast<std::size_t>(height_ - 1 - y) * row], row);
+    Image image(width, height);
+    const std::size_t row = static_cast<std::size_t>(width) * 4;
+    for (int r = 0; r < height; ++r) {
+        std::memcpy(&image.rgba[static_cast<std::size_t>(r) * row],
+                    &bottom_up_[static_cast<std::size_t>(height - 1 - r) * row], row);
     }
     return image;
 }

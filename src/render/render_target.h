@@ -1,5 +1,8 @@
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "render/image.h"
 
 // An offscreen picture to draw into: a multisampled colour + depth framebuffer object, resolved
@@ -23,6 +26,8 @@ class RenderTarget {
     void bind();
     // Resolves the samples and reads the picture back (rows from the top).
     Image read();
+    // The same for a part of it, its bottom-left corner at (x, y) (OpenGL's way).
+    Image read(int x, int y, int width, int height);
     // Resolves the samples into another framebuffer (0: a window's), its bottom-left corner at
     // (x, y) there; that framebuffer is bound afterwards.
     void resolve_into(unsigned framebuffer, int x, int y);
@@ -32,6 +37,7 @@ class RenderTarget {
     bool complete_ = false;
     unsigned draw_framebuffer_ = 0, colour_ = 0, depth_ = 0;
     unsigned resolve_framebuffer_ = 0, resolve_colour_ = 0;
+    std::vector<std::uint8_t> bottom_up_;  // kept: a video reads one picture after another
 };
 
 }  // namespace mien

@@ -457,6 +457,79 @@ void Renderer::draw_shadow_map(const glm::mat4& light_view_projection) {
 
 void Renderer::draw(const Camera& camera, const Lights& lights, const Viewport& viewport,
                     const Background& background) {
+    draw_scene(camera, lights, viewport, viewport, &background);
+}
+
+Viewport Renderer::draw_face(const Camera& camera, const Lights& lights, const Viewport& viewport) {
+    const Viewport covered = covered_region(camera, viewport);
+    if (covered.width > 0 && covered.height > 0)
+        draw_scene(camera, lights, viewport, covered, nullptr);
+    return covered;
+}
+
+Viewport Renderer::covered_region(const Camera& camera, const Viewport& viewport) const {
+    if (bounds_.empty())
+        return {viewport.x, viewport.y, 0, 0};
+    const glm::mat4 view_projection = camera.projection(viewport.aspect()) * camera.view();
+    glm::vec2 low(1.0f), high(-1.0f);
+    int behind = 0;
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::vec3 p((corner & 1) ? bounds_.max.x : bounds_.min.x,
+                          (corner & 2) ? bounds_.max.y : bounds_.min.y,
+                          (corner & 4) ? bounds_.max.z : bounds_.min.z);
+        const glm::vec4 clip = view_projection * glm::vec4(p, 1.0f);
+        if (clip.w <= 1e-6f) {
+            ++behind;
+            continue;
+        }
+        const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+        low = behind == corner ? ndc : glm::min(low, ndc);
+        high = behind == corner ? ndc : glm::max(high, ndc);
+    }
+    if (behind == 8)
+        return {viewport.x, viewport.y, 0, 0};
+    if (behind > 0)
+        return viewport;  // the box reaches behind the eye: its picture is unbounded
+    // Two pixels more on every side: rasterisation rounds, and MSAA samples reach past centres.
+    const auto to_pixel_x = [&](float n) {
+        return viewport.x + (n * 0.5f + 0.5f) * viewport.width;
+    };
+    const auto to_pixel_y = [&](float n) {
+        return viewport.y + (n * 0.5f + 0.5f) * viewport.height;
+    };
+    const int x0 = std::max(viewport.x, int(std::floor(to_pixel_x(low.x))) - 2);
+    const int y0 = std::max(viewport.y, int(std::floor(to_pixel_y(low.y))) - 2);
+    const int x1 = std::min(viewport.x + viewport.width, int(std::ceil(to_pixel_x(high.x))) + 2);
+    const int y1 = std::min(viewport.y + viewport.height, int(std::ceil(to_pixel_y(high.y))) + 2);
+    if (x1 <= x0 || y1 <= y0)
+        return {viewport.x, viewport.y, 0, 0};
+    return {x0, y0, x1 - x0, y1 - y0};
+}
+
+void Renderer::draw_background(const Viewport& viewport, const Background& background) {
+    glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(viewport.x, viewport.y, viewport.width, viewport.height);
+    fill_background(viewport, background);
+    glBindVertexArray(0);
+    glUseProgram(0);
+    glDisable(GL_SCISSOR_TEST);
+}
+
+void Renderer::fill_background(const Viewport& viewport, const Background& background) {
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glUseProgram(background_program_);
+    glUniform4f(location(background_program_, "u_viewport"), float(viewport.x), float(viewport.y),
+                float(viewport.width), float(viewport.height));
+    glUniform3fv(location(background_program_, "u_top"), 1, glm::value_ptr(background.top));
+    glUniform3fv(location(background_program_, "u_bottom"), 1, glm::value_ptr(background.bottom));
+    glBindVertexArray(empty_vertex_array_);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+void Renderer::draw_scene(const Camera& camera, const Lights& lights, const Viewport& viewport,
+                          const Viewport& scissor, const Background* background) {
     GLint target = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
     glDisable(GL_CULL_FACE);
@@ -489,17 +562,14 @@ void Renderer::draw(const Camera& camera, const Lights& lights, const Viewport& 
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
     glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
     glEnable(GL_SCISSOR_TEST);
-    glScissor(viewport.x, viewport.y, viewport.width, viewport.height);
-    glClear(GL_DEPTH_BUFFER_BIT);
-
-    glDisable(GL_DEPTH_TEST);
-    glUseProgram(background_program_);
-    glUniform4f(location(background_program_, "u_viewport"), float(viewport.x), float(viewport.y),
-                float(viewport.width), float(viewport.height));
-    glUniform3fv(location(background_program_, "u_top"), 1, glm::value_ptr(background.top));
-    glUniform3fv(location(background_program_, "u_bottom"), 1, glm::value_ptr(background.bottom));
-    glBindVertexArray(empty_vertex_array_);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glScissor(scissor.x, scissor.y, scissor.width, scissor.height);
+    if (background) {
+        glClear(GL_DEPTH_BUFFER_BIT);
+        fill_background(viewport, *background);
+    } else {
+        glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    }
 
     if (!parts_.empty()) {
         glEnable(GL_DEPTH_TEST);

@@ -66,6 +66,19 @@ class Renderer {
     // Clears `viewport` to the background and draws the face into it.
     void draw(const Camera& camera, const Lights& lights, const Viewport& viewport,
               const Background& background = {});
+    // The two halves of draw(), for pictures that are read back: the face alone over transparent
+    // black (colour premultiplied by coverage, alpha the coverage) to be laid over a picture of
+    // the background drawn once (composite_over in render/image.h). llvmpipe shades the
+    // background's every pixel, which cost a 1280x720 video frame as much CPU as the shadow pass.
+    // draw_face() clears and draws only the part of `viewport` the face can cover (the box of
+    // its pose seen through the camera) and returns that part: the rest of the viewport keeps
+    // what it held. A head fills a quarter of a video frame, and llvmpipe's clearing, and the
+    // reading back, cost by the pixel.
+    Viewport draw_face(const Camera& camera, const Lights& lights, const Viewport& viewport);
+    void draw_background(const Viewport& viewport, const Background& background);
+    // The part of `viewport` that the current pose can cover through `camera` (all of it when
+    // the pose reaches behind the camera; an empty part, width 0, when it is wholly outside).
+    Viewport covered_region(const Camera& camera, const Viewport& viewport) const;
 
     // A coarser stand-in for the model in the shadow pass (mien's default head's light version:
     // its nodes lie on the full head's surface, so the shadows are the same), which halves that
@@ -89,6 +102,10 @@ class Renderer {
     Renderer() = default;
     struct GpuPart;
     void draw_shadow_map(const glm::mat4& light_view_projection);
+    // draw() with the background, draw_face() without (nullptr: cleared to transparent black).
+    void draw_scene(const Camera& camera, const Lights& lights, const Viewport& viewport,
+                    const Viewport& scissor, const Background* background);
+    void fill_background(const Viewport& viewport, const Background& background);
     // The key light's view of the last shadow map drawn, reused while it still applies.
     struct ShadowView {
         glm::mat4 view_projection{1.0f};

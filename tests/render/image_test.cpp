@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <vector>
 
 namespace mien {
 namespace {
@@ -75,6 +78,43 @@ TEST(Downsample, AveragesBlocks) {
     EXPECT_EQ(half.pixel(1, 0)[0], 26);  // 25.5 rounds up
     EXPECT_EQ(half.pixel(1, 0)[3], 255);
     EXPECT_EQ(downsample(image, 1).rgba, image.rgba);
+}
+
+TEST(CompositeOver, CoveredShowsTheFaceUncoveredTheBackgroundAndEdgesMix) {
+    Image picture(4, 2);
+    for (int x = 0; x < 4; ++x) {
+        for (int y = 0; y < 2; ++y) {
+            std::uint8_t* p = picture.pixel(x, y);
+            p[0] = 200, p[1] = 100, p[2] = 50, p[3] = 255;
+        }
+    }
+    // A premultiplied part, one row, laid at (1, 1): covered, uncovered, a quarter covered.
+    Image face(3, 1);
+    const std::uint8_t part[] = {10, 20, 30, 255, 0, 0, 0, 0, 16, 32, 48, 64};
+    std::copy(std::begin(part), std::end(part), face.rgba.begin());
+    composite_over(face, picture, 1, 1);
+    auto at = [&](int x, int y) {
+        const std::uint8_t* p = picture.pixel(x, y);
+        return std::vector<int>{p[0], p[1], p[2], p[3]};
+    };
+    EXPECT_EQ(at(1, 1), (std::vector<int>{10, 20, 30, 255}));
+    EXPECT_EQ(at(2, 1), (std::vector<int>{200, 100, 50, 255}));
+    // 16 + 200 * 191 / 255 = 165.8, 32 + 74.9, 48 + 37.5 (rounded half up: 38)
+    EXPECT_EQ(at(3, 1), (std::vector<int>{166, 107, 85, 255}));
+    EXPECT_EQ(at(0, 0), (std::vector<int>{200, 100, 50, 255})) << "outside the part";
+    EXPECT_EQ(at(1, 0), (std::vector<int>{200, 100, 50, 255}));
+}
+
+TEST(CompositeOver, APartReachingOutsideIsCut) {
+    Image picture(2, 2);
+    Image face(2, 2);
+    for (std::uint8_t& byte : face.rgba)
+        byte = 255;
+    composite_over(face, picture, 1, -1);  // only its bottom-left pixel lands, at (1, 0)
+    EXPECT_EQ(picture.pixel(1, 0)[0], 255);
+    EXPECT_EQ(picture.pixel(0, 0)[0], 0);
+    EXPECT_EQ(picture.pixel(1, 1)[0], 0);
+    EXPECT_EQ(picture.pixel(0, 1)[0], 0);
 }
 
 TEST(CompareImages, IdenticalIsZero) {

@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
+#include <tuple>
 
 #include "render/image.h"
 #include "render/lights.h"
 #include "render/reference_images.h"
+#include "render/render_target.h"
 #include "render/renderer.h"
 #include "render/test_scene.h"
 
@@ -97,6 +99,70 @@ TEST(InteractiveQuality, AMovedLightGetsItsShadowAtOnce) {
     const Image lit =
         interactive.single(interactive.rest, moved);  // would reuse, but the light moved
     EXPECT_TRUE(identical(lit, moved_fresh));
+}
+
+// Pictures read back draw the background once and lay the face over it, drawing only the part
+// of the picture the face can cover: that must be the picture of the face drawn over the
+// background by the GPU, to the byte without anti-aliasing and to within the resolve's rounding
+// with it.
+Image drawn_over_the_background(HeadlessRenderer& headless, const StillOptions& options,
+                                const Camera& camera, const Lights& lights) {
+    const int factor = options.supersample;
+    RenderTarget target(options.width * factor, options.height * factor, options.samples);
+    target.bind();
+    headless.renderer().draw(camera, lights, Viewport{0, 0, target.width(), target.height()},
+                             options.background);
+    return downsample(target.read(), factor);
+}
+
+TEST(FaceOverTheBackground, IsTheFaceDrawnOverTheBackground) {
+    Scene scene(RenderQuality::still());
+    for (const auto& [samples, supersample, tolerance] :
+         {std::tuple{1, 1, 0}, std::tuple{4, 1, 1}, std::tuple{4, 2, 1}}) {
+        scene.options.samples = samples;
+        scene.options.supersample = supersample;
+        const Image composited = scene.single(scene.posed, scene.lights);
+        const Image drawn =
+            drawn_over_the_background(scene.renderer, scene.options, scene.camera, scene.lights);
+        const ImageDifference d = compare_images(drawn, composited, tolerance);
+        EXPECT_EQ(d.fraction_over, 0.0) << samples << " samples, supersampled " << supersample
+                                        << ": largest difference " << d.max;
+        if (samples == 1) {
+            EXPECT_TRUE(identical(drawn, composited));
+        }
+    }
+}
+
+TEST(FaceOverTheBackground, OnlyThePartTheFaceCoversIsDrawn) {
+    Scene scene(RenderQuality::still());
+    ASSERT_TRUE(scene.renderer.set_pose(scene.posed));
+    const Viewport whole{0, 0, scene.options.width, scene.options.height};
+    const Viewport covered = scene.renderer.renderer().covered_region(scene.camera, whole);
+    EXPECT_GT(covered.width, 0);
+    EXPECT_LT(covered.width * covered.height, whole.width * whole.height * 3 / 4)
+        << "a framed head leaves the picture's sides to the background";
+    // Every pixel that is not the background's lies inside.
+    const Image picture = scene.single(scene.posed, scene.lights);
+    scene.renderer.set_model(FaceModel{});
+    const Image background = scene.renderer.render(scene.options, scene.camera, scene.lights);
+    const testing::Coverage face = testing::coverage(picture, background);
+    ASSERT_GT(face.fraction, 0.05);
+    int outside = 0;
+    for (int y = 0; y < picture.height; ++y) {
+        for (int x = 0; x < picture.width; ++x) {
+            const int gl_y = picture.height - 1 - y;
+            const bool inside = x >= covered.x && x < covered.x + covered.width &&
+                                gl_y >= covered.y && gl_y < covered.y + covered.height;
+            if (face.mask[std::size_t(y) * picture.width + x] && !inside)
+                ++outside;
+        }
+    }
+    EXPECT_EQ(outside, 0);
+    // A camera turned away sees nothing of the face: nothing is drawn.
+    scene.renderer.set_model(scene.bust);
+    Camera away = scene.camera;
+    away.target = away.eye + (away.eye - scene.camera.target);
+    EXPECT_EQ(scene.renderer.renderer().covered_region(away, whole).width, 0);
 }
 
 // A shadow caster that is the model itself gives the very same picture; one of another layout is
