@@ -40,6 +40,24 @@ void ChosenFace::add_light_caster() {
     caster_rig = FaceRig::build(light.model, light.landmarks, default_rig_data().data);
 }
 
+HeadsMadeAhead::HeadsMadeAhead(const Arguments& args, bool light_version) {
+    if (args.value("--face"))
+        return;
+    full_ = std::async(std::launch::async, [] {
+        default_rig_data();
+        default_head();
+    });
+    if (light_version)
+        light_ = std::async(std::launch::async, [] { default_head(HeadDetail::light); });
+}
+
+HeadsMadeAhead::~HeadsMadeAhead() {
+    if (full_.valid())
+        full_.wait();
+    if (light_.valid())
+        light_.wait();
+}
+
 void ChosenFace::caster_pose_for(const AuFrame& frame, Pose& pose) const {
     if (!caster_rig)
         return;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <future>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -34,6 +35,21 @@ struct ChosenFace {
     void add_light_caster();
     // The caster showing `frame`, positions only. `pose` is reused between calls.
     void caster_pose_for(const AuFrame& frame, Pose& pose) const;
+};
+
+// mien's default head, and with `light_version` its light one too, made ahead on other threads
+// while a verb reads and speaks its script and opens its renderer, so that choose_face and
+// add_light_caster find them made (they are made once per process: default_head). Nothing is
+// started when the arguments name another face. Destroying it waits for the threads.
+class HeadsMadeAhead {
+  public:
+    HeadsMadeAhead(const Arguments& args, bool light_version);
+    ~HeadsMadeAhead();
+    HeadsMadeAhead(const HeadsMadeAhead&) = delete;
+    HeadsMadeAhead& operator=(const HeadsMadeAhead&) = delete;
+
+  private:
+    std::future<void> full_, light_;
 };
 
 // The options' help text, for the verbs' usage.

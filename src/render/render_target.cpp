@@ -26,6 +26,9 @@ RenderTarget::RenderTarget(int width, int height, int samples)
                                      GL_DEPTH_COMPONENT24, width_, height_);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
     const bool draw_ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    complete_ = draw_ok;
+    if (samples_ == 1)
+        return;  // read straight from the picture drawn: nothing to resolve
 
     glGenFramebuffers(1, &resolve_framebuffer_);
     glGenRenderbuffers(1, &resolve_colour_);

@@ -6,7 +6,8 @@
 #include "render/image.h"
 
 // An offscreen picture to draw into: a multisampled colour + depth framebuffer object, resolved
-// into a plain one for reading back. Needs a current OpenGL 3.3 context (offscreen or a window's).
+// into a plain one for reading back (read straight back without samples). Needs a current OpenGL
+// 3.3 context (offscreen or a window's).
 namespace mien {
 
 class RenderTarget {

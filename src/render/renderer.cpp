@@ -207,8 +207,11 @@ std::unique_ptr<Renderer> Renderer::create(std::vector<Diagnostic>& diagnostics)
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
     }
     glBindTexture(GL_TEXTURE_2D, 0);
-    r->allocate_shadow_maps();
-    for (int i = 0; i < r->shadow_maps_; ++i) {
+    // Storage of the smallest size, to ask the driver whether it can draw into such a map: the
+    // real storage comes with the first frame, at the quality then chosen (ensure_shadow_maps),
+    // so that a video does not first pay for a still's large maps.
+    r->allocate_shadow_maps(2, 1);
+    for (int i = 0; i < 2; ++i) {
         glBindFramebuffer(GL_FRAMEBUFFER, r->shadow_framebuffers_[i]);
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D,
                                r->shadow_textures_[i], 0);
@@ -247,14 +250,23 @@ GLuint Renderer::mesh_program_for(int shadow_taps, bool per_vertex, std::string*
     return program;
 }
 
-void Renderer::allocate_shadow_maps() {
-    for (int i = 0; i < shadow_maps_; ++i) {
+void Renderer::allocate_shadow_maps(int count, int size) {
+    // Storage given anew keeps the textures attached to their framebuffers.
+    for (int i = 0; i < count; ++i) {
         glBindTexture(GL_TEXTURE_2D, shadow_textures_[i]);
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, quality_.shadow_map_size,
-                     quality_.shadow_map_size, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, size, size, 0, GL_DEPTH_COMPONENT,
+                     GL_UNSIGNED_INT, nullptr);
     }
     glBindTexture(GL_TEXTURE_2D, 0);
+    allocated_shadow_maps_ = count;
+    allocated_shadow_size_ = size;
     shadow_.valid = false;
+}
+
+void Renderer::ensure_shadow_maps() {
+    if (allocated_shadow_maps_ != shadow_maps_ ||
+        allocated_shadow_size_ != quality_.shadow_map_size)
+        allocate_shadow_maps(shadow_maps_, quality_.shadow_map_size);
 }
 
 void Renderer::set_shadow_maps(int count) {
@@ -262,18 +274,8 @@ void Renderer::set_shadow_maps(int count) {
     if (wanted == shadow_maps_)
         return;
     shadow_maps_ = wanted;
-    allocate_shadow_maps();
-    GLint previous = 0;
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
-    for (int i = 0; i < shadow_maps_; ++i) {
-        glBindFramebuffer(GL_FRAMEBUFFER, shadow_framebuffers_[i]);
-        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D,
-                               shadow_textures_[i], 0);
-        glDrawBuffer(GL_NONE);
-        glReadBuffer(GL_NONE);
-    }
-    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
     shadow_current_ = 0;
+    shadow_.valid = false;
 }
 
 void Renderer::set_quality(const RenderQuality& quality) {
@@ -284,8 +286,6 @@ void Renderer::set_quality(const RenderQuality& quality) {
     if (resize || wanted.interior_casts_shadows != quality_.interior_casts_shadows)
         shadow_.valid = false;
     quality_ = wanted;
-    if (resize)
-        allocate_shadow_maps();
 }
 
 Renderer::~Renderer() {
@@ -551,6 +551,7 @@ void Renderer::draw_scene(const Camera& camera, const Lights& lights, const View
         const glm::mat4 light_view = glm::lookAt(centre + l * reach, centre, helper_up);
         const glm::mat4 light_projection =
             glm::ortho(-radius, radius, -radius, radius, 0.0f, reach * 2.0f);
+        ensure_shadow_maps();
         shadow_ = {light_projection * light_view, l, radius, reach, 0, !parts_.empty()};
         shadow_current_ = (shadow_current_ + 1) % shadow_maps_;
         if (!parts_.empty())

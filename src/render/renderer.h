@@ -139,7 +139,9 @@ class Renderer {
     unsigned shadow_framebuffers_[2] = {}, shadow_textures_[2] = {};
     int shadow_maps_ = 1, shadow_current_ = 0;
     RenderQuality quality_;
-    void allocate_shadow_maps();
+    int allocated_shadow_maps_ = 0, allocated_shadow_size_ = 0;
+    void allocate_shadow_maps(int count, int size);
+    void ensure_shadow_maps();  // storage for shadow_maps_ maps at the quality's size
     // The mesh shader compiled for a tap count, lit per pixel or per vertex (0 when it does not
     // compile), made on first use.
     unsigned mesh_program_for(int shadow_taps, bool per_vertex, std::string* error = nullptr);
