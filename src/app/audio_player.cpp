@@ -3,6 +3,8 @@
 #include <alsa/asoundlib.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cmath>
 #include <condition_variable>
 #include <cstdlib>
 #include <mutex>
@@ -23,7 +25,7 @@ void quiet_alsa_errors(const char*, int, const char*, int, const char*, ...) {}
 
 struct AudioPlayer::Device {
     snd_pcm_t* pcm = nullptr;
-    int rate = 0;
+    std::atomic<int> rate{0};  // set by the device thread, read by device_rate()
     std::thread thread;
     mutable std::mutex mutex;
     std::condition_variable wake;
@@ -31,6 +33,7 @@ struct AudioPlayer::Device {
     bool running = false;  // playing (or asked to)
     bool restart = false;  // the position moved: drop what the device still holds
     bool stopping = false;
+    double speed = 1.0;    // device samples a second = the audio's rate times this
     std::size_t next = 0;  // next sample to hand to the device
     double heard = 0.0;
     std::uint64_t generation = 0;  // counts moves, so a chunk written before one cannot set `heard`
@@ -74,9 +77,10 @@ struct AudioPlayer::Device {
             const std::size_t from = next;
             const std::uint64_t chunk_generation = generation;
             const std::size_t count = std::min<std::size_t>(kChunk, playing->samples.size() - from);
+            const int device_rate = static_cast<int>(std::lround(playing->sample_rate * speed));
             next = from + count;
             lock.unlock();
-            if (!configure(playing->sample_rate)) {
+            if (!configure(device_rate)) {
                 lock.lock();
                 running = false;
                 continue;
@@ -144,11 +148,12 @@ void AudioPlayer::set_audio(std::shared_ptr<const SynthesizedSpeech> audio) {
     ++device_->generation;
 }
 
-void AudioPlayer::play_from(double seconds) {
+void AudioPlayer::play_from(double seconds, double speed) {
     {
         std::lock_guard lock(device_->mutex);
         if (!device_->audio)
             return;
+        device_->speed = std::clamp(speed, 0.125, 4.0);
         const double rate = device_->audio->sample_rate;
         device_->next = static_cast<std::size_t>(std::clamp(seconds, 0.0, 1e9) * rate);
         device_->next = std::min(device_->next, device_->audio->samples.size());
@@ -179,6 +184,16 @@ std::optional<double> AudioPlayer::position() const {
     if (!device_->running)
         return std::nullopt;
     return device_->heard;
+}
+
+double AudioPlayer::speed() const {
+    std::lock_guard lock(device_->mutex);
+    return device_->speed;
+}
+
+int AudioPlayer::device_rate() const {
+    std::lock_guard lock(device_->mutex);
+    return device_->rate;
 }
 
 double AudioPlayer::length() const {

@@ -26,8 +26,13 @@ class AudioPlayer {
     // Replaces what plays (stopping it): mono samples, sample 0 at performance time 0. Shared
     // with the loaded performance, so that a reload does not copy them.
     void set_audio(std::shared_ptr<const SynthesizedSpeech> audio);
-    // Starts (or moves) playback at `seconds` of the audio; past its end nothing sounds.
-    void play_from(double seconds);
+    // Starts (or moves) playback at `seconds` of the audio; past its end nothing sounds. At a
+    // `speed` other than 1 the sound plays as a tape would (0.5: half as fast, an octave lower),
+    // which keeps every syllable where the face says it.
+    void play_from(double seconds, double speed = 1.0);
+    double speed() const;  // of the playback last started
+    // The rate the device is set to (samples a second): the audio's rate times the speed.
+    int device_rate() const;
     void stop();
     bool playing() const;
     // The point of the audio being heard now (the device's delay taken off), while playing.

@@ -172,23 +172,26 @@ std::shared_ptr<const SynthesizedSpeech> playback_audio(const PerformanceFile* f
     return {file->speech, &file->speech->speech};
 }
 
-// While the performance plays at normal speed inside its speech, the sound is the clock: the
-// playhead is where the sound is, so the face cannot drift from it. A playhead moved by the user
-// (a seek, a loop) moves the sound; anything else (paused, another speed, a preview) silences it.
+// While the performance plays inside its speech, the sound is the clock: the playhead is where
+// the sound is, so the face cannot drift from it. At other speeds the sound plays slower or
+// faster as a tape would (pitch with it), so each syllable still comes with its mouth shape. A
+// playhead moved by the user (a seek, a loop) or a new speed moves the sound; anything else
+// (paused, a preview) silences it.
 void follow_audio(AudioPlayer& audio, PlayerState& state) {
     const double t = state.time.count();
-    const bool audible = state.playing && state.source == PlayerState::FaceSource::performance &&
-                         std::abs(state.speed - 1.0f) < 1e-3f && t < audio.length();
+    const bool audible =
+        state.playing && state.source == PlayerState::FaceSource::performance && t < audio.length();
     if (!audible) {
         if (audio.playing())
             audio.stop();
         return;
     }
     const std::optional<double> heard = audio.position();
-    if (!heard && t > audio.length() - 0.1)
+    const bool new_speed = std::abs(audio.speed() - state.speed) > 1e-3;
+    if (!heard && !new_speed && t > audio.length() - 0.1)
         return;  // the sound has just ended; the picture runs on to its end on its own clock
-    if (!heard || std::abs(*heard - t) > 0.15)
-        audio.play_from(t);
+    if (!heard || new_speed || std::abs(*heard - t) > 0.15 * std::max(1.0f, state.speed))
+        audio.play_from(t, state.speed);
     else
         state.time = Seconds(*heard);
 }

@@ -35,3 +35,7 @@ target_link_libraries(mien_render
 
 target_link_libraries(mien_graphics INTERFACE mien_render)
 target_compile_definitions(mien_graphics INTERFACE MIEN_HAVE_GRAPHICS=1)
+
+# The per-pixel loops a video frame pays on the CPU (bench/bench_frame.cpp): vectorised by the
+# compiler whatever the build type.
+set_source_files_properties(yuv420.cpp image.cpp PROPERTIES COMPILE_OPTIONS "-O3")

@@ -64,6 +64,29 @@ TEST(AudioPlayer, PlaysFromWhereItIsToldStopsAndEnds) {
     EXPECT_FALSE(player->playing());
 }
 
+TEST(AudioPlayer, OtherSpeedsPlayAsATapeWould) {
+    std::string why_not;
+    auto player = open_null_device(why_not);
+    if (!player)
+        GTEST_SKIP() << "ALSA's null device is not available: " << why_not;
+    player->set_audio(tone(30.0));  // long enough to be still playing when asked
+    player->play_from(1.0, 0.5);
+    EXPECT_DOUBLE_EQ(player->speed(), 0.5);
+    for (int i = 0; i < 200 && player->device_rate() != 11025; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    EXPECT_EQ(player->device_rate(), 11025) << "half the speed: half the audio's 22,050 Hz";
+    // Where the sound is, is counted in the audio's own samples, whatever the device's rate.
+    if (const auto at = player->position()) {
+        EXPECT_GE(*at, 1.0 - 1e-9);
+        EXPECT_LE(*at, 30.0);
+    }
+    player->play_from(1.0, 2.0);
+    for (int i = 0; i < 200 && player->device_rate() != 44100; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    EXPECT_EQ(player->device_rate(), 44100);
+    player->stop();
+}
+
 TEST(AudioPlayer, NewAudioStopsTheOld) {
     std::string why_not;
     auto player = open_null_device(why_not);
