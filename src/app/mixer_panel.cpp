@@ -22,9 +22,10 @@ std::string_view statement_text(const BlendRules& rules, Span span, std::string_
     return text;
 }
 
-// One reorderable list: arrows move a row by one, dragging a row moves it under the mouse (the
-// ImGui demo's drag-to-reorder, which needs no payload). Rows wrap, as statements are longer than
-// the panel is wide. True when `order` changed.
+// One reorderable list: arrows move a row by one, dragging a row moves it under the mouse. Rows
+// wrap, as statements are longer than the panel is wide, so they differ in height: a dragged row
+// moves past a neighbour once the mouse passes that neighbour's middle (and so never back and
+// forth, nor ahead of the mouse). True when `order` changed.
 template <typename Statements>
 bool reorder_rows(const char* id, std::string_view keyword, const BlendRules& rules,
                   const Statements& statements, std::vector<std::size_t>& order) {
@@ -35,6 +36,9 @@ bool reorder_rows(const char* id, std::string_view keyword, const BlendRules& ru
         move_from = from;
         move_to = to;
     };
+    std::size_t dragged = order.size();
+    float middles[2] = {0.0f, 0.0f};  // of the rows above and below the dragged one
+    float last_middle = 0.0f;
     ImGui::PushID(id);
     for (std::size_t k = 0; k < order.size(); ++k) {
         // The ID follows the statement, not the row, so that a dragged row stays the active one
@@ -58,16 +62,14 @@ bool reorder_rows(const char* id, std::string_view keyword, const BlendRules& ru
         const ImVec2 size =
             ImGui::CalcTextSize(text.data(), text.data() + text.size(), false, wrap);
         ImGui::Selectable("##row", false, 0, ImVec2(0.0f, size.y));
-        if (ImGui::IsItemActive() && !ImGui::IsItemHovered()) {
-            const float dy = ImGui::GetMouseDragDelta(ImGuiMouseButton_Left).y;
-            if (dy < 0.0f && k > 0) {
-                move(k, k - 1);
-                ImGui::ResetMouseDragDelta();
-            } else if (dy > 0.0f && k + 1 < order.size()) {
-                move(k, k + 1);
-                ImGui::ResetMouseDragDelta();
-            }
+        const float middle = 0.5f * (ImGui::GetItemRectMin().y + ImGui::GetItemRectMax().y);
+        if (dragged + 1 == k)
+            middles[1] = middle;
+        if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+            dragged = k;
+            middles[0] = last_middle;
         }
+        last_middle = middle;
         const bool moved = statement != k;
         if (ImGui::IsItemHovered() && moved)
             ImGui::SetTooltip("statement %zu of the file", statement + 1);
@@ -78,6 +80,13 @@ bool reorder_rows(const char* id, std::string_view keyword, const BlendRules& ru
         ImGui::PopID();
     }
     ImGui::PopID();
+    if (dragged < order.size() && move_from == order.size()) {
+        const float mouse = ImGui::GetIO().MousePos.y;
+        if (dragged + 1 < order.size() && mouse > middles[1])
+            move(dragged, dragged + 1);
+        else if (dragged > 0 && mouse < middles[0])
+            move(dragged, dragged - 1);
+    }
     if (move_from == order.size())
         return false;
     std::swap(order[move_from], order[move_to]);

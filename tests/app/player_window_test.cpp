@@ -273,13 +273,37 @@ class DrivenPlayer {
         return face_now(png);
     }
     Image face_now(const std::string& png) {
-        fs::remove(png);
-        run(on_display("ffmpeg -v error -y -f x11grab -video_size " + std::to_string(kWidth) + "x" +
-                       std::to_string(kHeight) + " -i " + display_ + " -frames:v 1 " + png));
+        grab(png);
         return viewport_of(png);
+    }
+    // A click as a hand makes it: the pointer rests on the spot first (Dear ImGui's tabs take a
+    // press only on an item hovered the frame before), then time for the player to take it (it
+    // sees one press a frame, and a still face drawn anew can take half a second under load).
+    int click(int x, int y) {
+        if (act("mousemove " + std::to_string(x) + " " + std::to_string(y)) != 0)
+            return 1;
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        const int result = act("click 1");
+        std::this_thread::sleep_for(std::chrono::milliseconds(700));
+        return result;
+    }
+    // The library column's panel below its tabs, with the pointer parked over the face first
+    // (so that no row is highlighted) and a fifth of a second for the player to draw it.
+    Image library_panel(const std::string& png) {
+        act("mousemove 600 300");
+        std::this_thread::sleep_for(std::chrono::milliseconds(400));
+        grab(png);
+        std::string error;
+        const auto screen = read_png(png, error);
+        return screen ? crop(*screen, 0, 48, kLeft, kHeight - kBottom - 48) : Image{};
     }
 
   private:
+    void grab(const std::string& png) {
+        fs::remove(png);
+        run(on_display("ffmpeg -v error -y -f x11grab -video_size " + std::to_string(kWidth) + "x" +
+                       std::to_string(kHeight) + " -i " + display_ + " -frames:v 1 " + png));
+    }
     std::string on_display(const std::string& command) const {
         return "DISPLAY=" + display_ + " " + command;
     }
@@ -316,6 +340,50 @@ TEST(PlayerWindow, ClickingADictionaryEntryShowsItOnTheFace) {
     EXPECT_GT(compare_images(paused, preview, 40).fraction_over, 0.01)
         << "clicking the entry did not change the face";
     EXPECT_LT(compare_images(paused, back, 8).fraction_over, 0.001) << "Escape did not go back";
+}
+
+// The mixer panel (the seed's MixerOptionWindow) reordered as a user would: a row's arrow moves
+// it, "Reset" brings the file's order back, and dragging the row down past its neighbour's
+// middle gives the order the arrow gave (rows of two and three lines: the drag must not run
+// ahead of the pointer).
+TEST(PlayerWindow, TheMixerOrderFollowsArrowsDragsAndReset) {
+    if (!have("Xvfb") || !have("xdotool") || !have("ffmpeg"))
+        GTEST_SKIP() << "Xvfb, xdotool or ffmpeg not installed (scripts/setup.sh installs them)";
+    const std::string script = testing::TempDir() + "/driven-mixer.mien";
+    std::ofstream(script) << "@idle off\nHello there, my friend. How are you today?\n";
+    DrivenPlayer player(script);
+    ASSERT_TRUE(player.ready()) << "the player's window did not appear";
+    ASSERT_TRUE(player.wait_until_playing()) << "the face did not start to move";
+    ASSERT_EQ(player.click(38, 507), 0);  // pause: less for llvmpipe to do
+    ASSERT_EQ(player.click(193, 36), 0);  // the library's "Mixer" tab
+    const std::string dir = testing::TempDir();
+    const Image file_order = player.library_panel(dir + "/mixer-file.png");
+    // The first channel override's "down" arrow.
+    ASSERT_EQ(player.click(38, 190), 0);
+    const Image arrowed = player.library_panel(dir + "/mixer-arrow.png");
+    ASSERT_EQ(player.click(99, 146), 0);  // "Reset to the file's order"
+    const Image reset = player.library_panel(dir + "/mixer-reset.png");
+    // Drag the first override's text down, in steps, to just past the second's middle (its
+    // three lines span about y 216-254 before the move).
+    ASSERT_EQ(player.act("mousemove 150 195 mousedown 1"), 0);
+    for (int y = 200; y <= 240; y += 5) {
+        ASSERT_EQ(player.act("mousemove 150 " + std::to_string(y)), 0);
+        std::this_thread::sleep_for(std::chrono::milliseconds(60));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    ASSERT_EQ(player.act("mouseup 1"), 0);
+    const Image dragged = player.library_panel(dir + "/mixer-drag.png");
+
+    ASSERT_FALSE(file_order.empty());
+    ASSERT_FALSE(arrowed.empty());
+    ASSERT_FALSE(reset.empty());
+    ASSERT_FALSE(dragged.empty());
+    EXPECT_GT(compare_images(file_order, arrowed, 40).fraction_over, 0.005)
+        << "the arrow did not move the row";
+    EXPECT_EQ(compare_images(file_order, reset, 8).fraction_over, 0.0)
+        << "Reset did not bring the file's order back";
+    EXPECT_EQ(compare_images(arrowed, dragged, 8).fraction_over, 0.0)
+        << "dragging past the neighbour's middle did not give the arrow's order";
 }
 
 }  // namespace
