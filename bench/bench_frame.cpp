@@ -8,7 +8,8 @@
 
 // The CPU's passes over a 1280x720 video frame once llvmpipe has drawn it: laying the face (a
 // premultiplied part, as read back) over the background drawn once, and converting the frame to
-// yuv420p for the encoder (on its writer thread). docs/performance.md ("Videos") records them.
+// yuv420p for the encoder (on its writer thread): all of it, or after the first frame only the
+// part where the face is or was. docs/performance.md ("Videos") records them.
 
 namespace {
 
@@ -69,6 +70,20 @@ void BM_Yuv420Frame(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_Yuv420Frame)->Unit(benchmark::kMicrosecond);
+
+// What the encoder converts of a frame after the first: the face's part, where it is and was.
+void BM_Yuv420FacePart(benchmark::State& state) {
+    mien::Image picture = background();
+    mien::composite_over(face_part(360, 640), picture, 460, 80);
+    std::vector<std::uint8_t> planes;
+    mien::rgba_to_yuv420(picture, planes);
+    const mien::PixelRect part{456, 76, 368, 644};
+    for (auto _ : state) {
+        mien::rgba_to_yuv420(picture, part, planes);
+        benchmark::DoNotOptimize(planes.data());
+    }
+}
+BENCHMARK(BM_Yuv420FacePart)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

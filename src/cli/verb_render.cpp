@@ -450,13 +450,19 @@ int render_performance(const RenderRequest& request, const Arguments& args, View
     // Frames are pipelined (HeadlessRenderer::render_next): each call draws one frame and hands
     // back the one before, so frame `delivered` is always the one that comes back.
     enum class Delivery { ok, no_picture, not_written };
+    PixelRect last_face_part;  // of the frame delivered before
     auto deliver = [&](std::optional<Image> frame) {
         if (!frame)
             return Delivery::ok;
         if (frame->empty())
             return Delivery::no_picture;
+        // After the first frame only where the face is or was changes: the background stays.
+        const PixelRect face_part = renderer->face_part_of_last_picture();
+        const std::optional<PixelRect> changed =
+            delivered == 0 ? std::nullopt : std::optional(united(face_part, last_face_part));
+        last_face_part = face_part;
         const bool written = images ? sequence->write(std::move(*frame), delivered, error)
-                                    : encoder->write(std::move(*frame));
+                                    : encoder->write(std::move(*frame), changed);
         times.lap(images ? "queue for PNG" : "queue for ffmpeg");
         if (!written)
             return Delivery::not_written;  // finish() below says why

@@ -86,9 +86,16 @@ const Image& HeadlessRenderer::background_for(RenderTarget& target, const StillO
 
 Image HeadlessRenderer::read_picture(RenderTarget& target, const Viewport& covered, int factor) {
     Image picture = background_picture_;
+    last_face_part_ = {};
     if (covered.width > 0 && covered.height > 0) {
         const Image face = target.read(covered.x, covered.y, covered.width, covered.height);
-        composite_over(face, picture, covered.x, target.height() - covered.y - covered.height);
+        const int top = target.height() - covered.y - covered.height;
+        composite_over(face, picture, covered.x, top);
+        // In the downsampled picture: every pixel a covered one went into.
+        const int x0 = covered.x / factor, y0 = top / factor;
+        const int x1 = (covered.x + covered.width + factor - 1) / factor;
+        const int y1 = (top + covered.height + factor - 1) / factor;
+        last_face_part_ = {x0, y0, x1 - x0, y1 - y0};
     }
     return downsample(std::move(picture), factor);
 }

@@ -53,6 +53,9 @@ class HeadlessRenderer {
     std::optional<Image> render_next(const StillOptions& options, const Camera& camera,
                                      const Lights& lights);
     std::optional<Image> finish_sequence();
+    // The part of the picture last returned (by render, render_next or finish_sequence) where
+    // the face can be; the rest of it is the background. Empty when the face was out of view.
+    PixelRect face_part_of_last_picture() const { return last_face_part_; }
 
     Renderer& renderer() { return *renderer_; }
     const OffscreenContext& context() const { return *context_; }
@@ -72,6 +75,7 @@ class HeadlessRenderer {
     // The background drawn once, at the size pictures are drawn (before any downsampling), for
     // laying the face over: llvmpipe would otherwise shade every pixel of it again each frame.
     Image background_picture_;
+    PixelRect last_face_part_;
     Background background_drawn_;
     // The background for `options` at `target`'s size, drawn into `target` when it is not the
     // one already kept (which overwrites what `target` held).

@@ -91,6 +91,17 @@ Image downsample(Image image, int factor) {
     return out;
 }
 
+PixelRect united(const PixelRect& a, const PixelRect& b) {
+    if (a.empty())
+        return b;
+    if (b.empty())
+        return a;
+    const int x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
+    const int x1 = std::max(a.x + a.width, b.x + b.width);
+    const int y1 = std::max(a.y + a.height, b.y + b.height);
+    return {x0, y0, x1 - x0, y1 - y0};
+}
+
 void composite_over(const Image& premultiplied, Image& picture, int x, int y) {
     const int left = std::max(0, -x), top = std::max(0, -y);
     const int right = std::min(premultiplied.width, picture.width - x);

@@ -27,6 +27,18 @@ struct Image {
     }
 };
 
+// A rectangle of a picture, in pixels from its top-left corner.
+struct PixelRect {
+    int x = 0;
+    int y = 0;
+    int width = 0;
+    int height = 0;
+    bool empty() const { return width <= 0 || height <= 0; }
+    friend bool operator==(const PixelRect&, const PixelRect&) = default;
+};
+// The smallest rectangle that holds both (an empty one adds nothing).
+PixelRect united(const PixelRect& a, const PixelRect& b);
+
 // Writes a PNG file; false with `error` set (a readable reason) when it cannot.
 bool write_png(const Image& image, const std::string& path, std::string& error);
 // Reads a PNG file into RGBA; nullopt with `error` set when it cannot.

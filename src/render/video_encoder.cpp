@@ -133,7 +133,11 @@ struct VideoEncoder::Shared {
     std::thread writer;
     std::mutex mutex;
     std::condition_variable changed;
-    std::deque<Image> queue;
+    struct Frame {
+        Image picture;
+        std::optional<PixelRect> changed;
+    };
+    std::deque<Frame> queue;
     std::vector<std::uint8_t> planes;  // the frame being written, converted (writer thread only)
     bool closing = false;
     bool failed = false;
@@ -142,7 +146,7 @@ struct VideoEncoder::Shared {
 
     void write_loop() {
         while (true) {
-            Image frame;
+            Frame frame;
             {
                 std::unique_lock lock(mutex);
                 changed.wait(lock, [&] { return closing || !queue.empty(); });
@@ -152,7 +156,10 @@ struct VideoEncoder::Shared {
                 queue.pop_front();
             }
             changed.notify_all();
-            rgba_to_yuv420(frame, planes);
+            if (frame.changed)
+                rgba_to_yuv420(frame.picture, *frame.changed, planes);
+            else
+                rgba_to_yuv420(frame.picture, planes);
             if (!write_all(planes.data(), planes.size())) {
                 std::lock_guard lock(mutex);
                 failed = true;
@@ -283,13 +290,13 @@ VideoEncoder::~VideoEncoder() {
     std::filesystem::remove(s.log_path, ignored);
 }
 
-bool VideoEncoder::write(Image frame) {
+bool VideoEncoder::write(Image frame, std::optional<PixelRect> changed) {
     Shared& s = *shared_;
     std::unique_lock lock(s.mutex);
     s.changed.wait(lock, [&] { return s.failed || s.queue.size() < kQueueDepth; });
     if (s.failed)
         return false;
-    s.queue.push_back(std::move(frame));
+    s.queue.push_back({std::move(frame), changed});
     lock.unlock();
     s.changed.notify_all();
     return true;

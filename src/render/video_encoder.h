@@ -43,8 +43,10 @@ class VideoEncoder {
 
     // Queues one frame of the options' size (rows from the top). Blocks while the queue is full,
     // so a slow encoder slows the renderer instead of filling memory. False once ffmpeg has
-    // failed; finish() then says why.
-    bool write(Image frame);
+    // failed; finish() then says why. `changed`, when given, is where the frame can differ from
+    // the one written before it (a face moving over a background that does not): only that part
+    // is converted again.
+    bool write(Image frame, std::optional<PixelRect> changed = std::nullopt);
     // Closes the pipe and waits for ffmpeg. False with `error` set (ffmpeg's own last lines) when
     // the video could not be made.
     bool finish(std::string& error);

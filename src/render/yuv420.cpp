@@ -1,5 +1,7 @@
 #include "render/yuv420.h"
 
+#include <algorithm>
+
 namespace mien {
 namespace {
 
@@ -17,21 +19,34 @@ std::uint8_t luma(const std::uint8_t* p) {
 }  // namespace
 
 void rgba_to_yuv420(const Image& picture, std::vector<std::uint8_t>& out) {
+    out.clear();  // not of the picture's size: all of it is converted
+    rgba_to_yuv420(picture, PixelRect{0, 0, picture.width, picture.height}, out);
+}
+
+void rgba_to_yuv420(const Image& picture, const PixelRect& part, std::vector<std::uint8_t>& out) {
     const int w = picture.width, h = picture.height;
     const std::size_t pixels = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-    out.resize(pixels * 3 / 2);
+    int x0 = 0, y0 = 0, x1 = w, y1 = h;
+    if (out.size() == pixels * 3 / 2) {
+        x0 = std::clamp(part.x & ~1, 0, w);
+        y0 = std::clamp(part.y & ~1, 0, h);
+        x1 = std::clamp((part.x + part.width + 1) & ~1, x0, w);
+        y1 = std::clamp((part.y + part.height + 1) & ~1, y0, h);
+    } else {
+        out.resize(pixels * 3 / 2);
+    }
     std::uint8_t* y_plane = out.data();
     std::uint8_t* u_plane = y_plane + pixels;
     std::uint8_t* v_plane = u_plane + pixels / 4;
     const std::size_t stride = static_cast<std::size_t>(w) * 4;
-    for (int y = 0; y + 1 < h; y += 2) {
+    for (int y = y0; y + 1 < y1; y += 2) {
         const std::uint8_t* top = picture.rgba.data() + static_cast<std::size_t>(y) * stride;
         const std::uint8_t* bottom = top + stride;
         std::uint8_t* y_top = y_plane + static_cast<std::size_t>(y) * w;
         std::uint8_t* y_bottom = y_top + w;
         std::uint8_t* u = u_plane + static_cast<std::size_t>(y / 2) * (w / 2);
         std::uint8_t* v = v_plane + static_cast<std::size_t>(y / 2) * (w / 2);
-        for (int x = 0; x + 1 < w; x += 2) {
+        for (int x = x0; x + 1 < x1; x += 2) {
             const std::uint8_t* a = top + x * 4;
             const std::uint8_t* b = bottom + x * 4;
             y_top[x] = luma(a);

@@ -13,5 +13,10 @@ namespace mien {
 
 // `picture`'s width and height must be even. `out` is resized to width * height * 3 / 2.
 void rgba_to_yuv420(const Image& picture, std::vector<std::uint8_t>& out);
+// Converts only `part` of `picture` (widened to even bounds, cut to the picture) into `out`,
+// which holds the planes of a picture of the same size that was the same outside `part`: a video
+// frame whose face moved over a background that did not. Converts the whole picture when `out`
+// is not of that size.
+void rgba_to_yuv420(const Image& picture, const PixelRect& part, std::vector<std::uint8_t>& out);
 
 }  // namespace mien

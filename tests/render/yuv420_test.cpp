@@ -75,5 +75,42 @@ TEST(Yuv420, PlanesAreLaidOutRowByRowWithChromaOfEachBlock) {
     EXPECT_EQ(v[2], 128);  // black below on the left
 }
 
+// A frame that differs from the one before only inside a part: converting that part (at odd
+// bounds, widened to the 2x2 blocks it touches) over the last frame's planes gives the planes of
+// converting the whole frame.
+TEST(Yuv420, ConvertingTheChangedPartEqualsConvertingAll) {
+    Image before = filled(16, 10, 40, 60, 80);
+    for (int y = 0; y < before.height; ++y) {
+        for (int x = 0; x < before.width; ++x)
+            before.pixel(x, y)[1] = static_cast<std::uint8_t>(10 * x + 7 * y);
+    }
+    Image after = before;
+    const PixelRect part{5, 3, 6, 4};  // odd x, y and ends
+    for (int y = part.y; y < part.y + part.height; ++y) {
+        for (int x = part.x; x < part.x + part.width; ++x) {
+            std::uint8_t* p = after.pixel(x, y);
+            p[0] = static_cast<std::uint8_t>(200 - 3 * x);
+            p[2] = static_cast<std::uint8_t>(30 + 11 * y);
+        }
+    }
+    std::vector<std::uint8_t> whole, partial;
+    rgba_to_yuv420(after, whole);
+    rgba_to_yuv420(before, partial);
+    ASSERT_NE(whole, partial);
+    rgba_to_yuv420(after, part, partial);
+    EXPECT_EQ(whole, partial);
+
+    // Planes of another size are no last frame: all of it is converted.
+    std::vector<std::uint8_t> stale(7, 0);
+    rgba_to_yuv420(after, part, stale);
+    EXPECT_EQ(stale, whole);
+}
+
+TEST(PixelRects, UnitedHoldsBothAndAnEmptyOneAddsNothing) {
+    EXPECT_EQ(united({2, 3, 4, 5}, {10, 1, 2, 2}), (PixelRect{2, 1, 10, 7}));
+    EXPECT_EQ(united({}, {10, 1, 2, 2}), (PixelRect{10, 1, 2, 2}));
+    EXPECT_EQ(united({2, 3, 4, 5}, {}), (PixelRect{2, 3, 4, 5}));
+}
+
 }  // namespace
 }  // namespace mien
