@@ -32,23 +32,20 @@ void ChosenFace::pose_for(const AuFrame& frame, Pose& pose) const {
     deform(*rig, frame, pose);
 }
 
-void ChosenFace::add_light_caster() {
-    if (!is_default_head || caster)
-        return;
-    const DefaultHead& light = default_head(HeadDetail::light);
-    caster = light.model;
-    caster_rig = FaceRig::build(light.model, light.landmarks, default_rig_data().data);
-}
-
-HeadsMadeAhead::HeadsMadeAhead(const Arguments& args, bool light_version) {
+HeadsMadeAhead::HeadsMadeAhead(const Arguments& args, bool light_caster) {
     if (args.value("--face"))
         return;
     full_ = std::async(std::launch::async, [] {
         default_rig_data();
         default_head();
     });
-    if (light_version)
-        light_ = std::async(std::launch::async, [] { default_head(HeadDetail::light); });
+    if (light_caster) {
+        light_ = std::async(std::launch::async, [this] {
+            const DefaultHead& light = default_head(HeadDetail::light);
+            light_model_ = light.model;
+            light_rig_ = FaceRig::build(light.model, light.landmarks, default_rig_data().data);
+        });
+    }
 }
 
 HeadsMadeAhead::~HeadsMadeAhead() {
@@ -56,6 +53,14 @@ HeadsMadeAhead::~HeadsMadeAhead() {
         full_.wait();
     if (light_.valid())
         light_.wait();
+}
+
+void HeadsMadeAhead::give_light_caster(ChosenFace& face) {
+    if (!light_.valid())
+        return;
+    light_.get();
+    face.caster = std::move(light_model_);
+    face.caster_rig = std::move(light_rig_);
 }
 
 void ChosenFace::caster_pose_for(const AuFrame& frame, Pose& pose) const {
@@ -83,7 +88,6 @@ std::optional<ChosenFace> choose_face(const Arguments& args, VerbContext& contex
         chosen.model = head.model;
         chosen.rig = FaceRig::build(head.model, head.landmarks, rig_data.data);
         chosen.name = "mien's default head";
-        chosen.is_default_head = true;
         return chosen;
     }
 

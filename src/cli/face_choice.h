@@ -26,30 +26,35 @@ struct ChosenFace {
     // The face showing `frame` (at rest without a rig). `pose` is reused between calls.
     void pose_for(const AuFrame& frame, Pose& pose) const;
 
-    bool is_default_head = false;
     // A coarser shadow caster for videos (Renderer::set_shadow_caster): for mien's default head,
-    // its light version (HeadDetail::light) and that version's rig, made by add_light_caster()
-    // (only `mien render` asks: it costs a head and a rig). Empty for another head.
+    // its light version (HeadDetail::light) and that version's rig, given by
+    // HeadsMadeAhead::give_light_caster (only `mien render` asks: it costs a head and a rig).
+    // Empty for another head.
     std::optional<FaceModel> caster;
     std::optional<FaceRig> caster_rig;
-    void add_light_caster();
     // The caster showing `frame`, positions only. `pose` is reused between calls.
     void caster_pose_for(const AuFrame& frame, Pose& pose) const;
 };
 
-// mien's default head, and with `light_version` its light one too, made ahead on other threads
-// while a verb reads and speaks its script and opens its renderer, so that choose_face and
-// add_light_caster find them made (they are made once per process: default_head). Nothing is
-// started when the arguments name another face. Destroying it waits for the threads.
+// mien's default head made ahead on another thread while a verb reads and speaks its script and
+// opens its renderer, so that choose_face finds it made (default_head makes it once per
+// process); with `light_caster`, its light version and that version's rig too, on a third. Nothing
+// is started when the arguments name another face. Destroying it waits for the threads.
 class HeadsMadeAhead {
   public:
-    HeadsMadeAhead(const Arguments& args, bool light_version);
+    HeadsMadeAhead(const Arguments& args, bool light_caster);
     ~HeadsMadeAhead();
     HeadsMadeAhead(const HeadsMadeAhead&) = delete;
     HeadsMadeAhead& operator=(const HeadsMadeAhead&) = delete;
 
+    // Waits for the light version and gives it to `face` as its shadow caster; nothing when it
+    // was not asked for (or another face was chosen).
+    void give_light_caster(ChosenFace& face);
+
   private:
     std::future<void> full_, light_;
+    std::optional<FaceModel> light_model_;
+    std::optional<FaceRig> light_rig_;
 };
 
 // The options' help text, for the verbs' usage.

@@ -338,7 +338,7 @@ class TemporaryAudio {
 
 int render_performance(const RenderRequest& request, const Arguments& args, ViewPreset view,
                        VerbContext& context) {
-    const HeadsMadeAhead heads(args, !request.best);
+    HeadsMadeAhead heads(args, !request.best);
     PerformanceFile file = load_performance_file(request.script, request.performance);
     context.err << format_diagnostics(file.diagnostics, {context.colour, true});
     if (!file.readable)
@@ -364,16 +364,11 @@ int render_performance(const RenderRequest& request, const Arguments& args, View
     Pose pose;
     Pose caster_pose;
 
-    // The shadow pass from the light head halves its triangles (llvmpipe's cost is per
-    // triangle); --best keeps the full head's own shadow. Its rig is made while the renderer
-    // starts.
-    std::future<void> caster_made;
-    if (!request.best)
-        caster_made = std::async(std::launch::async, [&face] { face->add_light_caster(); });
     std::vector<Diagnostic> diagnostics;
     auto renderer = HeadlessRenderer::create(diagnostics);
-    if (caster_made.valid())
-        caster_made.wait();
+    // The shadow pass from the light head halves its triangles (llvmpipe's cost is per
+    // triangle); --best keeps the full head's own shadow.
+    heads.give_light_caster(*face);
     if (!renderer) {
         context.err << format_diagnostics(diagnostics, {context.colour, false});
         return kExitUnavailable;

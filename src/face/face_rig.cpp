@@ -451,10 +451,9 @@ void apply_motions(const FaceRig& rig, const FrameMotions& m, Pose& out, JawPass
             const int k = std::min(static_cast<int>(at), kSteps - 1);
             const float f = at - static_cast<float>(k);
             const vec3 d = p - pivot;
-            const vec3 turned = turn[static_cast<std::size_t>(k)] * d +
-                                f * (turn[static_cast<std::size_t>(k + 1)] * d -
-                                     turn[static_cast<std::size_t>(k)] * d);
-            p = pivot + turned + w * t;
+            const vec3 below = turn[static_cast<std::size_t>(k)] * d;
+            const vec3 above = turn[static_cast<std::size_t>(k + 1)] * d;
+            p = pivot + below + f * (above - below) + w * t;
         });
     }
     // Tongue: its own motion, out of the jaw it rides on (in the opened jaw's frame).

@@ -130,10 +130,7 @@ Camera frame_view(const Bounds& bounds, ViewPreset view, float aspect, float mar
     float distance = 0.0f;
     if (!bounds.empty()) {
         for (int corner = 0; corner < 8; ++corner) {
-            const glm::vec3 c((corner & 1) ? bounds.max.x : bounds.min.x,
-                              (corner & 2) ? bounds.max.y : bounds.min.y,
-                              (corner & 4) ? bounds.max.z : bounds.min.z);
-            const glm::vec3 r = c - target;
+            const glm::vec3 r = bounds.corner(corner) - target;
             const float z = glm::dot(r, towards_camera);
             distance = std::max({distance, z + std::abs(glm::dot(r, right)) / tan_h,
                                  z + std::abs(glm::dot(r, up)) / tan_v});

@@ -24,6 +24,10 @@ struct Bounds {
     glm::vec3 centre() const { return (min + max) * 0.5f; }
     glm::vec3 size() const { return empty() ? glm::vec3(0.0f) : max - min; }
     float radius() const;  // half the diagonal
+    // Corner i of the eight (bit 0: max x, bit 1: max y, bit 2: max z).
+    glm::vec3 corner(int i) const {
+        return {(i & 1) ? max.x : min.x, (i & 2) ? max.y : min.y, (i & 4) ? max.z : min.z};
+    }
 };
 
 // The camera presets, named after the side of the subject's face the camera sees:

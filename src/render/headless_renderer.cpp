@@ -64,24 +64,21 @@ Image HeadlessRenderer::render(const StillOptions& options, const Camera& camera
     RenderTarget* target = target_for(target_, options, factor);
     if (!target)
         return {};
-    background_for(*target, options);
+    keep_background(*target, options);
     target->bind();
     const Viewport covered =
         renderer_->draw_face(camera, lights, Viewport{0, 0, target->width(), target->height()});
     return read_picture(*target, covered, factor);
 }
 
-const Image& HeadlessRenderer::background_for(RenderTarget& target, const StillOptions& options) {
-    if (background_picture_.width != target.width() ||
-        background_picture_.height != target.height() ||
-        !(background_drawn_ == options.background)) {
-        target.bind();
-        renderer_->draw_background(Viewport{0, 0, target.width(), target.height()},
-                                   options.background);
-        background_picture_ = target.read();
-        background_drawn_ = options.background;
-    }
-    return background_picture_;
+void HeadlessRenderer::keep_background(RenderTarget& target, const StillOptions& options) {
+    if (background_picture_.width == target.width() &&
+        background_picture_.height == target.height() && background_drawn_ == options.background)
+        return;
+    target.bind();
+    renderer_->draw_background(Viewport{0, 0, target.width(), target.height()}, options.background);
+    background_picture_ = target.read();
+    background_drawn_ = options.background;
 }
 
 Image HeadlessRenderer::read_picture(RenderTarget& target, const Viewport& covered, int factor) {
@@ -109,7 +106,7 @@ std::optional<Image> HeadlessRenderer::render_next(const StillOptions& options,
         return Image{};
     renderer_->set_shadow_maps(2);
     // Drawn into this frame's picture, not the one waiting to be read back.
-    background_for(*target, options);
+    keep_background(*target, options);
     target->bind();
     sequence_covered_[sequence_next_] =
         renderer_->draw_face(camera, lights, Viewport{0, 0, target->width(), target->height()});

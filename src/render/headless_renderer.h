@@ -77,9 +77,9 @@ class HeadlessRenderer {
     Image background_picture_;
     PixelRect last_face_part_;
     Background background_drawn_;
-    // The background for `options` at `target`'s size, drawn into `target` when it is not the
-    // one already kept (which overwrites what `target` held).
-    const Image& background_for(RenderTarget& target, const StillOptions& options);
+    // Makes background_picture_ the background for `options` at `target`'s size, drawing it into
+    // `target` when it is not the one already kept (which overwrites what `target` held).
+    void keep_background(RenderTarget& target, const StillOptions& options);
     // Reads `covered` of `target` back, lays it over the background, then downsamples.
     Image read_picture(RenderTarget& target, const Viewport& covered, int factor);
 

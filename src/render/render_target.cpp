@@ -77,8 +77,7 @@ Image RenderTarget::read(int x, int y, int width, int height) {
                           GL_COLOR_BUFFER_BIT, GL_NEAREST);
         glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_framebuffer_);
     }
-    if (bottom_up_.size() != std::size_t(width) * std::size_t(height) * 4)
-        bottom_up_.resize(std::size_t(width) * std::size_t(height) * 4);
+    bottom_up_.resize(std::size_t(width) * std::size_t(height) * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(x, y, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up_.data());
     glBindFramebuffer(GL_FRAMEBUFFER, draw_framebuffer_);

@@ -5,6 +5,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <limits>
 #include <string>
 
 #include "render/gl.h"
@@ -434,22 +435,22 @@ void Renderer::draw_shadow_map(const glm::mat4& light_view_projection) {
     glUseProgram(depth_program_);
     glUniformMatrix4fv(location(depth_program_, "u_light_view_projection"), 1, GL_FALSE,
                        glm::value_ptr(light_view_projection));
+    auto cast = [&](bool interior, bool cull_back_faces, unsigned vertex_array, int index_count) {
+        if (interior && !quality_.interior_casts_shadows)
+            return;
+        set_culling(cull_back_faces);
+        glBindVertexArray(vertex_array);
+        glDrawElements(GL_TRIANGLES, index_count, GL_UNSIGNED_INT, nullptr);
+    };
     if (!caster_.empty()) {
-        for (const CasterPart& p : caster_) {
-            if (!quality_.interior_casts_shadows && p.interior)
-                continue;
-            set_culling(p.cull_back_faces);
-            glBindVertexArray(p.vertex_array);
-            glDrawElements(GL_TRIANGLES, p.index_count, GL_UNSIGNED_INT, nullptr);
+        for (const CasterPart& p : caster_)
+            cast(p.interior, p.cull_back_faces, p.vertex_array, p.index_count);
+    } else {
+        for (std::size_t i = 0; i < parts_.size(); ++i) {
+            const GpuPart& p = parts_[i];
+            cast(is_interior(model_.parts[i].kind), p.cull_back_faces, p.vertex_array,
+                 p.index_count);
         }
-    }
-    for (std::size_t i = 0; i < parts_.size() && caster_.empty(); ++i) {
-        if (!quality_.interior_casts_shadows && is_interior(model_.parts[i].kind))
-            continue;
-        const GpuPart& p = parts_[i];
-        set_culling(p.cull_back_faces);
-        glBindVertexArray(p.vertex_array);
-        glDrawElements(GL_TRIANGLES, p.index_count, GL_UNSIGNED_INT, nullptr);
     }
     set_culling(false);
     glDisable(GL_POLYGON_OFFSET_FILL);
@@ -471,20 +472,17 @@ Viewport Renderer::covered_region(const Camera& camera, const Viewport& viewport
     if (bounds_.empty())
         return {viewport.x, viewport.y, 0, 0};
     const glm::mat4 view_projection = camera.projection(viewport.aspect()) * camera.view();
-    glm::vec2 low(1.0f), high(-1.0f);
+    glm::vec2 low(std::numeric_limits<float>::max()), high(std::numeric_limits<float>::lowest());
     int behind = 0;
     for (int corner = 0; corner < 8; ++corner) {
-        const glm::vec3 p((corner & 1) ? bounds_.max.x : bounds_.min.x,
-                          (corner & 2) ? bounds_.max.y : bounds_.min.y,
-                          (corner & 4) ? bounds_.max.z : bounds_.min.z);
-        const glm::vec4 clip = view_projection * glm::vec4(p, 1.0f);
+        const glm::vec4 clip = view_projection * glm::vec4(bounds_.corner(corner), 1.0f);
         if (clip.w <= 1e-6f) {
             ++behind;
             continue;
         }
         const glm::vec2 ndc = glm::vec2(clip) / clip.w;
-        low = behind == corner ? ndc : glm::min(low, ndc);
-        high = behind == corner ? ndc : glm::max(high, ndc);
+        low = glm::min(low, ndc);
+        high = glm::max(high, ndc);
     }
     if (behind == 8)
         return {viewport.x, viewport.y, 0, 0};

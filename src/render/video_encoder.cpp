@@ -156,10 +156,8 @@ struct VideoEncoder::Shared {
                 queue.pop_front();
             }
             changed.notify_all();
-            if (frame.changed)
-                rgba_to_yuv420(frame.picture, *frame.changed, planes);
-            else
-                rgba_to_yuv420(frame.picture, planes);
+            const PixelRect whole{0, 0, frame.picture.width, frame.picture.height};
+            rgba_to_yuv420(frame.picture, frame.changed.value_or(whole), planes);
             if (!write_all(planes.data(), planes.size())) {
                 std::lock_guard lock(mutex);
                 failed = true;

@@ -19,7 +19,6 @@ std::uint8_t luma(const std::uint8_t* p) {
 }  // namespace
 
 void rgba_to_yuv420(const Image& picture, std::vector<std::uint8_t>& out) {
-    out.clear();  // not of the picture's size: all of it is converted
     rgba_to_yuv420(picture, PixelRect{0, 0, picture.width, picture.height}, out);
 }
 

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <thread>
 
 #include "app/player_session.h"
@@ -312,14 +313,24 @@ class DrivenPlayer {
     bool window_ready_ = false;
 };
 
-TEST(PlayerWindow, ClickingADictionaryEntryShowsItOnTheFace) {
-    if (!have("Xvfb") || !have("xdotool") || !have("ffmpeg"))
-        GTEST_SKIP() << "Xvfb, xdotool or ffmpeg not installed (scripts/setup.sh installs them)";
-    const std::string script = testing::TempDir() + "/driven.mien";
-    std::ofstream(script) << "@idle off\nHello there, my friend. How are you today?\n";
-    DrivenPlayer player(script);
-    ASSERT_TRUE(player.ready()) << "the player's window did not appear";
-    ASSERT_TRUE(player.wait_until_playing()) << "the face did not start to move";
+// A driven player (above) playing a short script without idle life, its face already moving.
+class DrivenPlayerWindow : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        if (!have("Xvfb") || !have("xdotool") || !have("ffmpeg"))
+            GTEST_SKIP()
+                << "Xvfb, xdotool or ffmpeg not installed (scripts/setup.sh installs them)";
+        const std::string script = testing::TempDir() + "/driven.mien";
+        std::ofstream(script) << "@idle off\nHello there, my friend. How are you today?\n";
+        driven.emplace(script);
+        ASSERT_TRUE(driven->ready()) << "the player's window did not appear";
+        ASSERT_TRUE(driven->wait_until_playing()) << "the face did not start to move";
+    }
+    std::optional<DrivenPlayer> driven;
+};
+
+TEST_F(DrivenPlayerWindow, ClickingADictionaryEntryShowsItOnTheFace) {
+    DrivenPlayer& player = *driven;
     // Pause with the transport's button (the bottom panel's first), and check that it holds.
     ASSERT_EQ(player.act("mousemove 38 507 click 1"), 0);
     const Image paused = player.face_after_a_second(testing::TempDir() + "/driven-paused.png");
@@ -346,14 +357,8 @@ TEST(PlayerWindow, ClickingADictionaryEntryShowsItOnTheFace) {
 // it, "Reset" brings the file's order back, and dragging the row down past its neighbour's
 // middle gives the order the arrow gave (rows of two and three lines: the drag must not run
 // ahead of the pointer).
-TEST(PlayerWindow, TheMixerOrderFollowsArrowsDragsAndReset) {
-    if (!have("Xvfb") || !have("xdotool") || !have("ffmpeg"))
-        GTEST_SKIP() << "Xvfb, xdotool or ffmpeg not installed (scripts/setup.sh installs them)";
-    const std::string script = testing::TempDir() + "/driven-mixer.mien";
-    std::ofstream(script) << "@idle off\nHello there, my friend. How are you today?\n";
-    DrivenPlayer player(script);
-    ASSERT_TRUE(player.ready()) << "the player's window did not appear";
-    ASSERT_TRUE(player.wait_until_playing()) << "the face did not start to move";
+TEST_F(DrivenPlayerWindow, TheMixerOrderFollowsArrowsDragsAndReset) {
+    DrivenPlayer& player = *driven;
     ASSERT_EQ(player.click(38, 507), 0);  // pause: less for llvmpipe to do
     ASSERT_EQ(player.click(193, 36), 0);  // the library's "Mixer" tab
     const std::string dir = testing::TempDir();

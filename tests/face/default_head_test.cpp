@@ -8,6 +8,7 @@
 
 #include "face/default_head.h"
 #include "face/face_rig.h"
+#include "face/lip_gap.h"
 #include "face/rig_data.h"
 #include "face/skin_cover.h"
 #include "facs/action_unit.h"
@@ -199,21 +200,8 @@ int visible_eyeball_vertices(const Posed& p) {
     return visible;
 }
 
-// Vertical gap between the lips at the midline, among skin vertices in front of the teeth.
 float lip_gap(const Posed& p) {
-    const auto& rest = p.rig.rest_positions[static_cast<std::size_t>(p.rig.skin_part)];
-    const auto& ps = p.pose.positions[static_cast<std::size_t>(p.rig.skin_part)];
-    const float st = p.rig.landmarks[Landmark::stomion].y;
-    float upper = 1.0f, lower = -1.0f;
-    for (std::size_t i = 0; i < rest.size(); ++i) {
-        if (std::fabs(rest[i].x) > 0.001f || rest[i].z < 0.02f || std::fabs(rest[i].y - st) > 0.01f)
-            continue;
-        if (rest[i].y >= st)
-            upper = std::min(upper, ps[i].y);
-        else
-            lower = std::max(lower, ps[i].y);
-    }
-    return upper - lower;
+    return testing::lip_gap(p.rig, p.pose);
 }
 
 TEST_P(DefaultHeadAt, RigOpensTheMouthClosesTheLidsWithoutNaNs) {

@@ -8,6 +8,7 @@
 #include "face/default_head.h"
 #include "face/face_rig.h"
 #include "face/ict_head.h"
+#include "face/lip_gap.h"
 #include "face/skin_cover.h"
 #include "facs/action_unit.h"
 
@@ -273,22 +274,8 @@ TEST(FaceRig, LidsSlideOverTheEyeballNeverThroughIt) {
     }
 }
 
-// Vertical gap between the lips at the midline: the upper lip's lowest front point minus the
-// lower lip's highest, among skin vertices near x = 0 in front of the teeth.
 float lip_gap(const Pose& pose) {
-    const auto& rest = rig().rest_positions[static_cast<std::size_t>(rig().skin_part)];
-    const auto& ps = pose.positions[static_cast<std::size_t>(rig().skin_part)];
-    const float st = rig().landmarks[L::stomion].y;
-    float upper = 1.0f, lower = -1.0f;
-    for (std::size_t i = 0; i < rest.size(); ++i) {
-        if (std::fabs(rest[i].x) > 0.001f || rest[i].z < 0.02f || std::fabs(rest[i].y - st) > 0.01f)
-            continue;
-        if (rest[i].y >= st)
-            upper = std::min(upper, ps[i].y);
-        else
-            lower = std::max(lower, ps[i].y);
-    }
-    return upper - lower;
+    return testing::lip_gap(rig(), pose);
 }
 
 TEST(FaceRig, LipsAreApartByAHairAtRestAndMeetWhenPressed) {

@@ -54,10 +54,7 @@ TEST(FrameView, TheWholeBoxIsInThePictureWithItsMargin) {
             const glm::mat4 clip = camera.projection(aspect) * camera.view();
             float reach = 0.0f;
             for (int corner = 0; corner < 8; ++corner) {
-                const glm::vec3 c((corner & 1) ? b.max.x : b.min.x,
-                                  (corner & 2) ? b.max.y : b.min.y,
-                                  (corner & 4) ? b.max.z : b.min.z);
-                const glm::vec4 p = clip * glm::vec4(c, 1.0f);
+                const glm::vec4 p = clip * glm::vec4(b.corner(corner), 1.0f);
                 ASSERT_GT(p.w, 0.0f);
                 const glm::vec3 ndc = glm::vec3(p) / p.w;
                 EXPECT_LE(std::abs(ndc.x), 0.84f + 1e-4f);  // 1 - 2 * margin
