@@ -98,7 +98,7 @@ std::unique_ptr<Prepared> prepare(SourceFilePtr file) {
 const Prepared& demo() {
     static const auto prepared = [] {
         std::string error;
-        return prepare(read_source_file(kDemo, error));
+        return prepare(read_source_file(kDemo, input_limits::kScript, error));
     }();
     return *prepared;
 }

@@ -46,16 +46,16 @@ using recover = pegtl::try_catch_type<recoverable_error, Rules...>;
 
 // ---- characters ------------------------------------------------------------------------------
 
-// eol = "\n" ;
-struct eol : one<'\n'> {};
-// blank = " " | "\t" | "\r" ;
-struct blank : one<' ', '\t', '\r'> {};
+// eol = "\n" | "\r" [ "\n" ] ;  (* LF, CRLF, or a lone CR as old Mac files end lines *)
+struct eol : sor<one<'\n'>, seq<one<'\r'>, opt<one<'\n'>>>> {};
+// blank = " " | "\t" ;
+struct blank : one<' ', '\t'> {};
 // gap = blank { blank } ;
 struct gap : plus<blank> {};
 // line_end = eol | eof ;
 struct line_end : sor<eol, eof> {};
-// comment = "#" { any byte except "\n" } ;
-struct comment : seq<one<'#'>, star<not_one<'\n'>>> {};
+// comment = "#" { any byte except "\n" and "\r" } ;
+struct comment : seq<one<'#'>, star<not_one<'\n', '\r'>>> {};
 // utf8_multibyte = ? a well-formed UTF-8 sequence for a code point from U+0080 to U+10FFFF ? ;
 struct utf8_multibyte : pegtl::utf8::range<0x80, 0x10FFFF> {};
 
@@ -164,8 +164,8 @@ struct emblem_close : one<'}'> {};
 // emblem_body = { blank } ^emblem_head { gap modifier } { blank } ^emblem_close ;
 struct emblem_body
     : seq<star<blank>, must<emblem_head>, star<gap, modifier>, star<blank>, must<emblem_close>> {};
-// emblem_skip = { any byte except "{", "}" and "\n" } [ "}" ] ;
-struct emblem_skip : seq<star<not_one<'{', '}', '\n'>>, opt<one<'}'>>> {};
+// emblem_skip = { any byte except "{", "}", "\n" and "\r" } [ "}" ] ;
+struct emblem_skip : seq<star<not_one<'{', '}', '\n', '\r'>>, opt<one<'}'>>> {};
 // emblem_open = "{" ;
 struct emblem_open : one<'{'> {};
 // emblem = emblem_open ( emblem_body | emblem_skip ) ;  (* emblem_skip after an error *)
@@ -177,8 +177,8 @@ struct emblem : seq<emblem_open, sor<recover<emblem_body>, emblem_skip>> {};
 struct stray_close : one<'}'> {};
 // lone_backslash = "\" ;  (* nothing it could escape follows *)
 struct lone_backslash : one<'\\'> {};
-// bad_char = ? any byte except "\n": a control character or a byte of invalid UTF-8 ? ;
-struct bad_char : not_one<'\n'> {};
+// bad_char = ? any byte except "\n" and "\r": a control character or a byte of invalid UTF-8 ? ;
+struct bad_char : not_one<'\n', '\r'> {};
 // segment = emblem | word | stray_close | lone_backslash | bad_char ;
 struct segment : sor<emblem, word, stray_close, lone_backslash, bad_char> {};
 // text_piece = gap [ comment ] | segment ;
@@ -192,8 +192,8 @@ struct text_line : seq<sor<comment, plus<text_piece>>, line_end> {};
 struct directive_name : seq<alpha, star<sor<alnum, one<'_', '-'>>>> {};
 // quote_close = '"' ;
 struct quote_close : one<'"'> {};
-// quoted_argument = '"' { any byte except '"' and "\n" } ^quote_close ;
-struct quoted_argument : seq<one<'"'>, star<not_one<'"', '\n'>>, must<quote_close>> {};
+// quoted_argument = '"' { any byte except '"', "\n" and "\r" } ^quote_close ;
+struct quoted_argument : seq<one<'"'>, star<not_one<'"', '\n', '\r'>>, must<quote_close>> {};
 // argument_char = ? printable ASCII ? | utf8_multibyte ;
 struct argument_char : sor<range<'!', '~'>, utf8_multibyte> {};
 // bare_argument = !"#" argument_char { argument_char } ;
@@ -206,8 +206,8 @@ struct directive_end : at<line_end> {};
 struct directive_body
     : seq<must<directive_name>, star<gap, argument>, opt<gap>, opt<comment>, must<directive_end>> {
 };
-// rest_of_line = { any byte except "\n" } ;
-struct rest_of_line : star<not_one<'\n'>> {};
+// rest_of_line = { any byte except "\n" and "\r" } ;
+struct rest_of_line : star<not_one<'\n', '\r'>> {};
 // directive_at = "@" ;
 struct directive_at : one<'@'> {};
 // directive_line = { blank } directive_at ( directive_body | rest_of_line ) line_end ;

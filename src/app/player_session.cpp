@@ -1,11 +1,11 @@
 #include "app/player_session.h"
 
 #include "lexicon/entry_writer.h"
+#include "source/input_file.h"
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <optional>
 
 namespace mien {
 namespace {
@@ -128,17 +128,20 @@ void PlayerSession::worker_loop() {
 
         Result result;
         result.time = modification_time(options_.script_path);
+        bool unreadable = false;
         if (request.text) {
             result.text = *request.text;
         } else {
-            std::ifstream in(options_.script_path, std::ios::binary);
-            std::ostringstream buffer;
-            buffer << in.rdbuf();
-            result.text = buffer.str();
-            if (!in.good() && !in.eof())
-                result.text.clear();
+            const std::string& path = options_.script_path;
+            std::string reason;
+            std::optional<std::string> text = read_input_file(
+                path, is_animation_path(path) ? input_limits::kAnimation : input_limits::kScript,
+                reason);
+            unreadable = !text;
+            result.text = text ? std::move(*text) : std::string();
         }
-        if (!request.text && !std::filesystem::exists(options_.script_path)) {
+        // load_performance_file reads it again to report why it cannot be read.
+        if (unreadable) {
             result.file = std::make_shared<PerformanceFile>(
                 load_performance_file(options_.script_path, options_.performance));
         } else {

@@ -383,7 +383,7 @@ BlendRulesLoad parse_blend_rules(const SourceFilePtr& file) {
 
 BlendRulesLoad load_blend_rules(const std::string& path) {
     std::string error;
-    SourceFilePtr file = read_source_file(path, error);
+    SourceFilePtr file = read_source_file(path, input_limits::kBlendRules, error);
     if (!file) {
         BlendRulesLoad load;
         Diagnostic d;

@@ -119,14 +119,12 @@ std::vector<double> CsvTable::values(std::string_view name) const {
 
 CsvRead read_csv_table(const SourceFilePtr& file) {
     CsvRead read;
-    const std::string_view text = file->text();
-    std::size_t line_begin = 0;
     bool header = true;
-    while (line_begin < text.size()) {
-        std::size_t line_end = text.find('\n', line_begin);
-        if (line_end == std::string_view::npos)
-            line_end = text.size();
-        const std::string_view line = text.substr(line_begin, line_end - line_begin);
+    // Lines as SourceFile counts them (LF, CRLF or a lone CR).
+    for (int number = 1; number <= file->line_count(); ++number) {
+        const std::size_t line_begin = file->line_start(number);
+        const std::string_view line = file->line(number);
+        const std::size_t line_end = line_begin + line.size();
         if (!trim(line).empty()) {
             std::vector<double> row;
             std::size_t cell_begin = 0;
@@ -142,7 +140,8 @@ CsvRead read_csv_table(const SourceFilePtr& file) {
                     double value = 0;
                     const auto [end, error] =
                         std::from_chars(cell.data(), cell.data() + cell.size(), value);
-                    if (error != std::errc{} || end != cell.data() + cell.size()) {
+                    if (error != std::errc{} || end != cell.data() + cell.size() ||
+                        !std::isfinite(value)) {
                         const std::size_t at = line_begin + cell_begin +
                                                static_cast<std::size_t>(cell.data() - raw.data());
                         read.diagnostics.push_back(
@@ -167,7 +166,6 @@ CsvRead read_csv_table(const SourceFilePtr& file) {
             }
             header = false;
         }
-        line_begin = line_end + 1;
     }
     return read;
 }

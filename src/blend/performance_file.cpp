@@ -44,7 +44,8 @@ std::string set_performance_option(std::string_view name, std::string_view value
     } else if (name == "rate") {
         double rate = 0;
         const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), rate);
-        if (error != std::errc{} || end != value.data() + value.size() || rate < 40 || rate > 600) {
+        if (error != std::errc{} || end != value.data() + value.size() ||
+            !(rate >= 40 && rate <= 600)) {  // so that nan is out of range too
             return "the rate is words per minute between 40 and 600, not '" + text + "'";
         }
         options.words_per_minute = rate;
@@ -170,7 +171,8 @@ bool is_animation_path(const std::string& path) {
 PerformanceFile load_performance_file(const std::string& path,
                                       const PerformanceFileOptions& options) {
     std::string reason;
-    const SourceFilePtr file = read_source_file(path, reason);
+    const SourceFilePtr file = read_source_file(
+        path, is_animation_path(path) ? input_limits::kAnimation : input_limits::kScript, reason);
     if (!file) {
         PerformanceFile result;
         result.readable = false;
@@ -233,6 +235,8 @@ PerformanceFile load_performance_source(const SourceFilePtr& file,
         AnimationDraft draft = draft_from_animation(*read.animation, lexicon);
         result.diagnostics.insert(result.diagnostics.end(), draft.diagnostics.begin(),
                                   draft.diagnostics.end());
+        if (const auto too_long = performance_length_error(draft.draft))
+            result.diagnostics.push_back(*too_long);
         if (has_errors(result.diagnostics))
             return result;
         idle.enabled = options.idle.value_or(true);
@@ -263,6 +267,10 @@ PerformanceFile load_performance_source(const SourceFilePtr& file,
         timeline = script_timeline(checked, perform);
     }
     PerformanceDraft draft = draft_from_script(checked, std::move(timeline), perform);
+    if (const auto too_long = performance_length_error(draft)) {
+        result.diagnostics.push_back(*too_long);
+        return result;
+    }
     result.performance = Performance::build(std::move(draft));
     return result;
 }

@@ -42,12 +42,17 @@ class CheckRun {
         if (json) {
             context_.out << diagnostics_to_json(all_);
         } else {
+            // A script that could not be read (or whose dictionary could not) is an error
+            // of the run: "0 errors" after "cannot read" would say the script is fine.
             context_.out << "checked "
                          << plural(static_cast<int>(args_.positional.size()), "script") << ": "
-                         << plural(errors_, "error") << ", " << plural(warnings_, "warning")
-                         << '\n';
+                         << plural(errors_ + unreadable_files_, "error") << ", "
+                         << plural(warnings_, "warning");
+            if (unreadable_files_ > 0)
+                context_.out << " (" << unreadable_files_ << " could not be read)";
+            context_.out << '\n';
         }
-        if (unreadable_)
+        if (unreadable_files_ > 0)
             return kExitIo;
         if (errors_ > 0 || (args_.has("--werror") && warnings_ > 0))
             return kExitInputErrors;
@@ -82,10 +87,9 @@ class CheckRun {
 
     void check_file(const std::string& path) {
         std::string reason;
-        SourceFilePtr file = read_source_file(path, reason);
+        SourceFilePtr file = read_source_file(path, input_limits::kScript, reason);
         if (!file) {
-            context_.err << "mien check: cannot read '" << path << "': " << reason << '\n';
-            unreadable_ = true;
+            unreadable("cannot read '" + path + "': " + reason);
             return;
         }
         const ScriptParse parse = parse_script(file);
@@ -100,7 +104,8 @@ class CheckRun {
         }
         const Lexicon* dictionary = lexicon(directory);
         if (!dictionary) {
-            unreadable_ = true;
+            unreadable("'" + path + "' was not checked: its dictionary '" + directory +
+                       "' cannot be read");
             return;
         }
         const CheckedScript checked = check_script(parse.script, *dictionary);
@@ -117,13 +122,24 @@ class CheckRun {
         }
     }
 
+    // Reported on stderr, and in the JSON as a diagnostic of no file, so that a script that
+    // was not read never passes silently.
+    void unreadable(const std::string& message) {
+        ++unreadable_files_;
+        if (args_.has("--json")) {
+            all_.push_back(make_error(nullptr, {}, message));
+        } else {
+            context_.err << "mien check: " << message << '\n';
+        }
+    }
+
     VerbContext& context_;
     const Arguments& args_;
     std::map<std::string, std::unique_ptr<LexiconLoad>> lexicons_;
     std::vector<Diagnostic> all_;
     int errors_ = 0;
     int warnings_ = 0;
-    bool unreadable_ = false;
+    int unreadable_files_ = 0;
 };
 
 int run_check(VerbContext& context) {

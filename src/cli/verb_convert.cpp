@@ -57,7 +57,7 @@ int run_convert(VerbContext& context) {
     const std::string& input = args->positional[0];
     if (is_animation_path(input)) {
         std::string reason;
-        const SourceFilePtr file = read_source_file(input, reason);
+        const SourceFilePtr file = read_source_file(input, input_limits::kAnimation, reason);
         if (!file) {
             context.err << "mien convert: cannot read '" << input << "': " << reason << '\n';
             return kExitIo;

@@ -1,6 +1,7 @@
 #include "face/landmark_fit.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -585,17 +586,18 @@ namespace {
 
 using Word = LineWord;
 
+// The whole word as a finite float. from_chars, unlike std::stof, ignores the locale: under a
+// locale with a decimal comma, stof reads "0.031" as 0 and stops.
 std::optional<float> parse_number(std::string_view text) {
-    try {
-        std::size_t used = 0;
-        const std::string s(text);
-        const float value = std::stof(s, &used);
-        if (used != s.size() || !std::isfinite(value))
-            return std::nullopt;
-        return value;
-    } catch (const std::exception&) {
+    const char* first = text.data();
+    const char* last = first + text.size();
+    if (first != last && *first == '+')
+        ++first;
+    float value = 0;
+    const auto [end, error] = std::from_chars(first, last, value);
+    if (error != std::errc() || end != last || !std::isfinite(value))
         return std::nullopt;
-    }
+    return value;
 }
 
 std::vector<std::string> landmark_names() {
@@ -711,7 +713,7 @@ FaceLandmarkSource landmarks_for_face(const FaceModel& model, const std::string&
     const std::string path = sidecar.value_or(sidecar_landmark_path(model_path));
     if (sidecar || std::filesystem::exists(path, ec)) {
         std::string error;
-        const SourceFilePtr source = read_source_file(path, error);
+        const SourceFilePtr source = read_source_file(path, input_limits::kLandmarks, error);
         if (!source) {
             out.diagnostics.push_back(
                 make_error(make_source(path, ""), {}, "cannot read the landmarks file: " + error));

@@ -24,13 +24,10 @@ class Parser {
     RigDataResult run() {
         const std::string_view text = source_->text();
         bool header_seen = false;
-        std::size_t offset = 0;
-        int line_number = 0;
-        while (offset <= text.size()) {
-            std::size_t end = text.find('\n', offset);
-            if (end == std::string_view::npos)
-                end = text.size();
-            ++line_number;
+        // Lines as SourceFile counts them (LF, CRLF or a lone CR).
+        for (int line_number = 1; line_number <= source_->line_count(); ++line_number) {
+            const std::size_t offset = source_->line_start(line_number);
+            const std::size_t end = offset + source_->line(line_number).size();
             words_ = split_line_words(text.substr(offset, end - offset), offset);
             line_ = line_number;
             line_end_ = end;
@@ -48,9 +45,6 @@ class Parser {
                     statement();
                 }
             }
-            if (end == text.size())
-                break;
-            offset = end + 1;
         }
         if (!header_seen) {
             result_.diagnostics.push_back(
@@ -125,7 +119,7 @@ class Parser {
     }
     bool number_word(const Word& w, float& v) {
         const auto [ptr, ec] = std::from_chars(w.text.data(), w.text.data() + w.text.size(), v);
-        return ec == std::errc() && ptr == w.text.data() + w.text.size();
+        return ec == std::errc() && ptr == w.text.data() + w.text.size() && std::isfinite(v);
     }
 
     void unknown_key(const Word& w, const std::vector<std::string>& keys) {
@@ -409,7 +403,7 @@ RigDataResult parse_rig_data(const SourceFilePtr& source) {
 
 RigDataResult load_rig_data(const std::string& path) {
     std::string error;
-    SourceFilePtr source = read_source_file(path, error);
+    SourceFilePtr source = read_source_file(path, input_limits::kRig, error);
     if (!source) {
         RigDataResult result;
         Diagnostic d;

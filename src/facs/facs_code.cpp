@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <optional>
 
 #include "facs/action_unit.h"
 
@@ -84,7 +87,9 @@ class FacsCodeParser {
             return false;
         }
         const std::string_view digits = text_.substr(number_begin, pos_ - number_begin);
-        a.au = digits.size() > 3 ? 9999 : std::stoi(std::string(digits));
+        a.au = 0;  // more than three digits is no AU: 9999 reports it as unknown
+        for (const char digit : digits.size() > 3 ? std::string_view("9999") : digits)
+            a.au = a.au * 10 + (digit - '0');
 
         if (!at_end() && upper(text_[pos_]) >= 'A' && upper(text_[pos_]) <= 'E' &&
             !(pos_ + 1 < text_.size() &&
@@ -103,12 +108,21 @@ class FacsCodeParser {
                       "write the intensity as a number from 0 to 100, as in 12@80");
                 return false;
             }
-            const double percent =
-                std::stod(std::string(text_.substr(value_begin, pos_ - value_begin)));
+            const std::string_view written = text_.substr(value_begin, pos_ - value_begin);
+            const std::optional<double> parsed = parse_percent(written);
+            if (!parsed) {
+                issue(value_begin, pos_, "'" + std::string(written) + "' is not a number",
+                      "write the intensity as a number from 0 to 100, as in 12@80 or 12@37.5");
+                return false;
+            }
+            const double percent = *parsed;
             if (!at_end() && text_[pos_] == '%')
                 ++pos_;
             if (percent < 0.0 || percent > 100.0) {
-                issue(at, pos_, "intensity " + format_number(percent) + "% is outside 0-100%",
+                const std::string shown = std::isfinite(percent)
+                                              ? format_number(percent)
+                                              : std::string(written.substr(0, 12)) + "\u2026";
+                issue(at, pos_, "intensity " + shown + "% is outside 0-100%",
                       "use a value from 0 to 100");
             }
             a.intensity = std::clamp(percent, 0.0, 100.0) / 100.0;
@@ -145,6 +159,27 @@ class FacsCodeParser {
         }
         result_.activations.push_back(a);
         return true;
+    }
+
+    // The digits and points after '@' as a number: the whole text or nothing (so "1.2.3" and
+    // "." are not numbers). Hundreds of digits are out of from_chars' range: too large is
+    // infinite (then out of 0-100), too small (0.000...1) is 0.
+    static std::optional<double> parse_percent(std::string_view written) {
+        double value = 0;
+        const char* last = written.data() + written.size();
+        const auto [end, error] =
+            std::from_chars(written.data(), last, value, std::chars_format::fixed);
+        if (end != last)
+            return std::nullopt;
+        if (error == std::errc::result_out_of_range) {
+            const std::string_view whole = written.substr(0, written.find('.'));
+            return whole.find_first_not_of('0') != std::string_view::npos
+                       ? std::numeric_limits<double>::infinity()
+                       : 0.0;
+        }
+        if (error != std::errc())
+            return std::nullopt;
+        return value;
     }
 
     static std::string format_number(double value) {

@@ -141,7 +141,7 @@ class DocumentParser {
             if (is_space(text_[pos_])) {
                 ++pos_;
             } else if (text_[pos_] == '#') {
-                while (!at_end() && text_[pos_] != '\n')
+                while (!at_end() && text_[pos_] != '\n' && text_[pos_] != '\r')
                     ++pos_;
             } else {
                 break;

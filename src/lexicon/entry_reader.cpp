@@ -450,7 +450,7 @@ EntryRead read_entry(SourceFilePtr source) {
 
 EntryRead read_entry_file(const std::string& path) {
     std::string reason;
-    SourceFilePtr source = read_source_file(path, reason);
+    SourceFilePtr source = read_source_file(path, input_limits::kDictionaryEntry, reason);
     if (!source) {
         EntryRead failed;
         failed.diagnostics.push_back(Diagnostic{Severity::error,

@@ -10,6 +10,8 @@
 #include <fstream>
 #include <iterator>
 
+#include "source/input_file.h"
+
 namespace mien {
 namespace {
 
@@ -48,16 +50,16 @@ bool write_png(const Image& image, const std::string& path, std::string& error) 
 }
 
 std::optional<Image> read_png(const std::string& path, std::string& error) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        error = std::string("cannot open the file: ") + std::strerror(errno);
+    std::string reason;
+    const std::optional<std::string> bytes = read_input_file(path, input_limits::kImage, reason);
+    if (!bytes) {
+        error = "cannot open the file: " + reason;
         return std::nullopt;
     }
-    const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
-                                           std::istreambuf_iterator<char>());
     int width = 0, height = 0, channels = 0;
-    unsigned char* pixels = stbi_load_from_memory(bytes.data(), static_cast<int>(bytes.size()),
-                                                  &width, &height, &channels, 4);
+    unsigned char* pixels =
+        stbi_load_from_memory(reinterpret_cast<const unsigned char*>(bytes->data()),
+                              static_cast<int>(bytes->size()), &width, &height, &channels, 4);
     if (!pixels) {
         error = std::string("not a readable image: ") + stbi_failure_reason();
         return std::nullopt;

@@ -9,6 +9,7 @@
 #include "facs/action_unit.h"
 #include "schedule/file_tokens.h"
 #include "source/closest_names.h"
+#include "source/limits.h"
 
 namespace mien {
 namespace {
@@ -23,6 +24,14 @@ bool starts_with(std::string_view text, std::string_view prefix) {
 bool all_digits(std::string_view text) {
     return !text.empty() &&
            std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// The value of at most four digits (callers check all_digits and the length first).
+int small_number(std::string_view digits) {
+    int value = 0;
+    for (const char c : digits.substr(0, 4))
+        value = value * 10 + (c - '0');
+    return value;
 }
 
 class AnimationReader {
@@ -119,6 +128,13 @@ class AnimationReader {
                 if (ms <= 0 || ms != std::floor(ms)) {
                     error(tokens_[pos_ - 1].span,
                           "DURATION must be a whole number of milliseconds above 0");
+                    continue;
+                }
+                if (ms > kLongestPerformanceSeconds * 1000.0) {
+                    error(tokens_[pos_ - 1].span,
+                          "DURATION " + format_file_number(ms) + " is more than 24 hours",
+                          "DURATION is in milliseconds; mien makes performances of at most 24 "
+                          "hours");
                     continue;
                 }
                 animation.duration = std::chrono::milliseconds{static_cast<long long>(ms)};
@@ -228,7 +244,7 @@ class AnimationReader {
         AnimationFrame frame;
         frame.span = token.span;
         const std::string_view digits = token.text.substr(5);
-        frame.percent = digits.size() > 3 ? 1000 : std::stoi(std::string(digits));
+        frame.percent = digits.size() > 3 ? 1000 : small_number(digits);
         if (frame.percent > 100) {
             error(token.span, "FRAME" + std::string(digits) + " is past the end of the animation",
                   "FRAMEnn is a percentage of DURATION, from FRAME00 to FRAME100");
@@ -303,7 +319,7 @@ class AnimationReader {
                   "write AU and a number, as in AU12 (or AU12L / AU12R for one side)");
             return false;
         }
-        parsed.au = std::stoi(std::string(text));
+        parsed.au = small_number(text);
         parsed.span = key.span;
         const ActionUnit* unit = find_au(parsed.au);
         if (!unit) {
@@ -323,7 +339,7 @@ class AnimationReader {
         AnimationTrack track;
         track.span = token.span;
         const std::string_view digits = token.text.substr(5);
-        track.number = digits.size() > 4 ? 9999 : std::stoi(std::string(digits));
+        track.number = digits.size() > 4 ? 9999 : small_number(digits);
         for (const AnimationTrack& other : animation.tracks) {
             if (other.number == track.number) {
                 Diagnostic d = make_error(file_, token.span,

@@ -1,6 +1,7 @@
 #include "schedule/file_tokens.h"
 
 #include <charconv>
+#include <cmath>
 
 namespace mien {
 
@@ -14,7 +15,8 @@ std::vector<FileToken> split_file_tokens(std::string_view text) {
     };
     while (i < n) {
         const char c = text[i];
-        if (c == '\n') {
+        // A line ends at "\n", "\r\n" or a lone "\r", as SourceFile counts lines.
+        if (c == '\n' || (c == '\r' && (i + 1 == n || text[i + 1] != '\n'))) {
             ++line;
             ++i;
             continue;
@@ -24,7 +26,7 @@ std::vector<FileToken> split_file_tokens(std::string_view text) {
             continue;
         }
         if (c == '#') {
-            while (i < n && text[i] != '\n')
+            while (i < n && text[i] != '\n' && text[i] != '\r')
                 ++i;
             continue;
         }
@@ -48,8 +50,26 @@ bool parse_file_number(std::string_view token, double& value) {
     const char* last = token.data() + token.size();
     if (*first == '+')
         ++first;
-    const auto [end, error] = std::from_chars(first, last, value, std::chars_format::fixed);
-    return error == std::errc{} && end == last;
+    // from_chars also reads "inf" and "nan", and says out_of_range for hundreds of digits: a
+    // number of a file is finite and fits a double, or it is not a number. One too small for a
+    // double (0.000...1) is 0, which is what it means.
+    double parsed = 0;
+    const auto [end, error] = std::from_chars(first, last, parsed, std::chars_format::fixed);
+    if (end != last)
+        return false;
+    if (error == std::errc::result_out_of_range) {
+        std::string_view digits(first, static_cast<std::size_t>(last - first));
+        if (digits.front() == '-')
+            digits.remove_prefix(1);
+        if (digits.substr(0, digits.find('.')).find_first_not_of('0') != std::string_view::npos)
+            return false;  // too large
+        value = 0;
+        return true;
+    }
+    if (error != std::errc{} || !std::isfinite(parsed))
+        return false;
+    value = parsed;
+    return true;
 }
 
 }  // namespace mien

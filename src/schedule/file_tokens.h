@@ -21,7 +21,9 @@ struct FileToken {
 // (the seed's formats have no comments; mien's writers never emit any, so files stay the seed's).
 std::vector<FileToken> split_file_tokens(std::string_view text);
 
-// Parses a decimal number ("56", "-0.5", "12.25"); false if the token is not one.
+// Parses a decimal number ("56", "-0.5", "12.25"); false if the token is not one, or is not
+// finite ("inf", "nan"), or is too large for a double (hundreds of digits). One too small for a
+// double (0.000...1 with hundreds of zeros) is 0.
 bool parse_file_number(std::string_view token, double& value);
 
 }  // namespace mien

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 namespace mien {
 namespace {
@@ -29,8 +31,63 @@ Seconds natural_end(const PerformanceDraft& draft) {
     return content_end(draft) + kNeutralTail;
 }
 
+std::optional<Diagnostic> performance_length_error(const PerformanceDraft& draft) {
+    const Seconds end = natural_end(draft);
+    if (end <= kLongestPerformance)
+        return std::nullopt;
+    // What crosses the limit: the first word that ends past it, else the earliest-starting
+    // instance or curve that does (an .anim item with a huge LENGTH, an emblem's duration).
+    SourceFilePtr file;
+    Span span;
+    bool found = false;
+    for (const TimedWord& word : draft.timeline.words) {
+        if (!(word.end <= kLongestPerformance)) {
+            file = draft.file;
+            span = word.source;
+            found = true;
+            break;
+        }
+    }
+    Seconds earliest{std::numeric_limits<double>::infinity()};
+    for (const ExpressionInstance& instance : draft.instances) {
+        if (found)
+            break;
+        if (instance.file && !(instance.envelope.end <= kLongestPerformance) &&
+            instance.envelope.start < earliest) {
+            earliest = instance.envelope.start;
+            file = instance.file;
+            span = instance.source;
+        }
+    }
+    for (const AuCurve& curve : draft.curves) {
+        if (found)
+            break;
+        if (curve.file && !(curve.release_end <= kLongestPerformance) &&
+            curve.release_end < earliest) {
+            earliest = curve.release_end;
+            file = curve.file;
+            span = curve.source;
+        }
+    }
+    if (!file)
+        file = draft.file;
+    char hours[32];
+    std::snprintf(hours, sizeof hours, "%.4g", end.count() / 3600.0);
+    return make_error(std::move(file), span,
+                      std::string("the performance would last ") + hours +
+                          " hours, more than the 24 hours mien makes",
+                      "check the times and lengths written here; a performance of more than a "
+                      "day is a mistake in a number");
+}
+
 void add_idle_life(PerformanceDraft& draft, const IdleOptions& options) {
-    const Seconds end = std::max(draft.end.value_or(Seconds{0}), natural_end(draft));
+    // Bounded even for a draft nobody checked with performance_length_error: blinks are
+    // scheduled up to the end, one every few seconds.
+    const Seconds natural = natural_end(draft);
+    const Seconds end =
+        std::min(std::max(draft.end.value_or(Seconds{0}),
+                          natural <= kLongestPerformance ? natural : kLongestPerformance),
+                 kLongestPerformance);
     draft.end = end;
     if (!options.enabled)
         return;
@@ -44,6 +101,10 @@ Performance Performance::build(PerformanceDraft draft) {
     Performance p;
     p.name_ = std::move(draft.name);
     p.end_ = draft.end ? std::max(*draft.end, content_end(draft)) : natural_end(draft);
+    // The time index has a bucket per kBucketSeconds of the performance: bounded by the longest
+    // performance even for a draft nobody checked (instances past it are never sampled).
+    if (!(p.end_ <= kLongestPerformance))
+        p.end_ = kLongestPerformance;
     p.file_ = std::move(draft.file);
     p.drift_ = draft.drift;
 
@@ -70,10 +131,12 @@ Performance Performance::build(PerformanceDraft draft) {
             Track track;
             track.channel = channel;
             track.region = region;
-            std::vector<std::vector<std::uint32_t>> per_bucket(buckets);
+            std::vector<std::vector<std::uint32_t>> per_bucket;  // made for a track in use
             for (const ExpressionInstance& instance : p.instances_) {
                 if (instance.channel != channel || instance.region != region)
                     continue;
+                if (per_bucket.empty())
+                    per_bucket.resize(buckets);
                 const auto index = static_cast<std::uint32_t>(track.start.size());
                 const Envelope& e = instance.envelope;
                 track.start.push_back(e.start.count());

@@ -14,6 +14,8 @@
 #include "schedule/idle_life.h"
 #include "schedule/interpolation.h"
 #include "schedule/track_rules.h"
+#include "source/diagnostic.h"
+#include "source/limits.h"
 #include "source/source_file.h"
 #include "timing/timeline.h"
 
@@ -50,6 +52,15 @@ inline constexpr Seconds kNeutralTail{0.25};
 
 // The latest end of the draft's words, instances and curve releases, plus kNeutralTail.
 Seconds natural_end(const PerformanceDraft& draft);
+
+// The longest performance mien makes (source/limits.h): 24 hours.
+inline constexpr Seconds kLongestPerformance{kLongestPerformanceSeconds};
+
+// A located error when the draft would play longer than kLongestPerformance (at the word,
+// emblem or .anim item that goes past it), else nullopt. Loaders call it before idle life and
+// Performance::build; both are bounded by the limit anyway, so an unchecked draft costs no more
+// than a day's performance.
+std::optional<Diagnostic> performance_length_error(const PerformanceDraft& draft);
 
 // Adds blinks and drift to the draft (nothing when idle life is off) and fixes its end.
 void add_idle_life(PerformanceDraft& draft, const IdleOptions& options);

@@ -18,60 +18,14 @@ std::string number(double value) {
     return buffer;
 }
 
-// line:column of byte offsets in O(log n) each. SourceFile::line_column counts code points from
-// the start of the line, which makes dumping a script of very long lines quadratic; this counts
-// from checkpoints every kBlock bytes instead.
-class PositionIndex {
-  public:
-    explicit PositionIndex(const SourceFile& file) : file_(file) {
-        const std::string_view text = file.text();
-        std::size_t count = 0;
-        for (std::size_t block = 0; block < text.size(); block += kBlock) {
-            before_block_.push_back(count);
-            count += static_cast<std::size_t>(
-                count_code_points(text.substr(block, std::min(kBlock, text.size() - block))));
-        }
-    }
-
-    LineColumn at(std::size_t offset) const {
-        offset = std::min(offset, file_.text().size());
-        int low = 1, high = file_.line_count();  // the last line starting at or before offset
-        while (low < high) {
-            const int mid = low + (high - low + 1) / 2;
-            if (file_.line_start(mid) <= offset) {
-                low = mid;
-            } else {
-                high = mid - 1;
-            }
-        }
-        const std::size_t column =
-            code_points_before(offset) - code_points_before(file_.line_start(low));
-        return {low, static_cast<int>(column) + 1};
-    }
-
-  private:
-    static constexpr std::size_t kBlock = 256;
-
-    std::size_t code_points_before(std::size_t offset) const {
-        if (before_block_.empty())
-            return 0;
-        const std::size_t block = std::min(offset / kBlock, before_block_.size() - 1);
-        const std::size_t start = block * kBlock;
-        return before_block_[block] + static_cast<std::size_t>(count_code_points(
-                                          file_.text().substr(start, offset - start)));
-    }
-
-    const SourceFile& file_;
-    std::vector<std::size_t> before_block_;  // code points before each block
-};
-
 class Dumper {
   public:
-    explicit Dumper(const Script& script) : script_(script), positions_(*script.file) {}
+    explicit Dumper(const Script& script) : script_(script), file_(*script.file) {}
 
     std::string where(Span span) const {
-        const LineColumn a = positions_.at(span.begin);
-        const LineColumn b = positions_.at(span.end);
+        // O(log n) each, whatever the length of the line (SourceFile::line_column).
+        const LineColumn a = file_.line_column(span.begin);
+        const LineColumn b = file_.line_column(span.end);
         std::string out = std::to_string(a.line) + ":" + std::to_string(a.column);
         if (b.line != a.line) {
             out += "-" + std::to_string(b.line) + ":" + std::to_string(b.column);
@@ -155,7 +109,7 @@ class Dumper {
 
   private:
     const Script& script_;
-    PositionIndex positions_;
+    const SourceFile& file_;
 };
 
 template <typename T>

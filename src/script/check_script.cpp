@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -22,6 +23,20 @@ using std::chrono::milliseconds;
 
 // Longest duration or offset accepted; beyond it a value is surely a typo (and would overflow).
 constexpr double kMaxMilliseconds = 3600.0 * 1000.0;
+// Highest intensity accepted: above 100% exaggerates (with a warning), beyond this it is a typo
+// (and a product with it would overflow).
+constexpr double kMaxPercent = 1000.0;
+
+// What the author wrote, for a message: a number of hundreds of digits is quoted by its start.
+std::string shortened(std::string_view written) {
+    constexpr std::size_t kLongest = 24;
+    if (written.size() <= kLongest)
+        return std::string(written);
+    std::size_t cut = 20;
+    while (cut > 0 && (static_cast<unsigned char>(written[cut]) & 0xC0) == 0x80)
+        --cut;  // not inside a UTF-8 sequence
+    return std::string(written.substr(0, cut)) + "\u2026";
+}
 
 std::string format_percent(double percent) {
     char buffer[32];
@@ -284,8 +299,8 @@ class ScriptChecker {
     // A time modifier in milliseconds, or nullopt (reported) when out of range.
     std::optional<milliseconds> time_of(const Modifier& m, bool must_be_positive) {
         const double ms = m.time.count();
-        if (std::abs(ms) > kMaxMilliseconds) {
-            error(m.span, "'" + std::string(script_.text(m.span)) + "' is longer than an hour",
+        if (!(std::abs(ms) <= kMaxMilliseconds)) {
+            error(m.span, "'" + shortened(script_.text(m.span)) + "' is longer than an hour",
                   "times are written in s or ms, as in ~2s or +200ms");
             return std::nullopt;
         }
@@ -383,12 +398,21 @@ class ScriptChecker {
             return list.empty() ? "the dictionary declares no symbols"
                                 : "the dictionary's symbols are " + list;
         }
+        // A suggestion costs a comparison with every name of the dictionary: computed once per
+        // unknown name, and for the first kMaxDiagnosticsPerFile names only (no more are shown),
+        // so that {x} 30,000 times or 30,000 different typos check in linear time.
+        const std::string list = "`mien lexicon list` shows every entry";
+        if (const auto known = suggestions_.find(head); known != suggestions_.end())
+            return known->second;
+        if (suggestions_.size() >= kMaxDiagnosticsPerFile)
+            return list;
         if (!all_names_)
             all_names_ = lexicon_.names();
         const std::string suggestion = did_you_mean(closest_names(head, *all_names_));
-        const std::string list = "`mien lexicon list` shows every entry";
-        return suggestion.empty() ? "no dictionary entry is close; " + list
-                                  : suggestion + " " + list;
+        std::string hint =
+            suggestion.empty() ? "no dictionary entry is close; " + list : suggestion + " " + list;
+        suggestions_.emplace(std::string(head), hint);
+        return hint;
     }
 
     // Applies the intensity, duration, offset and side modifiers to an opening or point emblem.
@@ -399,7 +423,13 @@ class ScriptChecker {
                 r.intensity = options_.scale.of_letter(m.letter);
             } else {
                 r.intensity = m.percent / 100.0;
-                if (m.percent > 100.0) {
+                if (!(m.percent <= kMaxPercent)) {
+                    error(m.span,
+                          "intensity '" + shortened(script_.text(m.span)) + "' is above " +
+                              format_percent(kMaxPercent),
+                          "intensities are percentages, as in 80%; above 100% exaggerates");
+                    r.intensity = 1.0;
+                } else if (m.percent > 100.0) {
                     warning(m.span, "intensity " + format_percent(m.percent) + " is above 100%",
                             "the expression is exaggerated; each action unit is still capped at "
                             "100%");
@@ -587,6 +617,7 @@ class ScriptChecker {
     };
     std::vector<FailedOpening> failed_in_paragraph_;  // openings that named nothing
     std::optional<std::vector<std::string>> all_names_;
+    std::map<std::string, std::string, std::less<>> suggestions_;  // unknown name -> its hint
 };
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cstdio>
 #include <exception>
+#include <limits>
 #include <string>
 
 // The only translation unit that sees PEGTL (each one costs seconds of compile time).
@@ -96,7 +97,7 @@ std::string describe_char(std::string_view text, std::size_t at) {
     if (at >= text.size())
         return "the end of the script";
     const unsigned char c = static_cast<unsigned char>(text[at]);
-    if (c == '\n')
+    if (c == '\n' || c == '\r')
         return "the end of the line";
     char buffer[32];
     if (c < 0x20 || c == 0x7F) {
@@ -117,9 +118,19 @@ std::size_t emblem_start_before(std::string_view text, std::size_t at) {
     return open == std::string_view::npos ? at : open;
 }
 
+// The grammar's `number` (digits, optionally a point and digits) as a double. from_chars says
+// out_of_range for hundreds of digits: a number too large for a double is infinite here, so the
+// checker's range checks reject it with its location, and one too small (0.000...1) is 0, which
+// is what it means for an intensity or a time.
 double parse_number(std::string_view digits) {
     double value = 0.0;
-    std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value,
+                                              std::chars_format::fixed);
+    if (error == std::errc::result_out_of_range) {
+        const std::string_view whole = digits.substr(0, digits.find('.'));
+        const bool large = whole.find_first_not_of('0') != std::string_view::npos;
+        return large ? std::numeric_limits<double>::infinity() : 0.0;
+    }
     return value;
 }
 
@@ -434,7 +445,11 @@ struct action<g::blank_line> {
         if (s.items_since_break == 0)
             return;  // only between text: collapse runs of blank lines
         Span span = span_of(in, s);
-        span.end = span.end > span.begin ? span.end - 1 : span.end;  // without the newline
+        // Without the line end ("\n", "\r\n" or "\r").
+        while (span.end > span.begin &&
+               (s.text[span.end - 1] == '\n' || s.text[span.end - 1] == '\r')) {
+            --span.end;
+        }
         s.script.paragraph_breaks.push_back({span, s.script.words.size()});
         s.items_since_break = 0;
     }

@@ -1,6 +1,7 @@
 add_library(mien_source STATIC
   closest_names.cpp
   diagnostic.cpp
+  input_file.cpp
   line_words.cpp
   source_file.cpp
   utf16.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 #include <sstream>
 
 namespace mien {
@@ -26,29 +27,75 @@ const char* severity_colour(Severity severity) {
     return kReset;
 }
 
+// An excerpt shows at most this many code points of its line, this many of them before the
+// column: a minified or generated file can hold a whole script on one line, and quoting it in
+// full for every diagnostic on it would be quadratic output.
+constexpr std::size_t kExcerptWidth = 120;
+constexpr std::size_t kExcerptBefore = 50;
+constexpr std::string_view kCut = "\u2026";  // "…" where the excerpt cuts the line
+
+bool is_continuation(char c) {
+    return (static_cast<unsigned char>(c) & 0xC0) == 0x80;
+}
+
+// The byte `count` code points before `at` (or 0), never inside a UTF-8 sequence.
+std::size_t code_points_back(std::string_view text, std::size_t at, std::size_t count) {
+    while (at > 0 && count > 0) {
+        --at;
+        while (at > 0 && is_continuation(text[at]))
+            --at;
+        --count;
+    }
+    return at;
+}
+
+// The byte `count` code points after `at` (or the end of `text`).
+std::size_t code_points_forward(std::string_view text, std::size_t at, std::size_t count) {
+    while (at < text.size() && count > 0) {
+        ++at;
+        while (at < text.size() && is_continuation(text[at]))
+            ++at;
+        --count;
+    }
+    return at;
+}
+
 // Writes the line holding span.begin and a marker line under it. Tabs in the prefix are kept so
-// the caret lines up whatever the terminal's tab width.
+// the caret lines up whatever the terminal's tab width. A long line is cut to a window around
+// the column, with "…" where it is cut; the cost is bounded by the window, not the line.
 void write_excerpt(std::ostringstream& out, const SourceFile& file, Span span, bool colour) {
     const LineColumn at = file.line_column(span.begin);
-    const std::string_view text = file.line(at.line);
+    const std::string_view line = file.line(at.line);
     const std::string number = std::to_string(at.line);
     const std::string gutter(number.size(), ' ');
     const std::size_t line_begin = file.line_start(at.line);
-    const std::size_t column_byte = std::min(span.begin - line_begin, text.size());
-    const std::size_t end_byte = std::clamp(
-        span.end >= line_begin ? span.end - line_begin : column_byte, column_byte, text.size());
+    const std::size_t column_byte = std::min(span.begin - line_begin, line.size());
+    std::size_t window_begin = 0;
+    std::size_t window_end = line.size();
+    if (line.size() > kExcerptWidth) {
+        window_begin = code_points_back(line, column_byte, kExcerptBefore);
+        window_end = code_points_forward(line, window_begin, kExcerptWidth);
+    }
+    const std::string_view text = line.substr(window_begin, window_end - window_begin);
+    const std::string_view before_cut = window_begin > 0 ? kCut : std::string_view();
+    const std::string_view after_cut = window_end < line.size() ? kCut : std::string_view();
+    const std::size_t column = column_byte - window_begin;
+    const std::size_t end_line_byte =
+        span.end >= line_begin ? std::min(span.end - line_begin, window_end) : column_byte;
+    const std::size_t end = std::clamp(end_line_byte, column_byte, window_end) - window_begin;
 
-    out << ' ' << number << " | " << text << '\n';
+    out << ' ' << number << " | " << before_cut << text << after_cut << '\n';
     out << ' ' << gutter << " | ";
     std::string marker;
-    for (std::size_t i = 0; i < column_byte; ++i) {
+    if (!before_cut.empty())
+        marker += ' ';
+    for (std::size_t i = 0; i < column; ++i) {
         const unsigned char c = static_cast<unsigned char>(text[i]);
         if ((c & 0xC0) == 0x80)
             continue;
         marker += c == '\t' ? '\t' : ' ';
     }
-    const int width =
-        std::max(1, count_code_points(text.substr(column_byte, end_byte - column_byte)));
+    const int width = std::max(1, count_code_points(text.substr(column, end - column)));
     if (colour)
         marker += kGreen;
     marker += '^';
@@ -113,10 +160,46 @@ std::string format_diagnostic(const Diagnostic& d, const DiagnosticFormat& forma
     return out.str();
 }
 
+std::vector<Diagnostic> cap_diagnostics_per_file(const std::vector<Diagnostic>& diagnostics,
+                                                 std::size_t per_file) {
+    std::map<const SourceFile*, std::size_t> shown;
+    std::map<const SourceFile*, std::size_t> left_out;
+    std::vector<SourceFilePtr> files_cut;  // in the order their first cut diagnostic came
+    std::vector<Diagnostic> kept;
+    kept.reserve(std::min(diagnostics.size(), per_file * 4));
+    for (const Diagnostic& d : diagnostics) {
+        if (!d.file) {
+            kept.push_back(d);
+            continue;
+        }
+        if (shown[d.file.get()] < per_file) {
+            ++shown[d.file.get()];
+            kept.push_back(d);
+            continue;
+        }
+        if (left_out[d.file.get()]++ == 0)
+            files_cut.push_back(d.file);
+    }
+    for (const SourceFilePtr& file : files_cut) {
+        const std::size_t more = left_out[file.get()];
+        const std::size_t end = file->text().size();
+        Diagnostic note;
+        note.severity = Severity::note;
+        note.file = file;
+        note.span = {end, end};
+        note.message = std::to_string(more) + " more diagnostic" + (more == 1 ? "" : "s") +
+                       " in this file not shown";
+        note.hint = "mien shows the first " + std::to_string(per_file) +
+                    " of a file; fix those and check again";
+        kept.push_back(std::move(note));
+    }
+    return kept;
+}
+
 std::string format_diagnostics(const std::vector<Diagnostic>& diagnostics,
                                const DiagnosticFormat& format) {
     std::string all;
-    for (const Diagnostic& d : diagnostics)
+    for (const Diagnostic& d : cap_diagnostics_per_file(diagnostics, kMaxDiagnosticsPerFile))
         all += format_diagnostic(d, format);
     return all;
 }
@@ -169,7 +252,9 @@ void write_json_location(std::ostringstream& out, const SourceFilePtr& file, Spa
 }
 }  // namespace
 
-std::string diagnostics_to_json(const std::vector<Diagnostic>& diagnostics) {
+std::string diagnostics_to_json(const std::vector<Diagnostic>& all) {
+    const std::vector<Diagnostic> diagnostics =
+        cap_diagnostics_per_file(all, kMaxDiagnosticsPerFile);
     std::ostringstream out;
     out << '[';
     for (std::size_t i = 0; i < diagnostics.size(); ++i) {

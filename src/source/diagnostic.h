@@ -37,8 +37,19 @@ struct DiagnosticFormat {
     bool excerpt = true;  // source line with caret underline
 };
 
-// `path:line:col: error: message`, the source line, a caret under the span, then the hint and
-// related notes; the form used by compilers so that editors can jump to it.
+// A file can hold a mistake repeated thousands of times ({x} 30,000 times on one line); past
+// this many diagnostics of one file, the formatted output and the JSON end with a note saying
+// how many more there are. Counts (n errors) still count them all.
+inline constexpr std::size_t kMaxDiagnosticsPerFile = 100;
+
+// The first `per_file` diagnostics of each file, in order (those without a file all kept),
+// then one note per file that had more: "N more diagnostics in this file not shown".
+std::vector<Diagnostic> cap_diagnostics_per_file(const std::vector<Diagnostic>& diagnostics,
+                                                 std::size_t per_file);
+
+// `path:line:col: error: message`, the source line (a window of at most 120 code points around
+// the column, "…" where it is cut), a caret under the span, then the hint and related notes; the
+// form used by compilers so that editors can jump to it.
 std::string format_diagnostic(const Diagnostic& diagnostic, const DiagnosticFormat& format = {});
 std::string format_diagnostics(const std::vector<Diagnostic>& diagnostics,
                                const DiagnosticFormat& format = {});

@@ -1,20 +1,36 @@
 #include "source/source_file.h"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-#include <sstream>
 
 namespace mien {
 
 SourceFile::SourceFile(std::string path, std::string text)
     : path_(std::move(path)), text_(std::move(text)) {
     line_starts_.push_back(0);
-    for (std::size_t i = 0; i < text_.size(); ++i) {
-        if (text_[i] == '\n')
+    const std::size_t n = text_.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const char c = text_[i];
+        if (c == '\n' || (c == '\r' && (i + 1 == n || text_[i + 1] != '\n')))
             line_starts_.push_back(i + 1);
     }
+    code_points_before_block_.reserve(n / kBlockBytes + 1);
+    std::size_t count = 0;
+    for (std::size_t block = 0; block < n; block += kBlockBytes) {
+        code_points_before_block_.push_back(count);
+        count += static_cast<std::size_t>(
+            count_code_points(std::string_view(text_).substr(block, kBlockBytes)));
+    }
+}
+
+std::size_t SourceFile::code_points_before(std::size_t offset) const {
+    offset = std::min(offset, text_.size());
+    if (code_points_before_block_.empty())
+        return 0;
+    const std::size_t block = std::min(offset / kBlockBytes, code_points_before_block_.size() - 1);
+    const std::size_t start = block * kBlockBytes;
+    return code_points_before_block_[block] +
+           static_cast<std::size_t>(
+               count_code_points(std::string_view(text_).substr(start, offset - start)));
 }
 
 std::size_t SourceFile::line_start(int line) const {
@@ -30,8 +46,8 @@ LineColumn SourceFile::line_column(std::size_t offset) const {
     auto after = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
     const auto line_index = static_cast<std::size_t>(after - line_starts_.begin()) - 1;
     const std::size_t start = line_starts_[line_index];
-    const std::string_view before(text_.data() + start, offset - start);
-    return {static_cast<int>(line_index) + 1, count_code_points(before) + 1};
+    const std::size_t column = code_points_before(offset) - code_points_before(start);
+    return {static_cast<int>(line_index) + 1, static_cast<int>(column) + 1};
 }
 
 std::string_view SourceFile::line(int line) const {
@@ -40,7 +56,10 @@ std::string_view SourceFile::line(int line) const {
     std::size_t start = line_start(line);
     std::size_t end = line < line_count() ? line_start(line + 1) : text_.size();
     std::string_view view(text_.data() + start, end - start);
-    while (!view.empty() && (view.back() == '\n' || view.back() == '\r'))
+    // One terminator: "\r\n", "\n" or "\r" (the last line may have none).
+    if (!view.empty() && view.back() == '\n')
+        view.remove_suffix(1);
+    if (!view.empty() && view.back() == '\r')
         view.remove_suffix(1);
     return view;
 }
@@ -53,19 +72,11 @@ SourceFilePtr make_source(std::string path, std::string text) {
     return std::make_shared<const SourceFile>(std::move(path), std::move(text));
 }
 
-SourceFilePtr read_source_file(const std::string& path, std::string& error) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        error = std::strerror(errno);
+SourceFilePtr read_source_file(const std::string& path, InputLimit limit, std::string& error) {
+    std::optional<std::string> text = read_input_file(path, limit, error);
+    if (!text)
         return nullptr;
-    }
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    if (in.bad()) {
-        error = "read error";
-        return nullptr;
-    }
-    return make_source(path, std::move(buffer).str());
+    return make_source(path, std::move(*text));
 }
 
 int count_code_points(std::string_view utf8) {

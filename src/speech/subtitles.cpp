@@ -1,7 +1,9 @@
 #include "speech/subtitles.h"
 
+#include <algorithm>
 #include <cctype>
 
+#include "source/limits.h"
 #include "source/utf16.h"
 
 namespace mien {
@@ -18,6 +20,7 @@ bool blank(std::string_view line) {
 // [hh:]mm:ss[,.]mmm
 bool parse_timestamp(std::string_view text, Seconds& out) {
     int parts[4] = {0, 0, 0, 0};
+    int part_digits[3] = {0, 0, 0};  // nine digits at most, so that a part fits an int
     int count = 0;
     int digits = 0;
     int millis_digits = 0;
@@ -29,6 +32,8 @@ bool parse_timestamp(std::string_view text, Seconds& out) {
                     parts[3] = parts[3] * 10 + (c - '0');
                 ++millis_digits;
             } else {
+                if (++part_digits[count] > 9)
+                    return false;
                 parts[count] = parts[count] * 10 + (c - '0');
             }
             ++digits;
@@ -126,6 +131,10 @@ SubtitleRead parse_subtitles(const SourceFilePtr& file) {
             read.diagnostics.push_back(
                 make_error(file, {line_start, line_start + timing.size()}, "malformed cue time",
                            "times are hh:mm:ss,mmm (SRT) or [hh:]mm:ss.mmm (VTT)"));
+        } else if (std::max(cue.start, cue.end).count() > kLongestPerformanceSeconds) {
+            read.diagnostics.push_back(make_error(
+                file, {line_start, line_start + timing.size()}, "cue time beyond 24 hours",
+                "mien makes performances of at most 24 hours; times are hh:mm:ss,mmm"));
         } else if (cue.end < cue.start) {
             read.diagnostics.push_back(make_error(file, {line_start, line_start + timing.size()},
                                                   "cue ends before it starts"));
@@ -150,7 +159,7 @@ SubtitleRead parse_subtitles(const SourceFilePtr& file) {
 
 SubtitleRead read_subtitles(const std::string& path) {
     std::string error;
-    SourceFilePtr file = read_source_file(path, error);
+    SourceFilePtr file = read_source_file(path, input_limits::kSubtitles, error);
     if (!file) {
         SubtitleRead read;
         read.diagnostics.push_back(make_error(nullptr, {}, "cannot read '" + path + "': " + error));

@@ -2,8 +2,10 @@
 
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 
+#include "source/limits.h"
 #include "source/utf16.h"
 
 namespace mien {
@@ -42,13 +44,42 @@ class TextGridTokens {
         value = tokens_[next_++].text;
         return true;
     }
+    // A time of the grid: finite (the scan makes sure) and within the longest performance.
+    bool take_time(double& value, const char* what) {
+        if (!take_number(value, what))
+            return false;
+        if (std::abs(value) > kLongestPerformanceSeconds) {
+            diagnostics_.push_back(make_error(
+                file_, tokens_[next_ - 1].span,
+                "the time " +
+                    std::string(text_.substr(tokens_[next_ - 1].span.begin,
+                                             tokens_[next_ - 1].span.size())) +
+                    " of " + what + " is beyond 24 hours",
+                "mien makes performances of at most 24 hours; is this a TextGrid in seconds?"));
+            return false;
+        }
+        return true;
+    }
+    // A count of things that follow: each takes at least one value of the file, so a count
+    // larger than the values left is damage, reported before anything is sized by it (a cut-off
+    // file with a plausible count is reported where it ends).
     bool take_count(std::size_t& count, const char* what) {
         double value = 0;
         if (!take_number(value, what))
             return false;
-        if (value < 0 || value != static_cast<double>(static_cast<std::size_t>(value))) {
-            diagnostics_.push_back(make_error(file_, tokens_[next_ - 1].span,
-                                              std::string("expected a count for ") + what));
+        const Span span = tokens_[next_ - 1].span;
+        if (value < 0 || value != std::floor(value)) {
+            diagnostics_.push_back(
+                make_error(file_, span, std::string("expected a count for ") + what));
+            return false;
+        }
+        const std::size_t left = tokens_.size() - next_;
+        if (value > static_cast<double>(left)) {
+            diagnostics_.push_back(make_error(
+                file_, span,
+                "the file says " + std::string(text_.substr(span.begin, span.size())) + " for " +
+                    what + ", but only " + std::to_string(left) + " values follow",
+                "the TextGrid is damaged or cut off"));
             return false;
         }
         count = static_cast<std::size_t>(value);
@@ -75,16 +106,16 @@ class TextGridTokens {
             if (c == '"') {
                 scan_string(i);
             } else if (c == '[') {
-                while (i < text_.size() && text_[i] != ']' && text_[i] != '\n')
+                while (i < text_.size() && text_[i] != ']' && text_[i] != '\n' && text_[i] != '\r')
                     ++i;
             } else if (c == '<') {
                 const std::size_t begin = i;
-                while (i < text_.size() && text_[i] != '>' && text_[i] != '\n')
+                while (i < text_.size() && text_[i] != '>' && text_[i] != '\n' && text_[i] != '\r')
                     ++i;
                 tokens_.push_back({Token::flag, {begin, i + 1}, 0, {}});
                 ++i;
             } else if (c == '!') {  // a comment to the end of the line
-                while (i < text_.size() && text_[i] != '\n')
+                while (i < text_.size() && text_[i] != '\n' && text_[i] != '\r')
                     ++i;
             } else if (std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '.') {
                 const bool after_word =
@@ -98,9 +129,17 @@ class TextGridTokens {
                 double value = 0;
                 const auto [end, error] =
                     std::from_chars(text_.data() + begin, text_.data() + i, value);
-                if (error == std::errc() && end == text_.data() + i) {
-                    tokens_.push_back({Token::number, {begin, i}, value, {}});
+                if (end != text_.data() + i)
+                    continue;  // not a number: a label's text
+                if (error != std::errc() || !std::isfinite(value)) {
+                    diagnostics_.push_back(
+                        make_error(file_, {begin, i},
+                                   "'" + std::string(text_.substr(begin, i - begin)) +
+                                       "' is not a finite number",
+                                   "TextGrid times are seconds, such as 1.25"));
+                    continue;
                 }
+                tokens_.push_back({Token::number, {begin, i}, value, {}});
             } else {
                 ++i;
             }
@@ -192,7 +231,7 @@ TextGridRead parse_text_grid(const SourceFilePtr& file) {
     }
     double start = 0, end = 0;
     std::size_t tier_count = 0;
-    if (!tokens.take_number(start, "the start time") || !tokens.take_number(end, "the end time")) {
+    if (!tokens.take_time(start, "the start time") || !tokens.take_time(end, "the end time")) {
         return read;
     }
     tokens.skip_flag();
@@ -208,8 +247,8 @@ TextGridRead parse_text_grid(const SourceFilePtr& file) {
         Span kind_span;
         if (!tokens.take_string(kind, "the tier class", &kind_span) ||
             !tokens.take_string(tier.name, "the tier name") ||
-            !tokens.take_number(tier_start, "the tier start") ||
-            !tokens.take_number(tier_end, "the tier end") ||
+            !tokens.take_time(tier_start, "the tier start") ||
+            !tokens.take_time(tier_end, "the tier end") ||
             !tokens.take_count(count, "the number of intervals")) {
             return read;
         }
@@ -224,9 +263,9 @@ TextGridRead parse_text_grid(const SourceFilePtr& file) {
         for (std::size_t i = 0; i < count; ++i) {
             AlignedInterval interval;
             double a = 0, b = 0;
-            if (!tokens.take_number(a, "an interval start"))
+            if (!tokens.take_time(a, "an interval start"))
                 return read;
-            if (!tier.is_point_tier && !tokens.take_number(b, "an interval end"))
+            if (!tier.is_point_tier && !tokens.take_time(b, "an interval end"))
                 return read;
             if (!tokens.take_string(interval.text, "an interval label", &interval.span))
                 return read;
@@ -248,7 +287,7 @@ TextGridRead parse_text_grid(const SourceFilePtr& file) {
 
 TextGridRead read_text_grid(const std::string& path) {
     std::string error;
-    SourceFilePtr file = read_source_file(path, error);
+    SourceFilePtr file = read_source_file(path, input_limits::kTextGrid, error);
     if (!file) {
         TextGridRead read;
         read.diagnostics.push_back(make_error(nullptr, {}, "cannot read '" + path + "': " + error));

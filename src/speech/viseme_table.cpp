@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <set>
 #include <sstream>
 
@@ -80,11 +81,13 @@ struct VisemeTableLoader {
                     const std::string_view name = option.substr(0, eq);
                     const std::string_view value =
                         eq == std::string_view::npos ? "" : option.substr(eq + 1);
+                    // The whole value, finite: "1.2.3" is not 1.2 and "inf" is not a weight.
                     double number = 0;
-                    const bool numeric =
-                        !value.empty() &&
-                        std::from_chars(value.data(), value.data() + value.size(), number).ec ==
-                            std::errc();
+                    const auto [number_end, number_error] =
+                        std::from_chars(value.data(), value.data() + value.size(), number);
+                    const bool numeric = !value.empty() && number_error == std::errc() &&
+                                         number_end == value.data() + value.size() &&
+                                         std::isfinite(number);
                     if (name == "closure" && eq == std::string_view::npos) {
                         viseme.closure = true;
                     } else if (name == "dominance" && numeric && number > 0) {
@@ -240,7 +243,7 @@ VisemeTableLoad parse_viseme_table(const SourceFilePtr& file) {
 
 VisemeTableLoad load_viseme_table(const std::string& path) {
     std::string error;
-    SourceFilePtr file = read_source_file(path, error);
+    SourceFilePtr file = read_source_file(path, input_limits::kVisemeTable, error);
     if (!file) {
         VisemeTableLoad load;
         load.diagnostics.push_back(

@@ -7,6 +7,9 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <optional>
+
+#include "source/input_file.h"
 
 namespace mien {
 namespace {
@@ -69,12 +72,13 @@ bool write_wav(const std::string& path, const PcmAudio& audio, std::string& erro
 }
 
 bool read_wav(const std::string& path, PcmAudio& audio, std::string& error) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        error = "cannot read '" + path + "': " + std::strerror(errno);
+    std::string reason;
+    const std::optional<std::string> read = read_input_file(path, input_limits::kWave, reason);
+    if (!read) {
+        error = "cannot read '" + path + "': " + reason;
         return false;
     }
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string& bytes = *read;
     const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
     if (bytes.size() < 12 || bytes.compare(0, 4, "RIFF") != 0 || bytes.compare(8, 4, "WAVE") != 0) {
         error = "'" + path + "' is not a WAVE file";
@@ -108,8 +112,20 @@ bool read_wav(const std::string& path, PcmAudio& audio, std::string& error) {
                 ", " + std::to_string(bits) + " bits); use PCM or 32-bit float";
         return false;
     }
+    if (rate < kMinWaveRate || rate > kMaxWaveRate) {
+        // A rate of 1 Hz makes a second of sound last hours (a render of minutes); 2^31 is
+        // negative as an int.
+        error = "'" + path + "': a sample rate of " + std::to_string(rate) + " Hz is outside the " +
+                std::to_string(kMinWaveRate) + "-" + std::to_string(kMaxWaveRate) +
+                " Hz mien reads";
+        return false;
+    }
     const std::size_t frame_bytes = static_cast<std::size_t>(bits / 8) * channels;
     const std::size_t frames = data_size / frame_bytes;
+    if (static_cast<double>(frames) / rate > kLongestPerformanceSeconds) {
+        error = "'" + path + "' lasts more than 24 hours, the longest performance mien makes";
+        return false;
+    }
     audio.sample_rate = static_cast<int>(rate);
     audio.samples.resize(frames);
     for (std::size_t f = 0; f < frames; ++f) {

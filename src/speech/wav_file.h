@@ -16,8 +16,13 @@ struct PcmAudio {
 // so a crash never leaves half a file under the final name.
 bool write_wav(const std::string& path, const PcmAudio& audio, std::string& error);
 
+// The sample rates read_wav accepts: telephone quality to the highest studio rate. Outside them
+// a header is damaged (a rate of 1 Hz, or 2^31), not a recording.
+inline constexpr std::uint32_t kMinWaveRate = 8000;
+inline constexpr std::uint32_t kMaxWaveRate = 384000;
 // Reads PCM WAVE files (8/16/24/32-bit integer or 32-bit float, any channel count; channels are
-// mixed down to mono, samples converted to 16 bits).
+// mixed down to mono, samples converted to 16 bits) through read_input_file: a regular file of
+// at most input_limits::kWave.
 bool read_wav(const std::string& path, PcmAudio& audio, std::string& error);
 
 }  // namespace mien

@@ -400,7 +400,9 @@ RecordedTiming time_by_recording(std::span<const SpeechToken> tokens,
 
     // The alignment.
     std::string reason;
-    SourceFilePtr alignment_file = read_source_file(timing_path, reason);
+    const bool subtitles = has_extension(timing_path, {".srt", ".vtt"});
+    SourceFilePtr alignment_file = read_source_file(
+        timing_path, subtitles ? input_limits::kSubtitles : input_limits::kTextGrid, reason);
     if (!alignment_file) {
         diagnostics.push_back(make_error(
             script, timing_span, "cannot read the timing file '" + timing_path + "': " + reason,
@@ -412,7 +414,7 @@ RecordedTiming time_by_recording(std::span<const SpeechToken> tokens,
     AlignmentTier tier;
     Seconds alignment_end{0};
     std::optional<TextGrid> grid;
-    if (has_extension(timing_path, {".srt", ".vtt"})) {
+    if (subtitles) {
         SubtitleRead read = parse_subtitles(alignment_file);
         diagnostics.insert(diagnostics.end(), read.diagnostics.begin(), read.diagnostics.end());
         if (has_errors(diagnostics))

@@ -63,7 +63,7 @@ TEST(OpenFaceCsv, TheSameReaderReadsOpenFaceOutput) {
     if (!std::filesystem::exists(path))
         GTEST_SKIP() << "no " << path << " (../shared is absent)";
     std::string error;
-    const SourceFilePtr file = read_source_file(path, error);
+    const SourceFilePtr file = read_source_file(path, input_limits::kOpenFaceCsv, error);
     ASSERT_TRUE(file) << error;
     const CsvRead read = read_csv_table(file);
     EXPECT_TRUE(read.diagnostics.empty());

@@ -40,6 +40,35 @@ TEST(Verbs, AusReportsALocatedError) {
     EXPECT_EQ(r.err.substr(0, r.err.find('\n')), "<code>:1:5: error: unknown action unit 40");
 }
 
+// The number after '@' is read whole with from_chars: std::stod threw on these (exit 134) and
+// read 12@1.2.3 as 12@1.2.
+TEST(Verbs, AusAndPoseReportBadIntensitiesWhereTheyAre) {
+    const std::string nines(310, '9');
+    struct Case {
+        std::string code;
+        std::string first_line;
+    };
+    const Case cases[] = {
+        {"12@.", "<code>:1:4: error: '.' is not a number"},
+        {"12@1.2.3", "<code>:1:4: error: '1.2.3' is not a number"},
+        {"12@" + nines, "<code>:1:3: error: intensity 999999999999\u2026% is outside 0-100%"},
+    };
+    for (const Case& c : cases) {
+        const VerbRun aus = run({"aus", c.code});
+        EXPECT_EQ(aus.code, kExitInputErrors) << c.code << "\n" << aus.err;
+        EXPECT_EQ(aus.err.substr(0, aus.err.find('\n')), c.first_line);
+        const VerbRun pose = run({"pose", c.code, "--output", testing::TempDir() + "/never.png"});
+        EXPECT_NE(pose.code, kExitOk) << c.code;
+        EXPECT_EQ(pose.err.substr(0, pose.err.find('\n')), c.first_line);
+    }
+}
+
+TEST(Verbs, AusReadsATinyIntensityAsZero) {
+    const VerbRun r = run({"aus", "12@0." + std::string(400, '0') + "1"});
+    EXPECT_EQ(r.code, kExitOk) << r.err;
+    EXPECT_NE(r.out.find("lip corner puller"), std::string::npos);
+}
+
 TEST(Verbs, AusListsTheCatalogue) {
     const VerbRun r = run({"aus"});
     EXPECT_EQ(r.code, kExitOk);

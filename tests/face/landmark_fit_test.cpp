@@ -348,6 +348,26 @@ TEST(LandmarkFile, ProblemsAreLocatedWithHints) {
     EXPECT_FALSE(parse_landmark_file(make_source("h.landmarks", ""), 1.0f).ok());
 }
 
+// Numbers are read with from_chars: whole, finite, independent of the locale (std::stof under
+// a decimal-comma locale read "0.031" as 0 and stopped).
+TEST(LandmarkFile, OnlyWholeFiniteNumbersAreNumbers) {
+    for (const std::string& bad :
+         std::vector<std::string>{"inf", "nan", "-inf", "1.2.3", "0,031", std::string(400, '9')}) {
+        const LandmarkFile file = parse_landmark_file(
+            make_source("h.landmarks", "mien-landmarks 1\nchin 0 " + bad + " 2\n"), 1.0f);
+        EXPECT_NE(format_diagnostics(file.diagnostics)
+                      .find("h.landmarks:2:8: error: '" + bad + "' is not a number"),
+                  std::string::npos)
+            << bad << "\n"
+            << format_diagnostics(file.diagnostics);
+    }
+    const LandmarkFile cr = parse_landmark_file(
+        make_source("h.landmarks", "mien-landmarks 1\rchin +0.5 1e2 2\rnose_tip 0 1 2\r"), 1.0f);
+    ASSERT_TRUE(cr.ok()) << format_diagnostics(cr.diagnostics);
+    EXPECT_EQ(cr.count(), 2u);
+    EXPECT_FLOAT_EQ(cr.given[static_cast<std::size_t>(L::chin)]->y, 100.0f);
+}
+
 TEST(LandmarkFile, WhatIsWrittenReadsBack) {
     const FaceLandmarks& truth = default_head().landmarks;
     std::ostringstream out;

@@ -74,7 +74,35 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCode{"1 2", 2, 3, "expected '+' between action units"},
                       BadCode{"", 0, 0, "empty FACS code"},
                       BadCode{"+1", 0, 1, "expected an action unit number"},
-                      BadCode{"99B", 0, 2, "unknown action unit 99"}));
+                      BadCode{"99B", 0, 2, "unknown action unit 99"},
+                      // Numbers after '@' are the whole run of digits and points or nothing:
+                      // std::stod threw on these and read "1.2.3" as 1.2.
+                      BadCode{"12@.", 3, 4, "'.' is not a number"},
+                      BadCode{"12@1.2.3", 3, 8, "'1.2.3' is not a number"},
+                      BadCode{"12@1..", 3, 6, "'1..' is not a number"}));
+
+// 310 nines are more than a double holds: out of 0-100, located, not an exception.
+TEST(FacsCode, HundredsOfDigitsAreOutOfRange) {
+    const std::string nines(310, '9');
+    const FacsCode code = parse_facs_code("12@" + nines);
+    ASSERT_FALSE(code.ok());
+    EXPECT_EQ(code.issues[0].message, "intensity 999999999999\u2026% is outside 0-100%");
+    EXPECT_EQ(code.issues[0].begin, 2u);
+    EXPECT_EQ(code.issues[0].end, 3u + nines.size());
+}
+
+// 0.000...1 with hundreds of zeros is below what a double holds: it is 0%, as written.
+TEST(FacsCode, ATinyIntensityIsZero) {
+    const FacsCode code = parse_facs_code("12@0." + std::string(400, '0') + "1");
+    ASSERT_TRUE(code.ok());
+    EXPECT_DOUBLE_EQ(code.activations[0].intensity, 0.0);
+}
+
+TEST(FacsCode, AnActionUnitOfManyDigitsIsUnknown) {
+    const FacsCode code = parse_facs_code(std::string(400, '9'));
+    ASSERT_FALSE(code.ok());
+    EXPECT_EQ(code.issues[0].message, "unknown action unit " + std::string(400, '9'));
+}
 
 TEST(FacsCode, DuplicateIsAWarning) {
     const FacsCode code = parse_facs_code("12+12B");

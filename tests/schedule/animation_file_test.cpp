@@ -10,7 +10,8 @@ namespace {
 
 SourceFilePtr fixture(const std::string& name) {
     std::string error;
-    SourceFilePtr file = read_source_file(std::string(MIEN_TEST_DIR) + "/anim/" + name, error);
+    SourceFilePtr file = read_source_file(std::string(MIEN_TEST_DIR) + "/anim/" + name,
+                                          input_limits::kAnimation, error);
     EXPECT_TRUE(file) << error;
     return file;
 }
@@ -107,6 +108,56 @@ TEST(AnimationFile, ErrorsAreLocated) {
     EXPECT_EQ(first_error("FEM Animation File"),
               "bad.anim:1:1: error: expected '{', found 'FEM'\n"
               "  hint: an animation file starts with '{' and 'FEM Animation File'\n");
+}
+
+// from_chars reads "inf" and "nan", and out_of_range for hundreds of digits: none of them is a
+// number of an animation, wherever it is written.
+TEST(AnimationFile, NonFiniteAndUnrepresentableNumbersAreNotNumbers) {
+    const std::string tracks = "{\nFEM Animation File\nTRACK01\n{\nEXP Smile\n";
+    for (const std::string& bad :
+         std::vector<std::string>{"inf", "nan", "-inf", "infinity", std::string(400, '9')}) {
+        EXPECT_EQ(first_error(tracks + "LENGTH " + bad + "\n}\n}"),
+                  "bad.anim:6:8: error: '" + bad +
+                      "' is not a number\n  hint: write a decimal number such as 56 or 12.5\n");
+        EXPECT_EQ(first_error(tracks + "INTENSITY " + bad + "\n}\n}"),
+                  "bad.anim:6:11: error: '" + bad +
+                      "' is not a number\n  hint: write a decimal number such as 56 or 12.5\n");
+        EXPECT_EQ(
+            first_error("{\nFEM Animation File\nDURATION 100\nFRAME00\n{\n AU7 " + bad + "\n}\n}"),
+            "bad.anim:6:6: error: '" + bad +
+                "' is not a number\n  hint: write a decimal number such as 56 or 12.5\n");
+        EXPECT_EQ(first_error("{\nFEM Animation File\nDURATION " + bad + "\n}"),
+                  "bad.anim:3:10: error: '" + bad +
+                      "' is not a number\n  hint: write a decimal number such as 56 or 12.5\n");
+    }
+    // 1.2.3 was never one either.
+    EXPECT_EQ(first_error(tracks + "LENGTH 1.2.3\n}\n}"),
+              "bad.anim:6:8: error: '1.2.3' is not a number\n"
+              "  hint: write a decimal number such as 56 or 12.5\n");
+}
+
+TEST(AnimationFile, ADurationOverADayIsAnError) {
+    EXPECT_EQ(first_error("{\nFEM Animation File\nDURATION 86400001\n}"),
+              "bad.anim:3:10: error: DURATION 86400001 is more than 24 hours\n"
+              "  hint: DURATION is in milliseconds; mien makes performances of at most 24 "
+              "hours\n");
+    const AnimationRead day =
+        read_animation(make_source("day.anim", "{\nFEM Animation File\nDURATION 86400000\n}"));
+    EXPECT_TRUE(day.animation) << format_diagnostics(day.diagnostics);
+}
+
+// A tiny number (0.000...1, hundreds of zeros) is 0 to a double and to the reader: LENGTH 0 is
+// then reported as what it is.
+TEST(AnimationFile, ATinyNumberIsZero) {
+    EXPECT_EQ(first_error("{\nFEM Animation File\nTRACK01\n{\nEXP Smile\nLENGTH 0." +
+                          std::string(400, '0') + "1\n}\n}")
+                  .substr(0, 47),
+              "bad.anim:6:8: error: LENGTH 0 would play nothing");
+}
+
+TEST(AnimationFile, CrOnlyLineEndsAreLines) {
+    EXPECT_EQ(first_error("{\rFEM Animation File\rNAME a\rDURATON 100\r}"),
+              "bad.anim:4:1: error: unknown keyword 'DURATON'\n  hint: did you mean 'DURATION'?\n");
 }
 
 TEST(AnimationFile, OrderAndDuplicatesAreChecked) {

@@ -39,8 +39,8 @@ AnimationFile read(std::string_view text) {
 
 AnimationFile seed_file(const char* name) {
     std::string error;
-    const SourceFilePtr file =
-        read_source_file(std::string(MIEN_TEST_DIR) + "/anim/" + name, error);
+    const SourceFilePtr file = read_source_file(std::string(MIEN_TEST_DIR) + "/anim/" + name,
+                                                input_limits::kAnimation, error);
     EXPECT_TRUE(file) << error;
     AnimationRead r = read_animation(file);
     return r.animation.value_or(AnimationFile{});
@@ -141,6 +141,42 @@ TEST(AnimationPerformance, KeyFramesEndingAboveZeroReleaseToNeutral) {
     EXPECT_NEAR(frames[0].get(12, Side::left), 0.4, 1e-6);  // halfway through the release
     p.sample_channels(p.duration(), {}, frames);
     EXPECT_TRUE(frames[0].is_neutral());
+}
+
+// LENGTH is a percentage of the expression's duration, so a large one makes a performance of
+// years: idle blinks scheduled to its end took gigabytes. Past 24 hours it is an error at the
+// item that goes past.
+TEST(AnimationPerformance, APerformanceLongerThanADayIsALocatedError) {
+    for (const char* length : {"1000000000", "4294967296", "100000000000000000000"}) {
+        const std::string text = std::string("{\nFEM Animation File\nTRACK01\n{\nEXP Smile\n") +
+                                 "LENGTH 100\nEXP Happy\nLENGTH " + length + "\n}\n}";
+        const AnimationDraft d = draft_from_animation(read(text), test_lexicon());
+        ASSERT_TRUE(d.diagnostics.empty()) << format_diagnostics(d.diagnostics);
+        const std::optional<Diagnostic> error = performance_length_error(d.draft);
+        ASSERT_TRUE(error) << length;
+        EXPECT_EQ(error->start(), (LineColumn{7, 5})) << length;  // EXP Happy
+        EXPECT_NE(error->message.find(" hours, more than the 24 hours mien makes"),
+                  std::string::npos)
+            << error->message;
+    }
+    const AnimationDraft fine = draft_from_animation(
+        read("{\nFEM Animation File\nTRACK01\n{\nEXP Smile\nLENGTH 4000000\n}\n}"), test_lexicon());
+    EXPECT_FALSE(performance_length_error(fine.draft));  // 80,000 s: less than a day
+}
+
+// A draft nobody checked still costs no more than a day: idle life and the time index stop at
+// the limit.
+TEST(AnimationPerformance, AnUncheckedLongDraftIsBoundedByADay) {
+    AnimationDraft d = draft_from_animation(
+        read("{\nFEM Animation File\nTRACK01\n{\nEXP Smile\nLENGTH 100000000000000000000\n}\n}"),
+        test_lexicon());
+    IdleOptions idle;
+    idle.enabled = true;
+    add_idle_life(d.draft, idle);
+    EXPECT_EQ(*d.draft.end, kLongestPerformance);
+    EXPECT_LT(d.draft.instances.size(), 100000u);
+    const Performance p = Performance::build(std::move(d.draft));
+    EXPECT_EQ(p.duration(), kLongestPerformance);
 }
 
 TEST(AnimationPerformance, PerformancesWriteAsTracksAndReadBack) {

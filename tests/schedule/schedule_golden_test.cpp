@@ -38,7 +38,7 @@ struct Scheduled {
 
 Scheduled schedule_file(const fs::path& path) {
     std::string error;
-    const SourceFilePtr file = read_source_file(path.string(), error);
+    const SourceFilePtr file = read_source_file(path.string(), input_limits::kScript, error);
     EXPECT_TRUE(file) << error;
     if (!file)
         return {};

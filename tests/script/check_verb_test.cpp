@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -79,7 +80,65 @@ TEST_F(CheckVerb, SeveralFilesAndAnUnreadableOne) {
     EXPECT_EQ(r.code, kExitIo);
     EXPECT_NE(r.err.find("cannot read '" + (dir_ / "missing.mien").string() + "'"),
               std::string::npos);
-    EXPECT_EQ(r.out, "checked 2 scripts: 0 errors, 0 warnings\n");
+    // The unreadable script is counted: "0 errors" would say it is fine.
+    EXPECT_EQ(r.out, "checked 2 scripts: 1 error, 0 warnings (1 could not be read)\n");
+}
+
+// Only regular files are read: a folder, a FIFO with no writer (which would block a plain
+// open) and a device that never ends are refused with the reason, counted as errors.
+TEST_F(CheckVerb, AFolderAsTheScriptIsRefused) {
+    fs::create_directories(dir_ / "checks");
+    const VerbRun r = run({"check", "--lexicon", lexicon(), (dir_ / "checks").string()});
+    EXPECT_EQ(r.code, kExitIo);
+    EXPECT_NE(r.err.find("checks': is a folder, not a file"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "checked 1 script: 1 error, 0 warnings (1 could not be read)\n");
+}
+
+TEST_F(CheckVerb, AFifoAsTheScriptIsRefusedWithoutWaiting) {
+    const std::string fifo = (dir_ / "pipe.mien").string();
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    const VerbRun r = run({"check", "--lexicon", lexicon(), fifo});
+    EXPECT_EQ(r.code, kExitIo);
+    EXPECT_NE(r.err.find("is a FIFO (named pipe), not a regular file"), std::string::npos) << r.err;
+}
+
+TEST_F(CheckVerb, DevZeroIsRefused) {
+    const VerbRun r = run({"check", "--lexicon", lexicon(), "/dev/zero"});
+    EXPECT_EQ(r.code, kExitIo);
+    EXPECT_NE(r.err.find("cannot read '/dev/zero': is a character device, not a regular file"),
+              std::string::npos)
+        << r.err;
+}
+
+TEST_F(CheckVerb, AnUnreadableScriptIsInTheJson) {
+    const VerbRun r =
+        run({"check", "--json", "--lexicon", lexicon(), (dir_ / "missing.mien").string()});
+    EXPECT_EQ(r.code, kExitIo);
+    EXPECT_NE(r.out.find("\"message\":\"cannot read '"), std::string::npos) << r.out;
+}
+
+// A script saved with CR-only line ends (old Mac editors) has as many lines as it shows: the
+// leading comment ends at its CR and the error on the third line is found there.
+TEST_F(CheckVerb, CrOnlyLineEndsAreLines) {
+    const VerbRun r = run({"check", "--lexicon", lexicon(),
+                           write("mac.mien", "# a comment\rHello {smile} you.\rAnd {smiel}.\r")});
+    EXPECT_EQ(r.code, kExitInputErrors);
+    EXPECT_NE(r.err.find("mac.mien:3:6: error: unknown expression"), std::string::npos) << r.err;
+    EXPECT_NE(r.out.find("1 error"), std::string::npos) << r.out;
+}
+
+// The same mistake 30,000 times on one line: every one is counted, the first 100 are shown,
+// each excerpt is a window around its column, and a note says how many more there are.
+TEST_F(CheckVerb, ThousandsOfErrorsOnOneLineAreCappedAndCut) {
+    std::string line;
+    for (int i = 0; i < 30000; ++i)
+        line += "{x} ";
+    const VerbRun r = run({"check", "--lexicon", lexicon(), write("many.mien", line + "\n")});
+    EXPECT_EQ(r.code, kExitInputErrors);
+    EXPECT_EQ(r.out, "checked 1 script: 30000 errors, 0 warnings\n");
+    EXPECT_NE(r.err.find("note: 29900 more diagnostics in this file not shown"), std::string::npos);
+    EXPECT_LT(r.err.size(), 100u * 1000u) << "excerpts quote the whole line";
+    EXPECT_NE(r.err.find("\u2026"), std::string::npos);
 }
 
 TEST_F(CheckVerb, UsageErrors) {

@@ -48,8 +48,10 @@ std::string read(const fs::path& path) {
     return text.str();
 }
 
-std::vector<std::string> expectations(const std::string& text) {
+std::vector<std::string> expectations(std::string text) {
     std::vector<std::string> out;
+    // A case may end its lines with a lone CR, as old Mac files do; mien counts those as lines.
+    std::replace(text.begin(), text.end(), '\r', '\n');
     std::istringstream lines(text);
     std::string line;
     while (std::getline(lines, line)) {

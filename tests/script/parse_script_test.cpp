@@ -169,6 +169,21 @@ TEST(ParseScript, CrlfAndByteOrderMark) {
     EXPECT_EQ(p.script.paragraph_breaks.size(), 1u);
 }
 
+// Old Mac files end lines with a lone CR: a leading comment ends there (it swallowed the whole
+// script), a blank line is a paragraph break, and a directive ends at its line.
+TEST(ParseScript, ALoneCrEndsALine) {
+    const ScriptParse p = parse("# comment\r@voice en\rHello {smile}\r\rThere.\r");
+    ASSERT_TRUE(p.diagnostics.empty()) << first_error(p);
+    EXPECT_EQ(words_of(p), (std::vector<std::string>{"Hello", "There."}));
+    EXPECT_EQ(p.script.paragraph_breaks.size(), 1u);
+    ASSERT_EQ(p.script.directives.size(), 1u);
+    EXPECT_EQ(p.script.directives[0].arguments.size(), 1u);
+    // An emblem ends on its line, as with LF.
+    const ScriptParse open = parse("{smile\rthere");
+    ASSERT_FALSE(open.diagnostics.empty());
+    EXPECT_EQ(open.diagnostics[0].message, "missing '}' at the end of the emblem");
+}
+
 TEST(ParseScript, RecoversAndReportsEveryBadEmblemOnALine) {
     const ScriptParse p = parse("a {} b {smile 80 c {/} d } e {nod}");
     ASSERT_EQ(p.diagnostics.size(), 4u);

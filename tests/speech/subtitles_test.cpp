@@ -41,6 +41,28 @@ TEST(Subtitles, MalformedTimeIsLocated) {
               "  hint: times are hh:mm:ss,mmm (SRT) or [hh:]mm:ss.mmm (VTT)\n");
 }
 
+// Hour 3600001 is a time of 410 years: beyond the 24 hours of the longest performance.
+TEST(Subtitles, ACueBeyondADayIsALocatedError) {
+    const SubtitleRead read = parse_subtitles(
+        make_source("far.srt", "1\n3600001:00:00,000 --> 3600001:00:01,000\nHi.\n"));
+    ASSERT_FALSE(read.ok());
+    EXPECT_EQ(format_diagnostic(read.diagnostics[0], {false, false}),
+              "far.srt:2:1: error: cue time beyond 24 hours\n"
+              "  hint: mien makes performances of at most 24 hours; times are hh:mm:ss,mmm\n");
+}
+
+// Fields of more digits than an int holds were summed into an overflowing int.
+TEST(Subtitles, FieldsTooLongForANumberAreMalformed) {
+    const SubtitleRead read = parse_subtitles(
+        make_source("long.srt", "1\n00:00:99999999999999999999,000 --> 00:00:02,000\nHi.\n"));
+    ASSERT_FALSE(read.ok());
+    EXPECT_EQ(read.diagnostics[0].message, "malformed cue time");
+    const SubtitleRead hours = parse_subtitles(
+        make_source("h.srt", "1\n4294967297:00:00,000 --> 4294967297:00:01,000\nHi.\n"));
+    ASSERT_FALSE(hours.ok());
+    EXPECT_EQ(hours.diagnostics[0].message, "malformed cue time");
+}
+
 TEST(Subtitles, MissingTimingLine) {
     const SubtitleRead read = parse_subtitles(make_source("bad.srt", "1\nHello\n"));
     ASSERT_FALSE(read.ok());

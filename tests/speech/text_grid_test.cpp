@@ -111,6 +111,74 @@ TEST(TextGrid, TruncatedFileIsALocatedError) {
               "  hint: the TextGrid ends early; was it cut off?\n");
 }
 
+// A grid of one interval tier with the given end time, interval count and interval times.
+std::string grid_text(const std::string& xmin, const std::string& xmax, const std::string& count,
+                      const std::string& interval_end) {
+    return "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\nxmin = " + xmin +
+           "\nxmax = " + xmax +
+           "\ntiers? <exists>\nsize = 1\nitem [1]:\n  class = \"IntervalTier\"\n"
+           "  name = \"words\"\n  xmin = 0\n  xmax = 2\n  intervals: size = " +
+           count + "\n  intervals [1]:\n    xmin = 0\n    xmax = " + interval_end +
+           "\n    text = \"hi\"\n";
+}
+
+std::string first_diagnostic(const std::string& text) {
+    const TextGridRead read = parse_text_grid(make_source("t.TextGrid", text));
+    if (read.ok())
+        return "(no error)";
+    return format_diagnostic(read.diagnostics[0], {false, false});
+}
+
+TEST(TextGrid, ALimitHostileFileIsReadAsGiven) {
+    EXPECT_EQ(first_diagnostic(grid_text("0", "2", "1", "2")), "(no error)");
+}
+
+// A time beyond 24 hours would size the performance's time index (an array per quarter
+// second): 2147483648 s is an error where it is written.
+TEST(TextGrid, AnEndBeyondADayIsALocatedError) {
+    EXPECT_EQ(first_diagnostic(grid_text("0", "2147483648", "1", "2")),
+              "t.TextGrid:4:8: error: the time 2147483648 of the end time is beyond 24 hours\n"
+              "  hint: mien makes performances of at most 24 hours; is this a TextGrid in "
+              "seconds?\n");
+    EXPECT_NE(first_diagnostic(grid_text("0", "2", "1", "2147483648")).find("beyond 24 hours"),
+              std::string::npos);
+}
+
+TEST(TextGrid, InfiniteOrNanTimesAreLocatedErrors) {
+    EXPECT_EQ(first_diagnostic(grid_text("-inf", "2", "1", "2")),
+              "t.TextGrid:3:8: error: '-inf' is not a finite number\n"
+              "  hint: TextGrid times are seconds, such as 1.25\n");
+    EXPECT_NE(first_diagnostic(grid_text("0", "2", "1", "-nan")).find("'-nan' is not a finite"),
+              std::string::npos);
+}
+
+// A count is never trusted for an allocation: 2147483648 intervals in a file of a few lines is
+// damage, reported before anything is reserved.
+TEST(TextGrid, ACountTheFileCannotHoldIsALocatedError) {
+    EXPECT_EQ(first_diagnostic(grid_text("0", "2", "2147483648", "2")),
+              "t.TextGrid:12:21: error: the file says 2147483648 for the number of intervals, "
+              "but only 3 values follow\n"
+              "  hint: the TextGrid is damaged or cut off\n");
+    const std::string many_tiers =
+        "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n0\n2\n<exists>\n"
+        "99999999999999999999\n";
+    EXPECT_NE(first_diagnostic(many_tiers)
+                  .find("for the number of tiers, but the rest of it "
+                        "holds at most 0"),
+              std::string::npos);
+}
+
+TEST(TextGrid, CrOnlyLineEndsAreLines) {
+    std::string text = grid_text("0", "2", "1", "x");
+    for (char& c : text) {
+        if (c == '\n')
+            c = '\r';
+    }
+    // The interval end is not a number, so the label on line 16 is where a number was wanted,
+    // as with LF line ends.
+    EXPECT_EQ(first_diagnostic(text).substr(0, 17), "t.TextGrid:16:12:");
+}
+
 TEST(TextGrid, WrongObjectClassIsAnError) {
     const TextGridRead read = parse_text_grid(
         make_source("x", "File type = \"ooTextFile\"\nObject class = \"Sound\"\n0\n1\n"));

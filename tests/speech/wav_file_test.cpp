@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 
@@ -51,6 +52,59 @@ TEST(WavFile, StereoFloatIsMixedToMono) {
     ASSERT_EQ(audio.samples.size(), 2u);
     EXPECT_EQ(audio.samples[0], 0);
     EXPECT_EQ(audio.samples[1], 16384);
+}
+
+// A mono 16-bit WAVE header with the given rate and one second of silence at 8 kHz.
+std::string wave_with_rate(std::uint32_t rate) {
+    std::string bytes = "RIFF____WAVEfmt ";
+    auto u32 = [&](std::uint32_t v) {
+        for (int i = 0; i < 4; ++i)
+            bytes += static_cast<char>((v >> (8 * i)) & 0xFF);
+    };
+    auto u16 = [&](std::uint16_t v) {
+        bytes += static_cast<char>(v & 0xFF);
+        bytes += static_cast<char>(v >> 8);
+    };
+    u32(16);
+    u16(1);
+    u16(1);
+    u32(rate);
+    u32(rate * 2);
+    u16(2);
+    u16(16);
+    bytes += "data";
+    u32(16000);
+    bytes += std::string(16000, '\0');
+    return bytes;
+}
+
+// A rate of 1 Hz made a second of samples last hours (a render of minutes); 2^31 was read as a
+// negative int. Both are damaged headers.
+TEST(WavFile, ARateOutsideWhatRecordersUseIsRefused) {
+    for (const std::uint32_t rate : {1u, 7999u, 384001u, 2147483648u, 4294967295u}) {
+        const std::string path = testing::TempDir() + "/rate.wav";
+        std::ofstream(path, std::ios::binary) << wave_with_rate(rate);
+        PcmAudio audio;
+        std::string error;
+        EXPECT_FALSE(read_wav(path, audio, error)) << rate;
+        EXPECT_NE(error.find("a sample rate of " + std::to_string(rate) +
+                             " Hz is outside the 8000-384000 Hz mien reads"),
+                  std::string::npos)
+            << error;
+    }
+    const std::string path = testing::TempDir() + "/rate.wav";
+    std::ofstream(path, std::ios::binary) << wave_with_rate(8000);
+    PcmAudio audio;
+    std::string error;
+    EXPECT_TRUE(read_wav(path, audio, error)) << error;
+    EXPECT_EQ(audio.samples.size(), 8000u);
+}
+
+TEST(WavFile, AFolderIsNotAWaveFile) {
+    PcmAudio audio;
+    std::string error;
+    EXPECT_FALSE(read_wav(testing::TempDir(), audio, error));
+    EXPECT_NE(error.find("is a folder, not a file"), std::string::npos) << error;
 }
 
 TEST(WavFile, NotAWaveFile) {
