@@ -138,7 +138,8 @@ void PlayerSession::worker_loop() {
             if (!in.good() && !in.eof())
                 result.text.clear();
         }
-        if (!request.text && !std::filesystem::exists(options_.script_path)) {
+        std::error_code unknown;  // a link loop or an over-long name: the load says why
+        if (!request.text && !std::filesystem::exists(options_.script_path, unknown)) {
             result.file = std::make_shared<PerformanceFile>(
                 load_performance_file(options_.script_path, options_.performance));
         } else {
@@ -278,9 +279,12 @@ PlayerSession::SavedEntry PlayerSession::save_entry_from_frame(const AuFrame& fr
                         .string();
     }
     const std::string path = (std::filesystem::path(directory) / (name + ".exp")).string();
-    if (std::filesystem::exists(path)) {
+    std::error_code unknown;
+    if (std::filesystem::exists(path, unknown)) {
         return {{}, "an entry file '" + path + "' exists already; choose another name"};
     }
+    if (unknown)
+        return {{}, "cannot save '" + path + "': " + unknown.message()};
     if (current_ && current_->lexicon && current_->lexicon->lexicon.find(name)) {
         return {{}, "the dictionary has an entry named '" + name + "' already"};
     }

@@ -10,6 +10,7 @@
 #include "script/check_directives.h"
 #include "script/check_script.h"
 #include "script/parse_script.h"
+#include "source/path_policy.h"
 #include "timing/recorded_speech.h"
 
 namespace mien {
@@ -19,6 +20,24 @@ Diagnostic unreadable(const std::string& what, const std::string& path, const st
     Diagnostic d;
     d.message = "cannot read " + what + " '" + path + "': " + why;
     return d;
+}
+
+// Why `path` cannot be read as a file (or, with `folder`, as a folder); empty when it can.
+std::string not_readable(const std::string& path, bool folder) {
+    const PathStatus status = path_status(path);
+    switch (status.kind) {
+        case PathKind::missing:
+            return folder ? "no such folder" : "no such file";
+        case PathKind::unresolved:
+            return status.problem;
+        case PathKind::file:
+            return folder ? "not a folder" : "";
+        case PathKind::folder:
+            return folder ? "" : "a folder, not a file";
+        case PathKind::other:
+            return "not a regular file (a FIFO, a device or a socket)";
+    }
+    return {};
 }
 
 }  // namespace
@@ -186,9 +205,9 @@ PerformanceFile load_performance_source(const SourceFilePtr& file,
     const std::string& path = file->path();
 
     const std::string rules_path = options.rules_path.value_or(default_blend_rules_path());
-    if (!std::filesystem::is_regular_file(rules_path)) {
+    if (const std::string problem = not_readable(rules_path, false); !problem.empty()) {
         result.readable = false;
-        result.diagnostics.push_back(unreadable("the blend rules", rules_path, "no such file"));
+        result.diagnostics.push_back(unreadable("the blend rules", rules_path, problem));
         return result;
     }
     BlendRulesLoad rules = load_blend_rules(rules_path);
@@ -209,14 +228,13 @@ PerformanceFile load_performance_source(const SourceFilePtr& file,
     if (options.lexicon_directory) {
         directory = *options.lexicon_directory;
     } else if (parse) {
-        if (const auto directive = lexicon_directive(parse->script);
-            directive && std::filesystem::is_directory(*directive)) {
+        // A @lexicon the script may not use is reported by the check, at the directive.
+        if (const auto directive = usable_lexicon_directive(parse->script, options.allowed_paths))
             directory = *directive;
-        }
     }
-    if (!std::filesystem::is_directory(directory)) {
+    if (const std::string problem = not_readable(directory, true); !problem.empty()) {
         result.readable = false;
-        result.diagnostics.push_back(unreadable("the dictionary", directory, "no such folder"));
+        result.diagnostics.push_back(unreadable("the dictionary", directory, problem));
         return result;
     }
     // The dictionary's own problems are `mien lexicon check`'s business; broken entries are
@@ -241,7 +259,10 @@ PerformanceFile load_performance_source(const SourceFilePtr& file,
         return result;
     }
 
-    const CheckedScript checked = check_script(parse->script, lexicon);
+    CheckOptions check;
+    check.directives.dictionary_directory = directory;
+    check.directives.allowed_paths = options.allowed_paths;
+    const CheckedScript checked = check_script(parse->script, lexicon, check);
     const std::vector<Diagnostic> script = script_diagnostics(*parse, checked);
     result.diagnostics.insert(result.diagnostics.end(), script.begin(), script.end());
     if (has_errors(result.diagnostics))

@@ -32,6 +32,9 @@ struct PerformanceFileOptions {
     // without espeak-ng data and a recording, the rate model times it and the mouth does not
     // speak.
     bool speech = true;
+    // Folders the script may read under besides its own, its dictionary and mien's data
+    // (`--allow-path DIR`; the path policy of docs/limits.md).
+    std::vector<std::string> allowed_paths;
 };
 
 // Sets one option from its text form, as command lines and editors give them: "lexicon" and

@@ -2,6 +2,7 @@ configure_file(mien_version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/mien_vers
 
 # Everything of the command line except main(), so tests can run verbs in-process.
 add_library(mien_cli STATIC
+  allow_path_option.cpp
   arguments.cpp
   face_choice.cpp
   head_stills.cpp

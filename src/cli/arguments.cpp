@@ -18,6 +18,11 @@ std::optional<std::string> Arguments::value(std::string_view name) const {
     return it->second;
 }
 
+std::vector<std::string> Arguments::values_of(std::string_view name) const {
+    auto it = repeated.find(name);
+    return it == repeated.end() ? std::vector<std::string>{} : it->second;
+}
+
 std::optional<Arguments> parse_arguments(std::span<const std::string> args,
                                          std::span<const OptionSpec> specs, std::string& error) {
     Arguments parsed;
@@ -70,6 +75,7 @@ std::optional<Arguments> parse_arguments(std::span<const std::string> args,
             error = "option '" + key + "' needs a value";
             return std::nullopt;
         }
+        parsed.repeated[key].push_back(parsed.values[key]);
     }
     return parsed;
 }

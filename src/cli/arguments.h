@@ -21,9 +21,13 @@ struct Arguments {
     std::vector<std::string> positional;
     std::map<std::string, std::string, std::less<>> values;
     std::set<std::string, std::less<>> flags;
+    // Every value of each option, in order, for options that may repeat (`--allow-path`);
+    // `values` keeps the last.
+    std::map<std::string, std::vector<std::string>, std::less<>> repeated;
 
     bool has(std::string_view name) const;
     std::optional<std::string> value(std::string_view name) const;
+    std::vector<std::string> values_of(std::string_view name) const;
 };
 
 // Accepts `--name value`, `--name=value`, `-o value`, and `--` to end options. On a bad command

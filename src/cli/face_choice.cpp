@@ -10,6 +10,7 @@
 #include "face/landmark_fit.h"
 #include "face/model_import.h"
 #include "face/rig_data.h"
+#include "source/path_policy.h"
 
 namespace mien::cli {
 
@@ -94,7 +95,8 @@ std::optional<ChosenFace> choose_face(const Arguments& args, VerbContext& contex
     ModelImport import = import_face_model(*face);
     context.err << format_diagnostics(import.diagnostics, {context.colour, false});
     if (!import.ok()) {
-        exit_code = std::filesystem::exists(*face) ? kExitInputErrors : kExitIo;
+        // A file that was read but is no face is an input error; one that could not be read is not.
+        exit_code = path_status(*face).kind == PathKind::file ? kExitInputErrors : kExitIo;
         return std::nullopt;
     }
     chosen.model = std::move(*import.model);

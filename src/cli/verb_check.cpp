@@ -3,6 +3,7 @@
 #include <memory>
 #include <ostream>
 
+#include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/verb_list.h"
 #include "lexicon/lexicon.h"
@@ -10,19 +11,23 @@
 #include "script/check_directives.h"
 #include "script/check_script.h"
 #include "script/parse_script.h"
+#include "source/path_policy.h"
 
 namespace mien::cli {
 namespace {
 
 constexpr std::string_view kUsage =
-    "usage: mien check [--json] [--werror] [--dump-ast] [--lexicon DIR] FILE...\n\n"
+    "usage: mien check [--json] [--werror] [--dump-ast] [--lexicon DIR] [--allow-path DIR]\n"
+    "                  FILE...\n\n"
     "Checks mien scripts: syntax, dictionary names and symbols, FACS codes, spans, modifiers\n"
     "and directives. Prints every problem with its location and a hint, then a summary.\n\n"
     "  --lexicon DIR  check names against the dictionary in DIR (default: the script's\n"
     "                 @lexicon, else mien's own dictionary)\n"
     "  --json         print the diagnostics of all files as one JSON array on stdout\n"
     "  --werror       treat warnings as errors\n"
-    "  --dump-ast     print each script's syntax tree and checked form on stdout\n\n"
+    "  --dump-ast     print each script's syntax tree and checked form on stdout\n"
+    "  --allow-path DIR  let the scripts read under DIR too (repeatable; by default a script\n"
+    "                 reads only under its own folder, its dictionary and mien's data)\n\n"
     "Exit codes: 0 no errors (warnings allowed), 1 errors (or warnings with --werror),\n"
     "2 bad command line, 3 a script or the dictionary could not be read.\n"
     "docs/language.md describes the language.\n";
@@ -36,6 +41,8 @@ class CheckRun {
     CheckRun(VerbContext& context, const Arguments& args) : context_(context), args_(args) {}
 
     int run() {
+        if (!read_allowed_paths(args_, context_.err, "check", allowed_paths_))
+            return kExitUsage;
         const bool json = args_.has("--json");
         for (const std::string& path : args_.positional)
             check_file(path);
@@ -60,10 +67,12 @@ class CheckRun {
         if (const auto found = lexicons_.find(directory); found != lexicons_.end()) {
             return found->second ? &found->second->lexicon : nullptr;
         }
-        std::error_code ec;
-        if (!std::filesystem::is_directory(directory, ec)) {
-            context_.err << "mien check: cannot read the dictionary '" << directory
-                         << "': no such folder\n";
+        if (const PathStatus status = path_status(directory); status.kind != PathKind::folder) {
+            context_.err << "mien check: cannot read the dictionary '" << directory << "': "
+                         << (status.kind == PathKind::missing      ? "no such folder"
+                             : status.kind == PathKind::unresolved ? status.problem
+                                                                   : std::string("not a folder"))
+                         << '\n';
             lexicons_[directory] = nullptr;
             return nullptr;
         }
@@ -92,8 +101,7 @@ class CheckRun {
         std::string directory;
         if (const auto option = args_.value("--lexicon")) {
             directory = *option;
-        } else if (const auto directive = lexicon_directive(parse.script);
-                   directive && std::filesystem::is_directory(*directive)) {
+        } else if (const auto directive = usable_lexicon_directive(parse.script, allowed_paths_)) {
             directory = *directive;
         } else {
             directory = default_lexicon_directory();  // a bad @lexicon is reported by the check
@@ -103,7 +111,10 @@ class CheckRun {
             unreadable_ = true;
             return;
         }
-        const CheckedScript checked = check_script(parse.script, *dictionary);
+        CheckOptions options;
+        options.directives.dictionary_directory = directory;
+        options.directives.allowed_paths = allowed_paths_;
+        const CheckedScript checked = check_script(parse.script, *dictionary, options);
         const std::vector<Diagnostic> diagnostics = script_diagnostics(parse, checked);
         errors_ += count_severity(diagnostics, Severity::error);
         warnings_ += count_severity(diagnostics, Severity::warning);
@@ -124,11 +135,12 @@ class CheckRun {
     int errors_ = 0;
     int warnings_ = 0;
     bool unreadable_ = false;
+    std::vector<std::string> allowed_paths_;  // --allow-path
 };
 
 int run_check(VerbContext& context) {
     static constexpr OptionSpec kOptions[] = {
-        {"--json"}, {"--werror"}, {"--dump-ast"}, {"--lexicon", true}};
+        {"--json"}, {"--werror"}, {"--dump-ast"}, {"--lexicon", true}, kAllowPathOption};
     std::string error;
     const auto args = parse_arguments(context.args, kOptions, error);
     if (!args) {

@@ -2,6 +2,7 @@
 #include <ostream>
 
 #include "blend/performance_file.h"
+#include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/verb_list.h"
 #include "schedule/animation_file.h"
@@ -21,14 +22,14 @@ constexpr std::string_view kUsage =
     "  --lexicon DIR      the dictionary (default: the script's @lexicon, else mien's own)\n"
     "  --rules FILE       the blend rules (default: lexicon/rules/blend.rules)\n"
     "  --rate WPM         speaking rate in words per minute; wins over the script's @rate\n"
-    "  --no-speech        time the script with the rate model instead of espeak-ng's speech\n";
+    "  --no-speech        time the script with the rate model instead of espeak-ng's speech\n"
+    "  --allow-path DIR   let the script read under DIR too (repeatable; by default only under\n"
+    "                     its own folder, its dictionary and mien's data)\n";
 
 int run_convert(VerbContext& context) {
-    static const OptionSpec specs[] = {{"--output", true, "-o"},
-                                       {"--lexicon", true},
-                                       {"--rules", true},
-                                       {"--rate", true},
-                                       {"--no-speech"}};
+    static const OptionSpec specs[] = {{"--output", true, "-o"}, {"--lexicon", true},
+                                       {"--rules", true},        {"--rate", true},
+                                       {"--no-speech"},          kAllowPathOption};
     std::string error;
     const auto args = parse_arguments(context.args, specs, error);
     if (!args) {
@@ -42,6 +43,8 @@ int run_convert(VerbContext& context) {
         return kExitUsage;
     }
     PerformanceFileOptions options;
+    if (!read_allowed_paths(*args, context.err, "convert", options.allowed_paths))
+        return kExitUsage;
     for (std::string_view name : {"lexicon", "rules", "rate"}) {
         const auto value = args->value("--" + std::string(name));
         if (!value)

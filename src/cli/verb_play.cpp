@@ -1,6 +1,7 @@
 #include <ostream>
 #include <string>
 
+#include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/face_choice.h"
 #include "cli/verb_list.h"
@@ -27,6 +28,8 @@ constexpr std::string_view kUsage =
     "  --lexicon DIR       the dictionary to use (default: the script's @lexicon, else mien's)\n"
     "  --idle on|off       idle life (blinks, drift) regardless of the script's @idle\n"
     "  --rate WPM          speaking rate regardless of the script's @rate\n"
+    "  --allow-path DIR    let the script read under DIR too (repeatable; by default only under\n"
+    "                      its own folder, its dictionary and mien's data)\n"
     "%FACE%\n";
 
 // The usage with the face options every rendering verb shares.
@@ -40,7 +43,7 @@ const std::vector<OptionSpec>& options() {
         {"--size", true},      {"--screenshot", true},     {"--at", true},
         {"--frames", true},    {"--after-change"},         {"--lexicon", true},
         {"--idle", true},      {"--rate", true},           {"--face", true},
-        {"--landmarks", true}, {"--save-landmarks", true},
+        {"--landmarks", true}, {"--save-landmarks", true}, kAllowPathOption,
     };
     return specs;
 }
@@ -91,6 +94,8 @@ int run_play(VerbContext& context) {
         }
         player.frame_limit = count;
     }
+    if (!read_allowed_paths(*args, context.err, "play", player.performance.allowed_paths))
+        return kExitUsage;
     for (const char* name : {"lexicon", "idle", "rate"}) {
         if (auto value = args->value(std::string("--") + name)) {
             const std::string problem = set_performance_option(name, *value, player.performance);

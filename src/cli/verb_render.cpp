@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "blend/performance_file.h"
+#include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/face_choice.h"
 #include "cli/progress_bar.h"
@@ -57,6 +58,8 @@ constexpr std::string_view kUsage =
     "  --idle on|off       idle life (blinks, drift) regardless of the script's @idle\n"
     "  --rate WPM          speaking rate regardless of the script's @rate\n"
     "  --no-speech         time by the rate model; no voice, no lip sync\n"
+    "  --allow-path DIR    let the script read under DIR too (repeatable; by default only under\n"
+    "                      its own folder, its dictionary and mien's data)\n"
     "  --stats             print the median time per frame of each stage\n"
     "%FACE%\n"
     "Ctrl-C stops early and keeps what is rendered so far as a complete video.\n";
@@ -88,6 +91,7 @@ const std::vector<OptionSpec>& options() {
         {"--face", true},
         {"--landmarks", true},
         {"--save-landmarks", true},
+        kAllowPathOption,
     };
     return specs;
 }
@@ -209,6 +213,8 @@ bool read_request(const Arguments& args, RenderRequest& request, std::ostream& e
     request.best = args.has("--best");
     if (args.has("--no-speech"))
         request.performance.speech = false;
+    if (!read_allowed_paths(args, err, "render", request.performance.allowed_paths))
+        return false;
     for (const char* name : {"lexicon", "idle", "rate"}) {
         if (auto value = args.value(std::string("--") + name)) {
             const std::string problem = set_performance_option(name, *value, request.performance);

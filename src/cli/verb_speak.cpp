@@ -3,6 +3,7 @@
 #include <string>
 
 #include "blend/performance_file.h"
+#include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/verb_list.h"
 #include "speech/espeak_synthesizer.h"
@@ -20,11 +21,16 @@ constexpr std::string_view kUsage =
     "  -o, --output FILE  the WAVE file to write (default speech.wav)\n"
     "  --rate WPM         words per minute, regardless of the script's @rate\n"
     "  --lexicon DIR      the dictionary the script's emblems are checked against\n"
+    "  --allow-path DIR   let the script read under DIR too (repeatable; by default only under\n"
+    "                     its own folder, its dictionary and mien's data)\n"
     "  --voices           list the installed voices and exit\n";
 
 const std::vector<OptionSpec>& options() {
-    static const std::vector<OptionSpec> specs = {
-        {"--output", true, "-o"}, {"--rate", true}, {"--lexicon", true}, {"--voices", false}};
+    static const std::vector<OptionSpec> specs = {{"--output", true, "-o"},
+                                                  {"--rate", true},
+                                                  {"--lexicon", true},
+                                                  {"--voices", false},
+                                                  kAllowPathOption};
     return specs;
 }
 
@@ -54,6 +60,8 @@ int run_speak(VerbContext& context) {
         return kExitUsage;
     }
     PerformanceFileOptions performance;
+    if (!read_allowed_paths(*args, context.err, "speak", performance.allowed_paths))
+        return kExitUsage;
     for (const char* name : {"lexicon", "rate"}) {
         if (auto value = args->value(std::string("--") + name)) {
             const std::string problem = set_performance_option(name, *value, performance);

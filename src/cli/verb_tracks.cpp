@@ -6,6 +6,7 @@
 #include "blend/performance_file.h"
 #include "blend/performance_sampler.h"
 #include "blend/tracks_svg.h"
+#include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/verb_list.h"
 #include "schedule/performance_summary.h"
@@ -30,7 +31,9 @@ constexpr std::string_view kUsage =
     "  --seed N       seed of idle life (default 1): the same seed gives the same blinks\n"
     "  --rate WPM     speaking rate in words per minute; wins over the script's @rate\n"
     "  --no-speech    time the script with the rate model instead of speaking it with\n"
-    "                 espeak-ng (no visemes then); without espeak-ng data it is always so\n";
+    "                 espeak-ng (no visemes then); without espeak-ng data it is always so\n"
+    "  --allow-path DIR  let the script read under DIR too (repeatable; by default only under\n"
+    "                 its own folder, its dictionary and mien's data)\n";
 
 bool parse_positive(std::string_view text, double& value) {
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
@@ -75,7 +78,7 @@ int run_tracks(VerbContext& context) {
     static const OptionSpec specs[] = {
         {"--fps", true},  {"--csv", true},     {"--plot", true},  {"--words"},
         {"--blinks"},     {"--lexicon", true}, {"--rules", true}, {"--idle", true},
-        {"--seed", true}, {"--rate", true},    {"--no-speech"},
+        {"--seed", true}, {"--rate", true},    {"--no-speech"},   kAllowPathOption,
     };
     std::string error;
     const auto args = parse_arguments(context.args, specs, error);
@@ -95,7 +98,8 @@ int run_tracks(VerbContext& context) {
         return kExitUsage;
     }
     PerformanceFileOptions options;
-    if (!parse_performance_options(*args, "tracks", context.err, options))
+    if (!parse_performance_options(*args, "tracks", context.err, options) ||
+        !read_allowed_paths(*args, context.err, "tracks", options.allowed_paths))
         return kExitUsage;
     options.speech = !args->has("--no-speech");
 

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 
+#include "lexicon/lexicon.h"
 #include "source/closest_names.h"
 
 namespace mien {
@@ -31,12 +32,22 @@ bool parse_int(std::string_view text, int& value) {
     return error == std::errc() && end == text.data() + text.size();
 }
 
+// The folder relative paths of `script` resolve against ("" when it has none).
+std::string script_folder(const Script& script, const DirectiveCheckOptions& options) {
+    if (!options.base_directory.empty())
+        return options.base_directory;
+    return fs::path(script.file ? script.file->path() : std::string()).parent_path().string();
+}
+
 // Reads one directive's arguments into the settings, reporting what is wrong with them.
 class DirectiveChecker {
   public:
     DirectiveChecker(const Script& script, const DirectiveCheckOptions& options,
                      std::vector<Diagnostic>& diagnostics)
-        : script_(script), options_(options), diagnostics_(diagnostics) {}
+        : script_(script), options_(options), diagnostics_(diagnostics) {
+        if (options_.check_files)
+            policy_ = script_path_policy(script_, options_);
+    }
 
     ScriptSettings run() {
         for (const Directive& d : script_.directives)
@@ -209,11 +220,7 @@ class DirectiveChecker {
             set_rate(*value, d.arguments[0].span);
     }
 
-    std::string base_directory() const {
-        if (!options_.base_directory.empty())
-            return options_.base_directory;
-        return fs::path(script_.file ? script_.file->path() : std::string()).parent_path().string();
-    }
+    std::string base_directory() const { return script_folder(script_, options_); }
 
     std::string resolve(std::string_view path) const {
         const fs::path p{std::string(path)};
@@ -221,6 +228,68 @@ class DirectiveChecker {
             return p.string();
         const std::string base = base_directory();
         return base.empty() ? p.string() : (fs::path(base) / p).lexically_normal().string();
+    }
+
+    // Whether the script may read `path` (the argument `a`, resolved against the script's
+    // folder): it resolves, the path policy allows it, and it is a regular file (or a folder).
+    // Reports why not.
+    bool readable_path(const DirectiveArgument& a, std::string_view what, const std::string& path,
+                       bool directory) {
+        const std::string named = std::string(what) + " '" + std::string(a.text) + "'";
+        const ResolvedPath real = resolve_path(path);
+        if (!real.ok()) {
+            error(a.span, "cannot follow the path of the " + named + ": " + real.problem,
+                  "paths are relative to the script's folder");
+            return false;
+        }
+        if (!policy_.allows(real.path)) {
+            std::string message = named + " is outside the folders this script may read";
+            // Where the name leads without following links: if that is not where it resolves,
+            // a link took it out, and the message says where to.
+            const fs::path written{std::string(a.text)};
+            const ResolvedPath folder =
+                resolve_path(base_directory().empty() ? "." : base_directory());
+            const fs::path lexical = written.is_absolute()
+                                         ? written.lexically_normal()
+                                         : (fs::path(folder.path) / written).lexically_normal();
+            const bool through_link = lexical != fs::path(real.path);
+            if (through_link)
+                message += " (a symbolic link leads it to '" + real.path + "')";
+            error(a.span, message,
+                  "a script reads only under its own folder, its dictionary and mien's data; "
+                  "to allow another folder, run mien with --allow-path DIR");
+            return false;
+        }
+        const PathStatus status = path_status(real.path);
+        switch (status.kind) {
+            case PathKind::missing:
+                error(a.span, named + " does not exist",
+                      "paths are relative to the script's folder");
+                return false;
+            case PathKind::unresolved:
+                error(a.span, "cannot read the " + named + ": " + status.problem,
+                      "paths are relative to the script's folder");
+                return false;
+            case PathKind::file:
+                if (!directory)
+                    return true;
+                error(a.span, named + " is not a folder",
+                      "paths are relative to the script's folder");
+                return false;
+            case PathKind::folder:
+                if (directory)
+                    return true;
+                error(a.span, named + " is not a file",
+                      "paths are relative to the script's folder");
+                return false;
+            case PathKind::other:
+                error(a.span,
+                      named + " is not a " + (directory ? "folder" : "regular file") +
+                          " (a FIFO, a device or a socket)",
+                      "mien reads regular files only");
+                return false;
+        }
+        return false;
     }
 
     // Checks a path argument's extension and existence; the resolved path, or nullopt.
@@ -245,20 +314,8 @@ class DirectiveChecker {
             }
         }
         const std::string resolved = resolve(a.text);
-        if (options_.check_files) {
-            std::error_code ec;
-            const bool exists =
-                directory ? fs::is_directory(resolved, ec) : fs::is_regular_file(resolved, ec);
-            if (!exists) {
-                error(a.span,
-                      std::string(what) + " '" + std::string(a.text) + "' " +
-                          (fs::exists(resolved, ec)
-                               ? (directory ? "is not a folder" : "is not a file")
-                               : "does not exist"),
-                      "paths are relative to the script's folder");
-                return std::nullopt;
-            }
-        }
+        if (options_.check_files && !readable_path(a, what, resolved, directory))
+            return std::nullopt;
         return Setting<std::string>{resolved, a.span};
     }
 
@@ -310,6 +367,7 @@ class DirectiveChecker {
     std::vector<Diagnostic>& diagnostics_;
     ScriptSettings settings_;
     std::map<std::string, Span> first_seen_;
+    PathPolicy policy_;
 };
 
 }  // namespace
@@ -317,6 +375,33 @@ class DirectiveChecker {
 ScriptSettings check_directives(const Script& script, const DirectiveCheckOptions& options,
                                 std::vector<Diagnostic>& diagnostics) {
     return DirectiveChecker(script, options, diagnostics).run();
+}
+
+PathPolicy script_path_policy(const Script& script, const DirectiveCheckOptions& options) {
+    PathPolicy policy;
+    const std::string folder = script_folder(script, options);
+    policy.allow(folder.empty() ? "." : folder);
+    if (!options.dictionary_directory.empty())
+        policy.allow(options.dictionary_directory);
+    policy.allow(default_lexicon_directory());
+    for (const std::string& allowed : options.allowed_paths)
+        policy.allow(allowed);
+    return policy;
+}
+
+std::optional<std::string> usable_lexicon_directive(const Script& script,
+                                                    const std::vector<std::string>& allowed_paths) {
+    const std::optional<std::string> directive = lexicon_directive(script);
+    if (!directive)
+        return std::nullopt;
+    DirectiveCheckOptions options;
+    options.allowed_paths = allowed_paths;
+    const ResolvedPath real = resolve_path(*directive);
+    if (!real.ok() || !script_path_policy(script, options).allows(real.path) ||
+        path_status(real.path).kind != PathKind::folder) {
+        return std::nullopt;
+    }
+    return directive;
 }
 
 std::string resolve_script_path(const Script& script, std::string_view path) {

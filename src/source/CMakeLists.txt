@@ -2,6 +2,7 @@ add_library(mien_source STATIC
   closest_names.cpp
   diagnostic.cpp
   line_words.cpp
+  path_policy.cpp
   source_file.cpp
   utf16.cpp
   utf8.cpp

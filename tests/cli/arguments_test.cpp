@@ -27,6 +27,16 @@ TEST(Arguments, EqualsFormAndNegativeNumbers) {
     EXPECT_EQ(parsed->positional, (std::vector<std::string>{"-3"}));
 }
 
+TEST(Arguments, RepeatedOptionsKeepEveryValue) {
+    std::string error;
+    const std::vector<std::string> args{"--output", "a", "-o", "b", "--output=c"};
+    auto parsed = parse_arguments(args, kSpecs, error);
+    ASSERT_TRUE(parsed) << error;
+    EXPECT_EQ(parsed->value("--output"), "c");
+    EXPECT_EQ(parsed->values_of("--output"), (std::vector<std::string>{"a", "b", "c"}));
+    EXPECT_TRUE(parsed->values_of("--fps").empty());
+}
+
 TEST(Arguments, UnknownOptionSuggests) {
     std::string error;
     const std::vector<std::string> args{"--fsp", "3"};

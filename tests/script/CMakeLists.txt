@@ -2,6 +2,7 @@ mien_add_tests(mien_script_tests
   SOURCES
     check_script_test.cpp
     check_verb_test.cpp
+    directive_paths_test.cpp
     docs_test.cpp
     golden.cpp
     golden_test.cpp

@@ -60,6 +60,9 @@ TEST(LanguageReference, EveryMienExampleChecksClean) {
         const ScriptParse parse = parse_script(make_source(name, block.text));
         CheckOptions options;
         options.directives.base_directory = (root / "scripts").string();
+        // The recorded-voice example reaches from scripts/ into tests/, as a script run with
+        // `--allow-path tests` may (the path policy).
+        options.directives.allowed_paths = {(root / "tests").string()};
         const CheckedScript checked = check_script(parse.script, load.lexicon, options);
         EXPECT_EQ(format_diagnostics(script_diagnostics(parse, checked)), "");
 

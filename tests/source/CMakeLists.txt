@@ -1,3 +1,3 @@
 mien_add_tests(mien_source_tests
-  SOURCES closest_names_test.cpp diagnostic_test.cpp source_file_test.cpp
+  SOURCES closest_names_test.cpp diagnostic_test.cpp path_policy_test.cpp source_file_test.cpp
   LIBS mien_source)
