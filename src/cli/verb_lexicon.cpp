@@ -18,6 +18,7 @@
 #include "lexicon/entry_search.h"
 #include "lexicon/lexicon.h"
 #include "source/closest_names.h"
+#include "source/path_policy.h"
 
 #if MIEN_HAVE_GRAPHICS
 #include "render/camera.h"
@@ -217,6 +218,13 @@ fs::path picture_path(const LexiconEntry& e, const std::string& lexicon_folder) 
     if (!e.picture.empty() && e.file)
         return (fs::path(e.file->path()).parent_path() / e.picture).lexically_normal();
     return docs_folder(lexicon_folder) / "images" / "lexicon" / (e.name + ".png");
+}
+
+// True when `path`, every symbolic link followed, lies inside `folder`.
+[[maybe_unused]] bool inside_folder(const fs::path& path, const std::string& folder) {
+    const ResolvedPath real = resolve_path(path.string());
+    const ResolvedPath root = resolve_path(folder);
+    return real.ok() && root.ok() && is_within(real.path, root.path);
 }
 
 // A path as the user would type it from the current folder.
@@ -442,6 +450,13 @@ int run_render(const Arguments& args, const std::string& directory, VerbContext&
     const auto loaded = load(directory, context);
     if (!loaded)
         return kExitIo;
+    if (!loaded->refused_pictures.empty()) {
+        // The path policy: a picture is written inside the dictionary folder or not at all.
+        context.err << format_diagnostics(loaded->refused_pictures, {context.colour, true})
+                    << "mien lexicon render: refused: an entry's PICTURE leads out of the "
+                       "dictionary folder; nothing was written\n";
+        return kExitInputErrors;
+    }
     const Lexicon& lexicon = loaded->lexicon;
 
     std::vector<const LexiconEntry*> entries;
@@ -490,6 +505,13 @@ int run_render(const Arguments& args, const std::string& directory, VerbContext&
         char counter[32];
         std::snprintf(counter, sizeof counter, "[%*zu/%zu] ", width, i + 1, entries.size());
         context.err << counter << e.name << " -> " << shown_path(path) << '\n' << std::flush;
+        if (!out_folder && !e.picture.empty() && !inside_folder(path, directory)) {
+            // Checked when the dictionary was read; a link made since must not move it out.
+            context.err << "mien lexicon render: refused: the picture of '" << e.name
+                        << "' would be written outside the dictionary folder (" << shown_path(path)
+                        << ")\n";
+            return kExitInputErrors;
+        }
         std::error_code error;
         fs::create_directories(path.parent_path(), error);
         const Image image = stills->render(frame_from_activations(e.aus), options, camera);

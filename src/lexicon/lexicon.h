@@ -78,11 +78,17 @@ struct LexiconLoad {
     Lexicon lexicon;
     std::vector<Diagnostic> diagnostics;
     std::size_t files_read = 0;  // entry files found, with or without errors
+    // The errors (also in `diagnostics`) of entries left out because their PICTURE leads out of
+    // the dictionary folder: `mien lexicon render` shows them when it refuses to write there.
+    std::vector<Diagnostic> refused_pictures;
 };
 
 // Loads every entry file (`*.exp`) in `directory`, in file-name order, validating each one and
 // the whole (duplicate names or symbols). Entries with errors are left out; their diagnostics
-// say why.
+// say why. Entry files that are symbolic links out of the folder are not read, and a PICTURE
+// must stay inside the folder (docs/limits.md, "The path policy"). Never throws. Entry files that
+// are symbolic links out of the folder are not read, and a PICTURE must stay inside the folder
+// (docs/limits.md, "The path policy"). Never throws.
 LexiconLoad load_lexicon_directory(const std::string& directory);
 
 // The lexicon/ folder shipped with mien: $MIEN_LEXICON if set, else the folder next to the

@@ -8,6 +8,7 @@
 
 #include "lexicon/entry_writer.h"
 #include "lexicon/lexicon.h"
+#include "support/scratch_folder.h"
 
 namespace mien {
 namespace {
@@ -64,6 +65,78 @@ TEST(LexiconDirectory, MissingFolder) {
     EXPECT_EQ(load.diagnostics[0].message.rfind(
                   "cannot read the lexicon folder '/nonexistent/lexicon'", 0),
               0u);
+}
+
+// An entry file in the dictionary's own format, with `extra` lines after its NAME.
+std::string entry_text(const std::string& name, const std::string& extra = {}) {
+    return "FEM Expression File\nNAME " + name + "\n" + extra + "MEANING a test\nAU12 50\n";
+}
+
+TEST(LexiconDirectory, AnEntryLinkedFromOutsideIsRefusedAndNeverQuoted) {
+    const test::ScratchFolder scratch;
+    scratch.write("secret.txt", "password: hunter2\nNAME the secret\n");
+    scratch.write("dict/smile.exp", entry_text("smile"));
+    scratch.write("dict/variants/grin.exp", entry_text("grin"));
+    const std::string link = scratch.link("dict/leak.exp", "../secret.txt");
+    scratch.link("dict/grin.exp", "variants/grin.exp");  // inside: read
+    const std::string loop = scratch.link("dict/loop.exp", "loop.exp");
+    const LexiconLoad load = load_lexicon_directory(scratch / "dict");
+    ASSERT_EQ(load.diagnostics.size(), 2u) << format_diagnostics(load.diagnostics);
+    EXPECT_EQ(located(load.diagnostics[0]),
+              "leak.exp:1:1: error: entry file 'leak.exp' is a symbolic link out of the "
+              "dictionary folder (to '" +
+                  fs::canonical(scratch / "secret.txt").string() + "'); it is not read");
+    EXPECT_EQ(load.diagnostics[0].file->path(), link);
+    EXPECT_EQ(located(load.diagnostics[1]),
+              "loop.exp:1:1: error: entry file 'loop.exp' is a symbolic link that cannot be "
+              "followed: a symbolic link loop (too many levels of symbolic links)");
+    EXPECT_EQ(load.diagnostics[1].file->path(), loop);
+    EXPECT_EQ(format_diagnostics(load.diagnostics).find("hunter2"), std::string::npos);
+    EXPECT_EQ(load.lexicon.size(), 2u);
+    EXPECT_NE(load.lexicon.find("grin"), nullptr);
+    EXPECT_EQ(load.files_read, 4u);
+}
+
+TEST(LexiconDirectory, APictureMustStayInsideTheDictionary) {
+    const test::ScratchFolder scratch;
+    scratch.folder("elsewhere");
+    scratch.link("dict/pictures-out", "../elsewhere");
+    scratch.write("dict/climb.exp", entry_text("climb", "PICTURE ../../x.png\n"));
+    scratch.write("dict/absolute.exp", entry_text("absolute", "PICTURE /tmp/x.png\n"));
+    scratch.write("dict/linked.exp", entry_text("linked", "PICTURE pictures-out/linked.png\n"));
+    scratch.write("dict/fine.exp", entry_text("fine", "PICTURE pictures/fine.png\n"));
+    scratch.write("dict/back.exp", entry_text("back", "PICTURE pictures/../back.png\n"));
+    const LexiconLoad load = load_lexicon_directory(scratch / "dict");
+    std::vector<std::string> all;
+    for (const Diagnostic& d : load.diagnostics)
+        all.push_back(located(d));
+    EXPECT_EQ(all, (std::vector<std::string>{
+                       "absolute.exp:3:9: error: PICTURE '/tmp/x.png' is an absolute path",
+                       "climb.exp:3:9: error: PICTURE '../../x.png' leads out of the dictionary "
+                       "folder",
+                       "linked.exp:3:9: error: PICTURE 'pictures-out/linked.png' leads out of the "
+                       "dictionary folder through a symbolic link (to '" +
+                           fs::canonical(scratch / "elsewhere").string() + "/linked.png')",
+                   }));
+    EXPECT_EQ(load.refused_pictures.size(), 3u);
+    std::vector<std::string> names;
+    for (const LexiconEntry& e : load.lexicon.entries())
+        names.push_back(e.name);
+    EXPECT_EQ(names, (std::vector<std::string>{"back", "fine"}));
+}
+
+TEST(LexiconDirectory, AFolderBehindALinkLoopIsAnErrorNotACrash) {
+    const test::ScratchFolder scratch;
+    const std::string loop = scratch.link("loop", "loop");
+    const LexiconLoad load = load_lexicon_directory(loop);
+    ASSERT_EQ(load.diagnostics.size(), 1u);
+    EXPECT_EQ(load.diagnostics[0].message,
+              "cannot read the lexicon folder '" + loop +
+                  "': a symbolic link loop (too many levels of symbolic links)");
+    const LexiconLoad long_name = load_lexicon_directory(scratch / std::string(256, 'x'));
+    ASSERT_EQ(long_name.diagnostics.size(), 1u);
+    EXPECT_NE(long_name.diagnostics[0].message.find("longer than the file system allows"),
+              std::string::npos);
 }
 
 TEST(LexiconDirectory, DefaultFolder) {

@@ -8,6 +8,7 @@
 
 #include "cli/verb.h"
 #include "lexicon/lexicon.h"
+#include "support/scratch_folder.h"
 #include "support/verb_run.h"
 
 namespace mien::cli {
@@ -135,6 +136,48 @@ TEST(VerbLexicon, RenderWritesOnePicturePerEntry) {
     EXPECT_NE(r.err.find("[1/2] smile -> "), std::string::npos) << r.err;
     EXPECT_NE(r.out.find("wrote 2 pictures (64x64, front, "), std::string::npos) << r.out;
     fs::remove_all(out);
+}
+
+TEST(VerbLexicon, CheckRefusesALinkToASecretWithoutQuotingIt) {
+    const test::ScratchFolder scratch;
+    scratch.write("secret.txt", "root:x:0:0:hunter2\nAU99 1\n");
+    scratch.write("dict/smile.exp", "FEM Expression File\nNAME smile\nMEANING m\nAU12 50\n");
+    const std::string link = scratch.link("dict/leak.exp", "../secret.txt");
+    const VerbRun r = run({"lexicon", "check", scratch / "dict"});
+    EXPECT_EQ(r.code, kExitInputErrors) << r.err;
+    EXPECT_NE(r.err.find(link + ":1:1: error: entry file 'leak.exp' is a symbolic link out of the "
+                                "dictionary folder"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(r.err.find("hunter2"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "2 entries, 1 error, 0 warnings\n");
+}
+
+TEST(VerbLexicon, RenderRefusesAPictureOutsideTheDictionary) {
+    const test::ScratchFolder scratch;
+    const std::string victim = scratch.write("victim.png", "precious");
+    const std::string entry = scratch.write(
+        "a/dict/smile.exp", "FEM Expression File\nNAME smile\nPICTURE ../../victim.png\nAU12 50\n");
+    const VerbRun check = run({"lexicon", "check", scratch / "a/dict"});
+    EXPECT_EQ(check.code, kExitInputErrors);
+    EXPECT_NE(check.err.find(entry + ":3:9: error: PICTURE '../../victim.png' leads out of the "
+                                     "dictionary folder"),
+              std::string::npos)
+        << check.err;
+    for (const std::vector<std::string>& extra :
+         {std::vector<std::string>{}, std::vector<std::string>{"smile"}}) {
+        std::vector<std::string> args = {"lexicon", "render",    "--size",
+                                         "32x32",   "--lexicon", scratch / "a/dict"};
+        args.insert(args.begin() + 2, extra.begin(), extra.end());
+        const VerbRun r = run(args);
+        if (r.code == kExitUnavailable)
+            GTEST_SKIP() << "no rendering here: " << r.err;
+        EXPECT_EQ(r.code, kExitInputErrors) << r.err;
+        EXPECT_NE(r.err.find(entry + ":3:9: error: PICTURE"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("mien lexicon render: refused"), std::string::npos) << r.err;
+    }
+    std::ifstream in(victim);
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "precious");
 }
 
 TEST(VerbLexicon, RenderShowsAnotherFaceWhereAsked) {
