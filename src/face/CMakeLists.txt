@@ -14,6 +14,7 @@ add_library(mien_face STATIC
   head_sculpt.cpp
   landmarks.cpp
   landmark_fit.cpp
+  isolated_import.cpp
   model_import.cpp
   point_grid.cpp
   rig_data.cpp

@@ -1,12 +1,20 @@
 #include "face/model_import.h"
 
+#include "face/isolated_import.h"
+#include "source/path_policy.h"
 #include "source/utf16.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <assimp/commonMetaData.h>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <assimp/DefaultLogger.hpp>
+#include <assimp/IOStream.hpp>
+#include <assimp/IOSystem.hpp>
 #include <assimp/Importer.hpp>
 #include <assimp/LogStream.hpp>
 
@@ -14,6 +22,8 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -181,11 +191,263 @@ bool is_damage(const std::string& message) {
 // ---------------------------------------------------------------------------------------------
 // Files
 
-std::optional<std::string> read_bytes(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        return std::nullopt;
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+// What a model may make mien read (docs/limits.md): the model file and each file it refers to
+// (an .mtl, a glTF buffer) up to kMaxModelFileBytes, all of them together up to
+// kMaxModelTotalBytes. The largest face the tests use is 15 MB.
+constexpr std::size_t kMaxModelFileBytes = std::size_t(256) << 20;
+constexpr std::size_t kMaxModelTotalBytes = std::size_t(512) << 20;
+
+std::string mebibytes(std::size_t bytes) {
+    return std::to_string(bytes >> 20) + " MiB";
+}
+
+struct FileRead {
+    std::optional<std::string> bytes;
+    std::string problem;  // why there are no bytes
+};
+
+// Reads a regular file of at most `limit` bytes. The open does not block (a FIFO named by a
+// model would otherwise wait for a writer for ever), and what is opened is checked before it is
+// read: a device or a FIFO is refused, whatever its name says.
+FileRead read_regular_file(const std::string& path, std::size_t limit) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+    if (fd < 0)
+        return {std::nullopt, describe_path_error(errno)};
+    struct Closer {
+        int fd;
+        ~Closer() { ::close(fd); }
+    } closer{fd};
+    struct stat info {};
+    if (::fstat(fd, &info) != 0)
+        return {std::nullopt, describe_path_error(errno)};
+    if (!S_ISREG(info.st_mode))
+        return {std::nullopt, "not a regular file (a FIFO, a device or a socket)"};
+    if (static_cast<std::uint64_t>(info.st_size) > limit)
+        return {std::nullopt, "larger than the " + mebibytes(limit) + " mien reads"};
+    std::string bytes;
+    char buffer[1 << 16];
+    for (;;) {
+        const ssize_t n = ::read(fd, buffer, sizeof buffer);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n < 0)
+            return {std::nullopt, std::strerror(errno)};
+        if (n == 0)
+            break;
+        bytes.append(buffer, static_cast<std::size_t>(n));
+        if (bytes.size() > limit)  // it grew while being read
+            return {std::nullopt, "larger than the " + mebibytes(limit) + " mien reads"};
+    }
+    return {std::move(bytes), {}};
+}
+
+// ---------------------------------------------------------------------------------------------
+// The files a model refers to
+
+// A file Assimp asked for and mien refused, with why.
+struct Refusal {
+    std::string requested;  // the name as Assimp built it (the model's folder + the reference)
+    std::string problem;
+};
+
+// An Assimp stream over bytes already read.
+class BytesStream : public Assimp::IOStream {
+  public:
+    explicit BytesStream(std::string bytes) : bytes_(std::move(bytes)) {}
+    size_t Read(void* buffer, size_t size, size_t count) override {
+        if (size == 0)
+            return 0;
+        const std::size_t items = std::min(count, (bytes_.size() - at_) / size);
+        std::memcpy(buffer, bytes_.data() + at_, items * size);
+        at_ += items * size;
+        return items;
+    }
+    size_t Write(const void*, size_t, size_t) override { return 0; }
+    aiReturn Seek(size_t offset, aiOrigin origin) override {
+        std::size_t to = 0;
+        switch (origin) {
+            case aiOrigin_SET:
+                to = offset;
+                break;
+            case aiOrigin_CUR:
+                to = at_ + offset;
+                break;
+            case aiOrigin_END:
+                if (offset > bytes_.size())
+                    return aiReturn_FAILURE;
+                to = bytes_.size() - offset;
+                break;
+            default:
+                return aiReturn_FAILURE;
+        }
+        if (to > bytes_.size())
+            return aiReturn_FAILURE;
+        at_ = to;
+        return aiReturn_SUCCESS;
+    }
+    size_t Tell() const override { return at_; }
+    size_t FileSize() const override { return bytes_.size(); }
+    void Flush() override {}
+
+  private:
+    std::string bytes_;
+    std::size_t at_ = 0;
+};
+
+// Every file Assimp reads goes through here: only regular files inside the model's folder (every
+// symbolic link followed), read whole and within the size limits, never written. A refused file
+// is remembered, and the import fails with it: a model that names /etc/passwd as its material
+// library, or a FIFO as its buffer, is not a model to show.
+class ConfinedIOSystem : public Assimp::IOSystem {
+  public:
+    ConfinedIOSystem(std::string model_path, std::string model_bytes)
+        : model_path_(std::move(model_path)), model_bytes_(std::move(model_bytes)) {
+        const ResolvedPath model = resolve_path(model_path_);
+        if (model.ok()) {
+            model_resolved_ = model.path;
+            folder_ = std::filesystem::path(model.path).parent_path().string();
+        }
+        total_ = model_bytes_.size();
+    }
+
+    bool Exists(const char* file) const override {
+        const std::string resolved = allowed(file);
+        return !resolved.empty() && path_status(resolved).kind == PathKind::file;
+    }
+
+    char getOsSeparator() const override { return '/'; }
+
+    Assimp::IOStream* Open(const char* file, const char* mode) override {
+        const std::string_view m = mode ? mode : "rb";
+        if (m.find_first_of("wa+") != std::string_view::npos) {
+            refuse(file, "a model import writes nothing");
+            return nullptr;
+        }
+        const std::string resolved = allowed(file);
+        if (resolved.empty())
+            return nullptr;
+        if (resolved == model_resolved_)
+            return new BytesStream(model_bytes_);
+        const std::size_t room = std::min(
+            kMaxModelFileBytes, kMaxModelTotalBytes - std::min(total_, kMaxModelTotalBytes));
+        FileRead read = read_regular_file(resolved, room);
+        if (!read.bytes) {
+            if (path_status(resolved).kind != PathKind::missing)
+                refuse(file, read.problem);
+            return nullptr;
+        }
+        total_ += read.bytes->size();
+        return new BytesStream(std::move(*read.bytes));
+    }
+
+    void Close(Assimp::IOStream* stream) override { delete stream; }
+
+    const std::vector<Refusal>& refusals() const { return refusals_; }
+
+  private:
+    // `file` resolved, when it lies inside the model's folder and is not something mien refuses
+    // to read; else empty (a refusal is remembered, unless the file simply does not exist).
+    std::string allowed(const char* file) const {
+        const std::string name = file ? file : "";
+        const ResolvedPath resolved = resolve_path(name);
+        if (!resolved.ok()) {
+            refuse(name, resolved.problem);
+            return {};
+        }
+        if (folder_.empty() || !is_within(resolved.path, folder_)) {
+            refuse(name,
+                   "it is outside the model's folder" +
+                       (resolved.path != name ? " ('" + resolved.path + "')" : std::string()));
+            return {};
+        }
+        const PathStatus status = path_status(resolved.path);
+        if (status.kind == PathKind::other) {
+            refuse(name, "it is not a regular file (a FIFO, a device or a socket)");
+            return {};
+        }
+        if (status.kind == PathKind::unresolved) {
+            refuse(name, status.problem);
+            return {};
+        }
+        return resolved.path;
+    }
+
+    void refuse(const std::string& requested, std::string problem) const {
+        for (const Refusal& r : refusals_) {
+            if (r.requested == requested)
+                return;
+        }
+        refusals_.push_back({requested, std::move(problem)});
+    }
+
+    std::string model_path_;
+    std::string model_bytes_;
+    std::string model_resolved_;
+    std::string folder_;  // the model's folder, resolved
+    std::size_t total_ = 0;
+    mutable std::vector<Refusal> refusals_;
+};
+
+// The span of a refused file's name in the model's text, so that the error points at the
+// `mtllib` line or the buffer's `uri`: the name as the model wrote it is the end of what Assimp
+// asked for. Empty for names not found, and in binary files, whose "lines" mean nothing.
+Span reference_span(const std::string& text, const std::string& requested,
+                    const std::string& model_path) {
+    std::string written = requested;
+    const std::string folder = std::filesystem::path(model_path).parent_path().string();
+    if (!folder.empty() && written.compare(0, folder.size(), folder) == 0)
+        written.erase(0, folder.size());
+    while (!written.empty() && written.front() == '/')
+        written.erase(0, 1);
+    for (const std::string& needle :
+         {written, std::filesystem::path(requested).filename().string()}) {
+        if (needle.empty())
+            continue;
+        const std::size_t at = text.find(needle);
+        if (at == std::string::npos)
+            continue;
+        const std::size_t line_begin =
+            text.rfind('\n', at) == std::string::npos ? 0 : text.rfind('\n', at) + 1;
+        const std::size_t line_end = std::min(text.find('\n', at), text.size());
+        const bool printable =
+            std::none_of(text.begin() + static_cast<std::ptrdiff_t>(line_begin),
+                         text.begin() + static_cast<std::ptrdiff_t>(line_end), [](char c) {
+                             const auto u = static_cast<unsigned char>(c);
+                             return u < 0x20 && c != '\t' && c != '\r';
+                         });
+        if (printable && line_end - line_begin < 4096)
+            return {at, at + needle.size()};
+        return {};
+    }
+    return {};
+}
+
+// JSON nested deeper than this is refused before Assimp sees it: its JSON parser (RapidJSON)
+// recurses once per level, and a glTF of a million '[' overflows the stack. Real glTF files
+// nest a dozen levels.
+constexpr int kMaxJsonDepth = 256;
+
+// The offset of the first bracket nested deeper than kMaxJsonDepth in `json`, if any.
+std::optional<std::size_t> too_deep_json(std::string_view json) {
+    int depth = 0;
+    bool in_string = false;
+    for (std::size_t i = 0; i < json.size(); ++i) {
+        const char c = json[i];
+        if (in_string) {
+            if (c == '\\')
+                ++i;
+            else if (c == '"')
+                in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > kMaxJsonDepth)
+                return i;
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+    return std::nullopt;
 }
 
 // OFF and PLY headers declare how many vertices and faces follow, and Assimp 5.2 reserves memory
@@ -193,6 +455,72 @@ std::optional<std::string> read_bytes(const std::string& path) {
 // declares 353,535,235,358 vertices in 309 bytes) takes minutes and many gigabytes before it fails.
 // Every element takes at least one byte, so a count larger than the file is damage we can name
 // up front.
+// The size of one PLY value of `type` in a binary file (0 for a type PLY does not know).
+std::size_t ply_type_bytes(const std::string& type) {
+    static const std::map<std::string, std::size_t> sizes = {
+        {"char", 1},  {"uchar", 1},   {"int8", 1},   {"uint8", 1},  {"short", 2}, {"ushort", 2},
+        {"int16", 2}, {"uint16", 2},  {"int", 4},    {"uint", 4},   {"int32", 4}, {"uint32", 4},
+        {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
+    const auto it = sizes.find(type);
+    return it == sizes.end() ? 0 : it->second;
+}
+
+// A PLY header declares each element's count and properties, and Assimp 5.2's reader takes time
+// quadratic in a declared count that the data does not hold (10^7 vertices over a few megabytes
+// take minutes). Every element takes at least a known number of bytes (in text, one digit and a
+// blank per value; in binary, the sizes of its values, a list at least its count), so counts the
+// data cannot hold are damage, found in the header alone.
+std::optional<std::string> impossible_ply_count(const std::string& bytes) {
+    const std::size_t end = bytes.find("end_header");
+    if (end == std::string::npos || end > (std::size_t(1) << 20))
+        return std::nullopt;  // Assimp says what is wrong with it
+    const std::size_t data_begin = std::min(bytes.size(), bytes.find('\n', end) + 1);
+    const std::size_t data_bytes = bytes.size() - data_begin;
+    std::istringstream header(bytes.substr(0, end));
+    struct Element {
+        std::string name, count;
+        std::size_t min_bytes = 0;
+    };
+    std::vector<Element> elements;
+    bool binary = false;
+    std::string line;
+    while (std::getline(header, line)) {
+        std::istringstream in(line);
+        std::string keyword;
+        in >> keyword;
+        if (keyword == "format") {
+            std::string format;
+            in >> format;
+            binary = format.rfind("binary", 0) == 0;
+        } else if (keyword == "element") {
+            Element e;
+            in >> e.name >> e.count;
+            elements.push_back(e);
+        } else if (keyword == "property" && !elements.empty()) {
+            std::string type, count_type;
+            in >> type;
+            if (type == "list")
+                in >> count_type;
+            const std::size_t size = ply_type_bytes(type == "list" ? count_type : type);
+            elements.back().min_bytes += binary ? size : 2;
+        }
+    }
+    std::size_t needed = 0;
+    for (const Element& e : elements) {
+        if (e.count.empty() || e.count.find_first_not_of("0123456789") != std::string::npos)
+            continue;
+        const std::size_t per = std::max<std::size_t>(e.min_bytes, 1);
+        if (e.count.size() > 18 || std::stoull(e.count) > data_bytes / per ||
+            needed + std::stoull(e.count) * per > data_bytes) {
+            return "the header declares " + e.count + " " + e.name +
+                   " elements, more than the file's " + std::to_string(data_bytes) +
+                   " bytes of data could hold";
+        }
+        needed += std::stoull(e.count) * per;
+    }
+    return std::nullopt;
+}
+
 std::optional<std::string> impossible_count(const std::string& bytes,
                                             const std::string& extension) {
     const std::size_t header_end = std::min<std::size_t>(bytes.size(), 4096);
@@ -226,19 +554,9 @@ std::optional<std::string> impossible_count(const std::string& bytes,
             if (auto e = too_many("faces", words[2]))
                 return e;
         }
-    } else if (extension == ".ply") {
-        std::string line;
-        while (std::getline(header, line)) {
-            std::istringstream in(line);
-            std::string keyword, name, count;
-            in >> keyword;
-            if (keyword == "end_header")
-                break;
-            if (keyword == "element" && in >> name >> count) {
-                if (auto e = too_many(name + " elements", count))
-                    return e;
-            }
-        }
+    } else if (extension == ".ply" || bytes.compare(0, 4, "ply\n") == 0 ||
+               bytes.compare(0, 5, "ply\r\n") == 0) {
+        return impossible_ply_count(bytes);
     }
     return std::nullopt;
 }
@@ -622,12 +940,6 @@ std::string extension_of(const std::string& path) {
     return lower(std::filesystem::path(path).extension().string());
 }
 
-// Assimp's default logger is one per process: imports take turns.
-std::mutex& import_mutex() {
-    static std::mutex mutex;
-    return mutex;
-}
-
 void build_model(const std::string& path, const aiScene& scene, const ImportOptions& options,
                  ModelImport& result) {
     result.report.format = metadata_text(scene, AI_METADATA_SOURCE_FORMAT);
@@ -876,31 +1188,24 @@ std::vector<std::string> importable_extensions() {
     return out;
 }
 
-ModelImport import_face_model(const std::string& path, const ImportOptions& options) {
+namespace {
+
+// The JSON of a glTF: the whole file, or a binary glTF's first chunk.
+std::string_view gltf_json(const std::string& bytes, const std::string& extension) {
+    if (extension == ".gltf")
+        return bytes;
+    if (extension != ".glb" || bytes.size() < 20 || bytes.compare(0, 4, "glTF") != 0)
+        return {};
+    std::uint32_t length = 0;
+    std::memcpy(&length, bytes.data() + 12, sizeof length);
+    return std::string_view(bytes).substr(20, length);
+}
+
+// Assimp's part of the import, run in the child process: the scene through ConfinedIOSystem,
+// then the FaceModel.
+ModelImport import_with_assimp(const std::string& path, const std::string& bytes,
+                               const ImportOptions& options) {
     ModelImport result;
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) {
-        result.diagnostics.push_back(file_error(path, "cannot read the face model: no such file"));
-        return result;
-    }
-    if (std::filesystem::is_directory(path, ec)) {
-        result.diagnostics.push_back(
-            file_error(path, "cannot read the face model: this is a folder, not a file"));
-        return result;
-    }
-    const std::optional<std::string> bytes = read_bytes(path);
-    if (!bytes) {
-        result.diagnostics.push_back(
-            file_error(path, "cannot read the face model: cannot open it"));
-        return result;
-    }
-
-    if (const auto damage = impossible_count(*bytes, extension_of(path))) {
-        result.diagnostics.push_back(file_error(path, "the face model is damaged: " + *damage));
-        return result;
-    }
-
-    const std::lock_guard<std::mutex> lock(import_mutex());
     std::vector<std::string> logged_errors;
     Assimp::DefaultLogger::create("", Assimp::Logger::NORMAL, 0);
     Assimp::DefaultLogger::get()->attachStream(new CaptureStream(logged_errors),
@@ -911,6 +1216,8 @@ ModelImport import_face_model(const std::string& path, const ImportOptions& opti
 
     try {
         Assimp::Importer importer;
+        auto* files = new ConfinedIOSystem(path, bytes);
+        importer.SetIOHandler(files);  // the importer owns it
         // mien shades with smooth normals recomputed from the triangles and does not texture, so
         // normals, texture coordinates and the rest go before vertices are joined: what is left
         // joins by position into the modeller's own vertices (no seams at UV borders).
@@ -927,7 +1234,7 @@ ModelImport import_face_model(const std::string& path, const ImportOptions& opti
         const aiScene* scene = nullptr;
         // Text saved as UTF-16 (3ds Max writes .ase that way on request): Assimp 5.2's own
         // conversion leaves such files empty, so they are converted to UTF-8 first.
-        if (const std::optional<std::string> utf8 = utf16_to_utf8(*bytes)) {
+        if (const std::optional<std::string> utf8 = utf16_to_utf8(bytes)) {
             std::string hint = extension_of(path);
             if (!hint.empty())
                 hint.erase(0, 1);
@@ -936,7 +1243,22 @@ ModelImport import_face_model(const std::string& path, const ImportOptions& opti
             scene = importer.ReadFile(path, flags);
         }
         const auto damage = std::find_if(logged_errors.begin(), logged_errors.end(), is_damage);
-        if (!scene || !scene->mRootNode) {
+        if (!files->refusals().empty()) {
+            // Whatever Assimp made of the rest, a model that names files mien may not read is
+            // refused as a whole. Assimp tries a name in several spellings (an .mtl beside the
+            // model, in its parent...): the first refusal is the one the user wrote.
+            const Refusal& refused = files->refusals().front();
+            const std::size_t others = files->refusals().size() - 1;
+            result.diagnostics.push_back(make_error(
+                make_source(path, ""), reference_span(bytes, refused.requested, path),
+                "the face model refers to '" + refused.requested +
+                    "', which mien does not read: " + refused.problem,
+                "a model may refer only to regular files inside its own folder (docs/limits.md, "
+                "\"The path policy\")" +
+                    (others ? "; " + std::to_string(others) + " more name" +
+                                  (others == 1 ? " was" : "s were") + " refused"
+                            : std::string())));
+        } else if (!scene || !scene->mRootNode) {
             std::string reason = importer.GetErrorString();
             if (reason.empty())
                 reason = "Assimp returned no scene";
@@ -970,6 +1292,55 @@ ModelImport import_face_model(const std::string& path, const ImportOptions& opti
     if (has_errors(result.diagnostics))
         result.model.reset();
     return result;
+}
+
+}  // namespace
+
+ModelImport import_face_model(const std::string& path, const ImportOptions& options) {
+    ModelImport result;
+    const PathStatus status = path_status(path);
+    std::string unreadable;
+    switch (status.kind) {
+        case PathKind::missing:
+            unreadable = "no such file";
+            break;
+        case PathKind::unresolved:
+            unreadable = status.problem;
+            break;
+        case PathKind::folder:
+            unreadable = "this is a folder, not a file";
+            break;
+        case PathKind::other:
+            unreadable = "not a regular file (a FIFO, a device or a socket)";
+            break;
+        case PathKind::file:
+            break;
+    }
+    FileRead read;
+    if (unreadable.empty()) {
+        read = read_regular_file(path, kMaxModelFileBytes);
+        unreadable = read.problem;
+    }
+    if (!unreadable.empty() || !read.bytes) {
+        result.diagnostics.push_back(file_error(path, "cannot read the face model: " + unreadable));
+        return result;
+    }
+    const std::string& bytes = *read.bytes;
+    const std::string extension = extension_of(path);
+
+    if (const auto damage = impossible_count(bytes, extension)) {
+        result.diagnostics.push_back(file_error(path, "the face model is damaged: " + *damage));
+        return result;
+    }
+    if (const auto at = too_deep_json(gltf_json(bytes, extension))) {
+        const bool text = extension == ".gltf";
+        result.diagnostics.push_back(make_error(
+            make_source(path, text ? bytes : std::string()), text ? Span{*at, *at + 1} : Span{},
+            "the face model's JSON nests deeper than " + std::to_string(kMaxJsonDepth) + " levels",
+            "no real glTF nests so deep, and Assimp's JSON reader cannot survive it"));
+        return result;
+    }
+    return import_in_child(path, bytes, [&] { return import_with_assimp(path, bytes, options); });
 }
 
 }  // namespace mien

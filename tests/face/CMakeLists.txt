@@ -1,7 +1,8 @@
 mien_add_tests(mien_face_tests
   SOURCES default_head_test.cpp rig_data_test.cpp face_rig_test.cpp ict_head.cpp lip_gap.cpp skin_cover.cpp
   LIBS mien_face)
-mien_add_tests(mien_model_import_tests SOURCES model_import_test.cpp LIBS mien_face)
+mien_add_tests(mien_model_import_tests SOURCES model_import_test.cpp hostile_models_test.cpp
+  LIBS mien_face)
 mien_add_tests(mien_landmark_fit_tests
   SOURCES landmark_fit_test.cpp ict_head.cpp
   LIBS mien_face)
