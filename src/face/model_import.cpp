@@ -193,7 +193,7 @@ bool is_damage(const std::string& message) {
 
 // What a model may make mien read (docs/limits.md): the model file and each file it refers to
 // (an .mtl, a glTF buffer) up to kMaxModelFileBytes, all of them together up to
-// kMaxModelTotalBytes. The largest face the tests use is 15 MB.
+// kMaxModelTotalBytes. The largest face the tests read (ICT's head) is a 2.5 MB OBJ.
 constexpr std::size_t kMaxModelFileBytes = std::size_t(256) << 20;
 constexpr std::size_t kMaxModelTotalBytes = std::size_t(512) << 20;
 
