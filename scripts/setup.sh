@@ -10,12 +10,17 @@ packages=(
   libglfw3-dev libglm-dev libimgui-dev libasound2-dev libeigen3-dev libceres-dev tao-pegtl-dev libassimp-dev
   libespeak-ng-dev espeak-ng-data libegl-dev libgl-dev libgles-dev
   libstb-dev  # PNG writing and reading for the renderer (stb_image_write, stb_image)
+  libtinygltf-dev  # glTF binaries for `mien export` (src/export/glb_file.cpp)
   # tests and benchmarks
   googletest libgtest-dev libbenchmark-dev
   # run time: offscreen GL, video, a display for the player tests, real models for the tests
   libegl-mesa0 libgl1-mesa-dri ffmpeg xvfb xauth assimp-testmodels
   xdotool x11-utils  # the player driven by real clicks and keys in its tests (xdpyinfo)
 )
+
+# Node.js checks the exported GLBs (tests/export: glTF-Validator, three.js); Debian's, unless the
+# machine already has a node and npm of its own.
+command -v node >/dev/null && command -v npm >/dev/null || packages+=(nodejs npm)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -8,6 +8,7 @@ add_subdirectory(timing)
 add_subdirectory(schedule)
 add_subdirectory(blend)
 add_subdirectory(face)
+add_subdirectory(export)
 add_subdirectory(render)
 
 # The headless core: everything from parsing to mesh deformation. It must never pull in GL,
@@ -21,6 +22,7 @@ target_link_libraries(mien_core INTERFACE mien_timing)
 target_link_libraries(mien_core INTERFACE mien_schedule)
 target_link_libraries(mien_core INTERFACE mien_blend)
 target_link_libraries(mien_core INTERFACE mien_face)
+target_link_libraries(mien_core INTERFACE mien_export)
 
 add_subdirectory(app)
 add_subdirectory(cli)

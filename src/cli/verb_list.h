@@ -8,6 +8,7 @@ namespace mien::cli {
 const Verb& aus_verb();
 const Verb& check_verb();
 const Verb& convert_verb();
+const Verb& export_verb();
 const Verb& help_verb();
 const Verb& lexicon_verb();
 const Verb& play_verb();

@@ -1,0 +1,12 @@
+find_package(TinyGLTF REQUIRED)
+mien_add_tests(mien_export_tests
+  SOURCES au_morph_targets_test.cpp weight_track_test.cpp glb_file_test.cpp
+  LIBS mien_export mien_face TinyGLTF::TinyGLTF)
+
+# The GLB as other programs see it: the Khronos glTF-Validator and three.js, in Node (npm ci into
+# the build folder). Skipped, with a message, only where node or npm are missing.
+add_test(NAME export_glb_in_node
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_in_node.sh $<TARGET_FILE:mien> ${MIEN_SOURCE_ROOT}
+          ${CMAKE_CURRENT_BINARY_DIR}/node)
+set_tests_properties(export_glb_in_node PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+                     ENVIRONMENT "NO_COLOR=1")

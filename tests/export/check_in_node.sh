@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Exports scripts/demo.mien with `mien export` (every frame, and keyed with a tolerance), then
+# checks both GLBs with the Khronos glTF-Validator (no error, no warning) and loads them with
+# three.js's GLTFLoader in Node against mien's own AU frames (load_in_three.mjs).
+# The npm packages (exact versions, package-lock.json) are installed with `npm ci` into
+# WORK/node_modules, again only when the lock file changes. Without node or npm the test is
+# skipped (exit 77) with a message; CI has both (scripts/setup.sh installs them).
+# usage: check_in_node.sh MIEN SOURCE_DIR WORK_DIR
+set -euo pipefail
+mien=$1
+source_dir=$2
+work=$3
+here="$source_dir/tests/export"
+
+for tool in node npm; do
+  if ! command -v "$tool" >/dev/null; then
+    echo "SKIP: '$tool' is not installed, so the GLB cannot be checked with the glTF-Validator" \
+         "and three.js (Debian: apt-get install nodejs npm; scripts/setup.sh does it)"
+    exit 77
+  fi
+done
+
+mkdir -p "$work"
+if ! cmp -s "$here/package-lock.json" "$work/package-lock.json" || [ ! -d "$work/node_modules" ]; then
+  cp "$here/package.json" "$here/package-lock.json" "$work/"
+  (cd "$work" && npm ci --no-audit --no-fund --loglevel=error)
+fi
+cp "$here/validate_glb.mjs" "$here/load_in_three.mjs" "$work/"
+
+demo="$source_dir/scripts/demo.mien"
+fps=30
+tolerance=0.002
+"$mien" export "$demo" -o "$work/demo.glb" --fps $fps | tee "$work/export.txt"
+"$mien" export "$demo" -o "$work/demo-keyed.glb" --fps $fps --tolerance $tolerance --no-audio \
+  | tee "$work/export-keyed.txt"
+"$mien" tracks "$demo" --fps $fps --csv "$work/demo.csv"
+targets=$(sed -n 's/.* \([0-9][0-9]*\) morph targets.*/\1/p' "$work/export.txt" | head -1)
+[ -n "$targets" ] || { echo "FAIL: mien export did not say how many morph targets it wrote"; exit 1; }
+if grep -q "demo.wav" "$work/export.txt"; then
+  [ -s "$work/demo.wav" ] || { echo "FAIL: mien export said it wrote demo.wav, which is empty"; exit 1; }
+else
+  echo "note: no speech (espeak-ng data missing?), so no demo.wav to check"
+fi
+
+cd "$work"
+node validate_glb.mjs demo.glb demo-keyed.glb
+node load_in_three.mjs demo.glb demo.csv $fps "$targets"
+node load_in_three.mjs demo-keyed.glb demo.csv $fps "$targets" $tolerance
