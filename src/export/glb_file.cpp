@@ -111,9 +111,12 @@ int sparse_delta_accessor(BinaryChunk& chunk, std::size_t vertex_count,
     return chunk.add_accessor(std::move(a));
 }
 
-int zero_accessor(BinaryChunk& chunk, std::size_t vertex_count, bool with_bounds) {
+// A target's attribute on a part it does not move. glTF allows an accessor without data for that
+// (zeros), but Assimp (5.2) cannot read one, so the zeros are written once, as long as the largest
+// part, and every such accessor reads its first `vertex_count` from there.
+int zero_accessor(BinaryChunk& chunk, int zero_view, std::size_t vertex_count, bool with_bounds) {
     tinygltf::Accessor a;
-    a.bufferView = -1;
+    a.bufferView = zero_view;
     a.componentType = kFloat;
     a.type = TINYGLTF_TYPE_VEC3;
     a.count = vertex_count;
@@ -206,6 +209,20 @@ bool write_glb(std::ostream& out, const GlbScene& scene, std::string& error) {
             moved[t][static_cast<std::size_t>(p.part)] = &p;
         }
     }
+    int zero_view = -1;  // made when a target first leaves a part alone
+    auto zeros = [&] {
+        if (zero_view < 0) {
+            std::size_t largest = 0;
+            for (const MeshPart& part : scene.model.parts)
+                largest = std::max(largest, part.positions.size());
+            const std::vector<glm::vec3> none(largest, glm::vec3(0.0f));
+            zero_view = chunk.add_view(none.data(), none.size() * sizeof(glm::vec3),
+                                       TINYGLTF_TARGET_ARRAY_BUFFER);
+            // Several accessors read it, so glTF wants the stride said.
+            model.bufferViews[static_cast<std::size_t>(zero_view)].byteStride = sizeof(glm::vec3);
+        }
+        return zero_view;
+    };
     for (std::size_t p = 0; p < scene.model.parts.size(); ++p) {
         const MeshPart& part = scene.model.parts[p];
         const std::size_t n = part.positions.size();
@@ -249,8 +266,8 @@ bool write_glb(std::ostream& out, const GlbScene& scene, std::string& error) {
                     sparse_delta_accessor(chunk, n, d->vertices, d->normal_deltas, false);
             } else {
                 if (!zero_positions) {
-                    zero_positions = zero_accessor(chunk, n, true);
-                    zero_normals = zero_accessor(chunk, n, false);
+                    zero_positions = zero_accessor(chunk, zeros(), n, true);
+                    zero_normals = zero_accessor(chunk, zeros(), n, false);
                 }
                 attributes["POSITION"] = *zero_positions;
                 attributes["NORMAL"] = *zero_normals;

@@ -3,9 +3,20 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
 #include <sstream>
+#include <tuple>
+
+#include <glm/geometric.hpp>
 
 #include <tiny_gltf.h>
+
+#include "export/au_morph_targets.h"
+#include "face/default_head.h"
+#include "face/face_rig.h"
+#include "face/model_import.h"
 
 namespace mien {
 namespace {
@@ -194,6 +205,38 @@ TEST(GlbFile, RefusesScenesThatDoNotAgree) {
     nothing.parts.resize(1);
     EXPECT_FALSE(write_glb(out, GlbScene(nothing), error));
     EXPECT_NE(error.find("no part with vertices"), std::string::npos) << error;
+}
+
+// mien's own importer (Assimp) reads the head back: what `mien pose --face out.glb` shows.
+TEST(GlbFile, AssimpReadsTheExportedHeadBack) {
+    const DefaultHead& head = default_head();
+    const FaceRig rig = FaceRig::build(head.model, head.landmarks, default_rig_data().data);
+    const AuMorphTargets targets = build_au_morph_targets(rig);
+    const std::string path =
+        (std::filesystem::temp_directory_path() / "mien-glb-file-test.glb").string();
+    {
+        std::ofstream file(path, std::ios::binary);
+        file << glb_of(GlbScene(head.model, targets.targets));
+    }
+    const ModelImport imported = import_face_model(path);
+    std::filesystem::remove(path);
+    ASSERT_TRUE(imported.ok()) << format_diagnostics(imported.diagnostics, {});
+    const FaceModel& back = *imported.model;
+    EXPECT_EQ(back.triangle_count(), head.model.triangle_count());
+    ASSERT_EQ(back.parts.size(), head.model.parts.size());
+    // Assimp names the parts after the mesh (mien default head-0, ...) and joins vertices that
+    // differ only by what it does not keep, so compare the
+    // parts by their distinct positions: glTF stores float32, read back bit for bit.
+    auto distinct = [](const std::vector<glm::vec3>& positions) {
+        std::set<std::tuple<float, float, float>> set;
+        for (const glm::vec3& v : positions)
+            set.emplace(v.x, v.y, v.z);
+        return set;
+    };
+    for (std::size_t p = 0; p < back.parts.size(); ++p) {
+        EXPECT_EQ(distinct(back.parts[p].positions), distinct(head.model.parts[p].positions))
+            << head.model.parts[p].name;
+    }
 }
 
 }  // namespace
