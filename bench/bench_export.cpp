@@ -6,7 +6,8 @@
 //   BM_WriteGlb             the GLB of the demo, in memory
 // BM_WriteGlb's counters: `glb_MB`, the file's size, and `keys`. BM_SampleWeights's counter
 // `max_error_mm` is the largest distance, over every 5th frame of the demo, between a vertex of
-// the morphed head (rest + Σ weight · target) and mien's own deformation of that frame.
+// the morphed head (rest + Σ weight · target) and mien's own deformation of that frame;
+// `still_head_mm` the same with the head's own motions (AU51-58) left out of the frames.
 #include <benchmark/benchmark.h>
 
 #include <sstream>
@@ -85,11 +86,19 @@ void BM_SampleWeights(benchmark::State& state) {
     }
     const std::vector<AuFrame> frames = demo_frames();
     Pose pose = make_pose(rig());
-    float worst = 0.0f;
-    for (std::size_t k = 0; k < frames.size(); k += 5)
+    float worst = 0.0f, worst_still_head = 0.0f;
+    for (std::size_t k = 0; k < frames.size(); k += 5) {
         worst = std::max(worst, morph_error(frames[k], pose));
+        AuFrame still = frames[k];  // the head's own motions (AU51-58) left out
+        for (int au = 51; au <= 58; ++au) {
+            if (au_slot(au) >= 0)
+                still.set(au, Side::both, 0.0f);
+        }
+        worst_still_head = std::max(worst_still_head, morph_error(still, pose));
+    }
     state.counters["frames"] = static_cast<double>(frames.size());
     state.counters["max_error_mm"] = worst * 1e3;
+    state.counters["still_head_mm"] = worst_still_head * 1e3;
 }
 BENCHMARK(BM_SampleWeights)->Unit(benchmark::kMillisecond);
 

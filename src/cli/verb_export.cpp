@@ -42,7 +42,7 @@ constexpr std::string_view kUsage =
     "  --seed N            seed of idle life (default 1)\n"
     "  --rate WPM          speaking rate regardless of the script's @rate\n"
     "  --no-speech         time by the rate model; no voice, no lip sync\n"
-    "%FACE%";
+    "%FACE%\n";
 
 std::string_view usage() {
     static const std::string text = with_face_options(kUsage);

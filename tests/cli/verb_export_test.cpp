@@ -75,6 +75,13 @@ TEST(ExportVerb, ToleranceKeepsFewerKeys) {
     fs::remove_all(dir);
 }
 
+TEST(ExportVerb, HelpShowsTheFaceOptions) {
+    const VerbRun r = run({"help", "export"});
+    EXPECT_EQ(r.code, kExitOk);
+    EXPECT_NE(r.out.find("  --face FILE"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("%FACE%"), std::string::npos) << r.out;
+}
+
 TEST(ExportVerb, BadCommandLinesSayWhy) {
     VerbRun r = run({"export"});
     EXPECT_EQ(r.code, kExitUsage);

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Exports scripts/demo.mien with `mien export` (every frame, and keyed with a tolerance), then
-# checks both GLBs with the Khronos glTF-Validator (no error, no warning) and loads them with
-# three.js's GLTFLoader in Node against mien's own AU frames (load_in_three.mjs).
+# Exports scripts/demo.mien with `mien export` (every frame, and keyed with a tolerance) and
+# scripts/greeting.mien, then checks the GLBs with the Khronos glTF-Validator (no error, no
+# warning) and loads them with three.js's GLTFLoader in Node against mien's own AU frames
+# (load_in_three.mjs).
 # The npm packages (exact versions, package-lock.json) are installed with `npm ci` into
 # WORK/node_modules, again only when the lock file changes. Without node or npm the test is
 # skipped (exit 77) with a message; CI has both (scripts/setup.sh installs them).
@@ -34,6 +35,10 @@ tolerance=0.002
 "$mien" export "$demo" -o "$work/demo-keyed.glb" --fps $fps --tolerance $tolerance --no-audio \
   | tee "$work/export-keyed.txt"
 "$mien" tracks "$demo" --fps $fps --csv "$work/demo.csv"
+# A script whose first frame already moves (the demo's is neutral, like every last frame).
+greeting="$source_dir/scripts/greeting.mien"
+"$mien" export "$greeting" -o "$work/greeting.glb" --fps $fps --no-audio
+"$mien" tracks "$greeting" --fps $fps --csv "$work/greeting.csv"
 targets=$(sed -n 's/.* \([0-9][0-9]*\) morph targets.*/\1/p' "$work/export.txt" | head -1)
 [ -n "$targets" ] || { echo "FAIL: mien export did not say how many morph targets it wrote"; exit 1; }
 if grep -q "demo.wav" "$work/export.txt"; then
@@ -43,6 +48,7 @@ else
 fi
 
 cd "$work"
-node validate_glb.mjs demo.glb demo-keyed.glb
+node validate_glb.mjs demo.glb demo-keyed.glb greeting.glb
 node load_in_three.mjs demo.glb demo.csv $fps "$targets"
 node load_in_three.mjs demo-keyed.glb demo.csv $fps "$targets" $tolerance
+node load_in_three.mjs greeting.glb greeting.csv $fps "$targets"

@@ -59,7 +59,11 @@ check(Math.abs(clip.duration - lastTime) < 1e-4,
       `duration ${clip.duration.toFixed(4)} s = mien's last frame at ${lastTime.toFixed(4)} s`);
 
 const mixer = new THREE.AnimationMixer(gltf.scene);
-mixer.clipAction(clip).play();
+// Played once and held at its end, as a performance is (looping would wrap its last frame to 0).
+const action = mixer.clipAction(clip);
+action.setLoop(THREE.LoopOnce, 1);
+action.clampWhenFinished = true;
+action.play();
 // Every frame: the influences the mixer plays against mien's frame; the worst is reported.
 const activity = rows.map((row) => names.filter((n) => mienWeight(n, row) > 0.05).length);
 const busiest = activity.indexOf(Math.max(...activity));
@@ -67,6 +71,7 @@ const mesh = meshes[0];
 let worst = 0, worstWhat = '';
 for (let frame = 0; frame < rows.length; frame++) {
   const t = frame / fps;
+  action.paused = false;  // a clamped action pauses at its end
   mixer.setTime(t);
   for (const name of names) {
     const played = mesh.morphTargetInfluences[mesh.morphTargetDictionary[name]];
@@ -81,6 +86,7 @@ check(worst <= tolerance,
       `${rows.length} frames x ${names.length} targets: every influence the mixer plays is within ` +
       `${tolerance.toExponential(1)} of mien's frame (worst ${worst.toExponential(2)}: ${worstWhat})`);
 // The same mixer, sampled at the busiest frame, for a reader of the log.
+action.paused = false;
 mixer.setTime(busiest / fps);
 const shown = names.filter((n) => mienWeight(n, rows[busiest]) > 0.05).slice(0, 6)
   .map((n) => `${n} ${mesh.morphTargetInfluences[mesh.morphTargetDictionary[n]].toFixed(3)}`);
