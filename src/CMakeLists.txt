@@ -1,4 +1,5 @@
 # Parts in data-flow order: a part links only parts listed above it.
+add_subdirectory(files)
 add_subdirectory(source)
 add_subdirectory(facs)
 add_subdirectory(lexicon)
@@ -13,7 +14,7 @@ add_subdirectory(render)
 # The headless core: everything from parsing to mesh deformation. It must never pull in GL,
 # GLFW or ImGui; tests/build_without_player proves it.
 add_library(mien_core INTERFACE)
-target_link_libraries(mien_core INTERFACE mien_source mien_facs)
+target_link_libraries(mien_core INTERFACE mien_files mien_source mien_facs)
 target_link_libraries(mien_core INTERFACE mien_lexicon)
 target_link_libraries(mien_core INTERFACE mien_script)
 target_link_libraries(mien_core INTERFACE mien_speech)

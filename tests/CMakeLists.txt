@@ -17,6 +17,7 @@ function(mien_add_tests name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "NO_COLOR=1")
 endfunction()
 
+add_subdirectory(files)
 add_subdirectory(source)
 add_subdirectory(facs)
 add_subdirectory(lexicon)

@@ -426,8 +426,8 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
                     // and the dictionary's pictures to be decoded, so screenshots repeat exactly.
                     if (++settle_frames >= 3 && !dictionary.pictures_pending()) {
                         std::string error;
-                        if (!write_png(read_window(width, height), *options.screenshot_path,
-                                       error)) {
+                        if (!write_png(read_window(width, height), *options.screenshot_path, error,
+                                       options.screenshot_output)) {
                             err << "mien play: " << error << '\n';
                             code = 3;
                         } else {

@@ -8,6 +8,7 @@
 #include "blend/performance_file.h"
 #include "face/face_model.h"
 #include "face/face_rig.h"
+#include "files/output_file.h"
 
 namespace mien {
 
@@ -21,6 +22,7 @@ struct PlayerOptions {
     std::shared_ptr<const FaceRig> face_rig;
     // --screenshot FILE --at T: render the window at T seconds, save it as PNG and exit.
     std::optional<std::string> screenshot_path;
+    OutputOptions screenshot_output;  // how the screenshot may replace a file (--no-clobber)
     double screenshot_at = 0.0;
     // With a screenshot: after the first load, say so on stdout and wait for the script to change
     // on disk; the screenshot shows the reloaded script (for tests of hot reload).

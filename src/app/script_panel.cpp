@@ -5,7 +5,7 @@
 #include <string>
 
 #include "app/panels.h"
-#include "lexicon/atomic_file.h"
+#include "files/output_file.h"
 
 namespace mien {
 namespace {
@@ -53,7 +53,10 @@ void ScriptPanel::draw(PlayerState& state) {
         ImGui::Button("Save") ||
         (ImGui::GetIO().KeyCtrl && ImGui::IsKeyPressed('S') && ImGui::GetIO().WantTextInput);
     if (save) {
-        if (auto error = write_file_atomically(session.script_path(), state.editor_text)) {
+        // The script is this run's input, and replacing it is the point of saving.
+        OutputOptions output;
+        output.replaces_its_input = true;
+        if (auto error = write_file_atomically(session.script_path(), state.editor_text, output)) {
             state.status = *error;
         } else {
             state.editor_dirty = false;

@@ -5,6 +5,7 @@ add_library(mien_cli STATIC
   arguments.cpp
   face_choice.cpp
   head_stills.cpp
+  output_option.cpp
   progress_bar.cpp
   verb_aus.cpp
   verb_check.cpp

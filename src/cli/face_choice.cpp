@@ -5,7 +5,9 @@
 #include <fstream>
 #include <iomanip>
 #include <ostream>
+#include <sstream>
 
+#include "cli/output_option.h"
 #include "face/default_head.h"
 #include "face/landmark_fit.h"
 #include "face/model_import.h"
@@ -133,11 +135,11 @@ std::optional<ChosenFace> choose_face(const Arguments& args, VerbContext& contex
     }
     context.out << "\n";
     if (const auto save = args.value("--save-landmarks")) {
-        std::ofstream out(*save);
-        write_landmark_file(out, *found.landmarks, import.report.metres_per_unit,
+        std::ostringstream text;
+        write_landmark_file(text, *found.landmarks, import.report.metres_per_unit,
                             "landmarks of " + *face + " for mien");
-        if (!out) {
-            context.err << prefix << "cannot write '" << *save << "'\n";
+        if (auto failure = write_file_atomically(*save, text.str(), read_output_options(args))) {
+            context.err << prefix << *failure << '\n';
             exit_code = kExitIo;
             return std::nullopt;
         }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli/verb.h"
+#include "files/temporary_file.h"
 
 int main(int argc, char** argv) {
     // Freed memory handed back to the OS is paid again, page by page, on the next touch (about
@@ -18,5 +19,13 @@ int main(int argc, char** argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
     const bool terminal = isatty(STDERR_FILENO);
     const bool colour = terminal && std::getenv("NO_COLOR") == nullptr;
-    return mien::cli::run_mien(args, std::cout, std::cerr, colour, terminal);
+    // A signal that ends mien takes its temporary files with it (files/temporary_file.h).
+    mien::remove_temporaries_on_signals();
+    const int code = mien::cli::run_mien(args, std::cout, std::cerr, colour, terminal);
+    // What went to standard output must have arrived (`mien convert -o - > /dev/full`).
+    if (!std::cout.flush() && code == mien::cli::kExitOk) {
+        std::cerr << "mien: cannot write to standard output\n";
+        return mien::cli::kExitIo;
+    }
+    return code;
 }

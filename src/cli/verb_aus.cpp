@@ -8,6 +8,7 @@
 
 #include "cli/arguments.h"
 #include "cli/head_stills.h"
+#include "cli/output_option.h"
 #include "cli/verb_list.h"
 #include "facs/action_unit.h"
 #include "facs/au_frame.h"
@@ -35,11 +36,12 @@ constexpr std::string_view kUsage =
     "                 docs/images/au/ is made with it). Progress goes to stderr. --face FILE\n"
     "                 (and --landmarks, --save-landmarks as for 'mien pose') shows another head.\n"
     "  --markdown     prints the action-unit gallery page (docs/au-gallery.md is made with it),\n"
-    "                 linking the pictures as images/au/NAME.png.\n";
+    "                 linking the pictures as images/au/NAME.png.\n"
+    "  --no-clobber   with --gallery: refuse to replace an existing picture\n";
 
 constexpr OptionSpec kOptions[] = {
-    {"--gallery", true},   {"--size", true},           {"--face", true},
-    {"--landmarks", true}, {"--save-landmarks", true}, {"--markdown"},
+    {"--gallery", true},        {"--size", true}, {"--face", true}, {"--landmarks", true},
+    {"--save-landmarks", true}, {"--markdown"},   kNoClobberOption,
 };
 
 // The part of the face a gallery picture is a close-up of.
@@ -353,9 +355,8 @@ int render_gallery(const Arguments& args, VerbContext& context) {
             return kExitUnavailable;
         }
         std::string write_error;
-        if (!write_png(image, path.string(), write_error)) {
-            context.err << "mien aus: cannot write '" << path.string() << "': " << write_error
-                        << '\n';
+        if (!write_png(image, path.string(), write_error, read_output_options(args))) {
+            context.err << "mien aus: " << write_error << '\n';
             return kExitIo;
         }
         bytes += fs::file_size(path, error);

@@ -1,8 +1,8 @@
-#include <fstream>
 #include <ostream>
 
 #include "blend/performance_file.h"
 #include "cli/arguments.h"
+#include "cli/output_option.h"
 #include "cli/verb_list.h"
 #include "schedule/animation_file.h"
 #include "schedule/animation_performance.h"
@@ -21,14 +21,15 @@ constexpr std::string_view kUsage =
     "  --lexicon DIR      the dictionary (default: the script's @lexicon, else mien's own)\n"
     "  --rules FILE       the blend rules (default: lexicon/rules/blend.rules)\n"
     "  --rate WPM         speaking rate in words per minute; wins over the script's @rate\n"
-    "  --no-speech        time the script with the rate model instead of espeak-ng's speech\n";
+    "  --no-speech        time the script with the rate model instead of espeak-ng's speech\n"
+    "  --no-clobber       refuse to replace an existing OUT\n\n"
+    "OUT is written beside itself and renamed when complete; it is never one of the files the\n"
+    "command reads (FILE, its @lexicon entries, @audio, @timing, --rules).\n";
 
 int run_convert(VerbContext& context) {
-    static const OptionSpec specs[] = {{"--output", true, "-o"},
-                                       {"--lexicon", true},
-                                       {"--rules", true},
-                                       {"--rate", true},
-                                       {"--no-speech"}};
+    static const OptionSpec specs[] = {{"--output", true, "-o"}, {"--lexicon", true},
+                                       {"--rules", true},        {"--rate", true},
+                                       {"--no-speech"},          kNoClobberOption};
     std::string error;
     const auto args = parse_arguments(context.args, specs, error);
     if (!args) {
@@ -78,17 +79,9 @@ int run_convert(VerbContext& context) {
             return kExitInputErrors;
         animation = animation_from_performance(loaded.performance, loaded.lexicon->lexicon);
     }
-    if (*output == "-") {
-        write_animation(animation, context.out);
-        return kExitOk;
-    }
-    std::ofstream file(*output, std::ios::binary);
-    if (file)
-        write_animation(animation, file);
-    if (!file) {
-        context.err << "mien convert: cannot write '" << *output << "'\n";
+    if (!write_output(context, "convert", *output, read_output_options(*args),
+                      [&](std::ostream& out) { write_animation(animation, out); }))
         return kExitIo;
-    }
     return kExitOk;
 }
 

@@ -11,6 +11,7 @@
 
 #include "cli/arguments.h"
 #include "cli/head_stills.h"
+#include "cli/output_option.h"
 #include "cli/verb_list.h"
 #include "cli/view_option.h"
 #include "facs/action_unit.h"
@@ -57,7 +58,8 @@ constexpr std::string_view kUsage =
     "           200x200) and --view VIEW (front, 3q-left, 3q-right, profile-left, profile-right;\n"
     "           default front) as for 'mien pose'. Progress goes to stderr. --face FILE (with\n"
     "           --landmarks, --save-landmarks as for 'mien pose') renders another head; it\n"
-    "           needs --out DIR, so that the dictionary's own pictures stay mien's head's.\n";
+    "           needs --out DIR, so that the dictionary's own pictures stay mien's head's.\n"
+    "           --no-clobber refuses to replace an existing picture.\n";
 
 constexpr OptionSpec kOptions[] = {
     {"--lexicon", true},   {"--markdown"},
@@ -65,6 +67,7 @@ constexpr OptionSpec kOptions[] = {
     {"--out", true},       {"--size", true},
     {"--view", true},      {"--face", true},
     {"--landmarks", true}, {"--save-landmarks", true},
+    kNoClobberOption,
 };
 
 // Columns a terminal gives `text`: one per code point, two for the emoji blocks, which
@@ -499,9 +502,8 @@ int run_render(const Arguments& args, const std::string& directory, VerbContext&
             return kExitUnavailable;
         }
         std::string write_error;
-        if (!write_png(image, path.string(), write_error)) {
-            context.err << "mien lexicon render: cannot write '" << shown_path(path)
-                        << "': " << write_error << '\n';
+        if (!write_png(image, path.string(), write_error, read_output_options(args))) {
+            context.err << "mien lexicon render: " << write_error << '\n';
             return kExitIo;
         }
         bytes += fs::file_size(path, error);

@@ -3,6 +3,7 @@
 
 #include "cli/arguments.h"
 #include "cli/face_choice.h"
+#include "cli/output_option.h"
 #include "cli/verb_list.h"
 
 #if MIEN_HAVE_PLAYER
@@ -27,6 +28,7 @@ constexpr std::string_view kUsage =
     "  --lexicon DIR       the dictionary to use (default: the script's @lexicon, else mien's)\n"
     "  --idle on|off       idle life (blinks, drift) regardless of the script's @idle\n"
     "  --rate WPM          speaking rate regardless of the script's @rate\n"
+    "  --no-clobber        refuse to replace an existing screenshot (or --save-landmarks) file\n"
     "%FACE%\n";
 
 // The usage with the face options every rendering verb shares.
@@ -40,7 +42,7 @@ const std::vector<OptionSpec>& options() {
         {"--size", true},      {"--screenshot", true},     {"--at", true},
         {"--frames", true},    {"--after-change"},         {"--lexicon", true},
         {"--idle", true},      {"--rate", true},           {"--face", true},
-        {"--landmarks", true}, {"--save-landmarks", true},
+        {"--landmarks", true}, {"--save-landmarks", true}, kNoClobberOption,
     };
     return specs;
 }
@@ -67,6 +69,7 @@ int run_play(VerbContext& context) {
         return kExitUsage;
     }
     player.screenshot_path = args->value("--screenshot");
+    player.screenshot_output = read_output_options(*args);
     player.screenshot_after_change = args->has("--after-change");
     if (player.screenshot_after_change && !player.screenshot_path) {
         context.err << "mien play: --after-change goes with --screenshot\n";

@@ -7,6 +7,7 @@
 
 #include "cli/arguments.h"
 #include "cli/face_choice.h"
+#include "cli/output_option.h"
 #include "cli/verb_list.h"
 #include "cli/view_option.h"
 #include "face/default_head.h"
@@ -49,13 +50,14 @@ constexpr std::string_view kUsage =
     "  --landmarks FILE    the sidecar to read instead (name x y z per line, docs/face.md)\n"
     "  --save-landmarks FILE  write the landmarks used, in the sidecar format\n"
     "  --samples N         MSAA samples per pixel (default 4)\n"
-    "  --supersample N     draw N times larger and filter down, 1-4 (default 2)\n";
+    "  --supersample N     draw N times larger and filter down, 1-4 (default 2)\n"
+    "  --no-clobber        refuse to replace an existing output file\n";
 
 const std::vector<OptionSpec>& options() {
     static const std::vector<OptionSpec> specs = {
         {"--output", true, "-o"}, {"--view", true},           {"--size", true},
         {"--face", true},         {"--samples", true},        {"--supersample", true},
-        {"--landmarks", true},    {"--save-landmarks", true},
+        {"--landmarks", true},    {"--save-landmarks", true}, kNoClobberOption,
     };
     return specs;
 }
@@ -176,8 +178,8 @@ int run_pose(VerbContext& context) {
                     << height * supersample << " picture; try a smaller --size or --supersample\n";
         return kExitUnavailable;
     }
-    if (!write_png(image, output, error)) {
-        context.err << "mien pose: cannot write '" << output << "': " << error << '\n';
+    if (!write_png(image, output, error, read_output_options(*args))) {
+        context.err << "mien pose: " << error << '\n';
         return kExitIo;
     }
     context.out << "wrote " << output << " (" << width << "x" << height << ", "

@@ -18,6 +18,7 @@
 #include "cli/progress_bar.h"
 #include "cli/verb_list.h"
 #include "cli/view_option.h"
+#include "files/temporary_file.h"
 #include "source/closest_names.h"
 #include "speech/wav_file.h"
 
@@ -58,8 +59,11 @@ constexpr std::string_view kUsage =
     "  --rate WPM          speaking rate regardless of the script's @rate\n"
     "  --no-speech         time by the rate model; no voice, no lip sync\n"
     "  --stats             print the median time per frame of each stage\n"
+    "  --no-clobber        refuse to replace an existing output file (or frame)\n"
     "%FACE%\n"
-    "Ctrl-C stops early and keeps what is rendered so far as a complete video.\n";
+    "Ctrl-C stops early and keeps what is rendered so far as a complete video, its sound cut\n"
+    "to the same length. The video is written beside OUT and renamed when complete, so a\n"
+    "failed or killed render leaves an old OUT as it was.\n";
 
 // The usage with the face options every rendering verb shares.
 std::string_view usage() {
@@ -85,6 +89,7 @@ const std::vector<OptionSpec>& options() {
         {"--no-speech"},
         {"--stats"},
         {"--best"},
+        {"--no-clobber"},
         {"--face", true},
         {"--landmarks", true},
         {"--save-landmarks", true},
@@ -141,6 +146,7 @@ struct RenderRequest {
     bool audio = true;
     bool stats = false;
     bool best = false;
+    OutputOptions output_options;
     PerformanceFileOptions performance;
 };
 
@@ -207,6 +213,7 @@ bool read_request(const Arguments& args, RenderRequest& request, std::ostream& e
     request.audio = !args.has("--no-audio");
     request.stats = args.has("--stats");
     request.best = args.has("--best");
+    request.output_options.no_clobber = args.has("--no-clobber");
     if (args.has("--no-speech"))
         request.performance.speech = false;
     for (const char* name : {"lexicon", "idle", "rate"}) {
@@ -216,6 +223,18 @@ bool read_request(const Arguments& args, RenderRequest& request, std::ostream& e
                 err << "mien render: --" << name << ": " << problem << '\n';
                 return false;
             }
+        }
+    }
+    if (!is_image_pattern(request.output)) {
+        std::string extension = std::filesystem::path(request.output).extension().string();
+        for (char& c : extension)
+            c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        if (extension != ".mp4" && extension != ".mov" && extension != ".mkv" &&
+            extension != ".webm") {
+            err << "mien render: '" << request.output
+                << "' is not a video name mien writes: end it in .mp4, .mov, .mkv or .webm, or "
+                   "give a frame pattern such as frames/%05d.png\n";
+            return false;
         }
     }
     if (is_image_pattern(request.output) && frame_name(request.output, 0).empty()) {
@@ -281,16 +300,17 @@ std::string clock_text(double seconds) {
 // Writes PNG frames one behind the renderer, so encoding a picture overlaps drawing the next.
 class ImageSequence {
   public:
-    explicit ImageSequence(std::string pattern) : pattern_(std::move(pattern)) {}
+    ImageSequence(std::string pattern, OutputOptions options)
+        : pattern_(std::move(pattern)), options_(options) {}
     ~ImageSequence() { wait(); }
     bool write(Image image, int index, std::string& error) {
         if (!wait(error))
             return false;
         const std::string path = frame_name(pattern_, index);
-        pending_ = std::async(std::launch::async, [path, image = std::move(image)] {
+        pending_ = std::async(std::launch::async, [this, path, image = std::move(image)] {
             std::string problem;
-            if (!write_png(image, path, problem))
-                return "cannot write '" + path + "': " + problem;
+            if (!write_png(image, path, problem, options_))
+                return problem;
             return std::string{};
         });
         return true;
@@ -307,33 +327,28 @@ class ImageSequence {
         wait(ignored);
     }
     std::string pattern_;
+    OutputOptions options_;
     std::future<std::string> pending_;
 };
 
-// The speech as a temporary WAVE file for ffmpeg to mux; removed when the render ends.
+// The speech as a temporary WAVE file for ffmpeg to mux (mien-speech-PID-RANDOM.wav in the
+// temporary folder): removed when the render ends, on SIGINT/SIGTERM, or by a later run after
+// a kill.
 class TemporaryAudio {
   public:
     bool write(const SynthesizedSpeech& speech, std::string& error) {
-        char name[] = "/tmp/mien-speech-XXXXXX.wav";
-        const int fd = mkstemps(name, 4);
-        if (fd < 0) {
-            error = "cannot make a temporary file for the sound track";
+        file_ = ScratchFile::create("speech", ".wav", error);
+        if (!file_) {
+            error = "cannot keep the sound track: " + error;
             return false;
         }
-        close(fd);
-        path_ = name;
-        return write_wav(path_, {speech.sample_rate, speech.samples}, error);
+        return file_->write(wav_file_bytes({speech.sample_rate, speech.samples}), error) &&
+               file_->close(error);
     }
-    ~TemporaryAudio() {
-        if (!path_.empty()) {
-            std::error_code ignored;
-            std::filesystem::remove(path_, ignored);
-        }
-    }
-    const std::string& path() const { return path_; }
+    std::string path() const { return file_ ? file_->path() : std::string(); }
 
   private:
-    std::string path_;
+    std::unique_ptr<ScratchFile> file_;
 };
 
 int render_performance(const RenderRequest& request, const Arguments& args, ViewPreset view,
@@ -413,7 +428,7 @@ int render_performance(const RenderRequest& request, const Arguments& args, View
     std::unique_ptr<VideoEncoder> encoder;
     std::unique_ptr<ImageSequence> sequence;
     if (images) {
-        sequence = std::make_unique<ImageSequence>(request.output);
+        sequence = std::make_unique<ImageSequence>(request.output, request.output_options);
     } else {
         VideoOptions video;
         video.path = request.output;
@@ -422,6 +437,7 @@ int render_performance(const RenderRequest& request, const Arguments& args, View
         video.fps = request.fps;
         video.preset = request.preset;
         video.quality = request.quality;
+        video.output = request.output_options;
         if (with_audio) {
             video.audio_path = audio.path();
             video.audio_offset = from;
@@ -430,7 +446,7 @@ int render_performance(const RenderRequest& request, const Arguments& args, View
         encoder = VideoEncoder::open(video, error);
         if (!encoder) {
             context.err << "mien render: " << error << '\n';
-            return kExitUnavailable;
+            return find_program(video.ffmpeg) ? kExitIo : kExitUnavailable;
         }
     }
 

@@ -4,6 +4,7 @@
 
 #include "blend/performance_file.h"
 #include "cli/arguments.h"
+#include "cli/output_option.h"
 #include "cli/verb_list.h"
 #include "speech/espeak_synthesizer.h"
 #include "speech/wav_file.h"
@@ -20,11 +21,15 @@ constexpr std::string_view kUsage =
     "  -o, --output FILE  the WAVE file to write (default speech.wav)\n"
     "  --rate WPM         words per minute, regardless of the script's @rate\n"
     "  --lexicon DIR      the dictionary the script's emblems are checked against\n"
-    "  --voices           list the installed voices and exit\n";
+    "  --voices           list the installed voices and exit\n"
+    "  --no-clobber       refuse to replace an existing output file\n";
 
 const std::vector<OptionSpec>& options() {
-    static const std::vector<OptionSpec> specs = {
-        {"--output", true, "-o"}, {"--rate", true}, {"--lexicon", true}, {"--voices", false}};
+    static const std::vector<OptionSpec> specs = {{"--output", true, "-o"},
+                                                  {"--rate", true},
+                                                  {"--lexicon", true},
+                                                  {"--voices", false},
+                                                  kNoClobberOption};
     return specs;
 }
 
@@ -80,7 +85,8 @@ int run_speak(VerbContext& context) {
                     << "' has no audio: its @timing times it, but no @audio gives the sound\n";
         return kExitInputErrors;
     }
-    if (!write_wav(output, {speech.sample_rate, speech.samples}, error)) {
+    if (!write_wav(output, {speech.sample_rate, speech.samples}, error,
+                   read_output_options(*args))) {
         context.err << "mien speak: " << error << '\n';
         return kExitIo;
     }

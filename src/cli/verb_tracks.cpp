@@ -1,5 +1,4 @@
 #include <charconv>
-#include <fstream>
 #include <ostream>
 
 #include "blend/openface_csv.h"
@@ -7,6 +6,7 @@
 #include "blend/performance_sampler.h"
 #include "blend/tracks_svg.h"
 #include "cli/arguments.h"
+#include "cli/output_option.h"
 #include "cli/verb_list.h"
 #include "schedule/performance_summary.h"
 
@@ -30,7 +30,8 @@ constexpr std::string_view kUsage =
     "  --seed N       seed of idle life (default 1): the same seed gives the same blinks\n"
     "  --rate WPM     speaking rate in words per minute; wins over the script's @rate\n"
     "  --no-speech    time the script with the rate model instead of speaking it with\n"
-    "                 espeak-ng (no visemes then); without espeak-ng data it is always so\n";
+    "                 espeak-ng (no visemes then); without espeak-ng data it is always so\n"
+    "  --no-clobber   refuse to replace an existing --csv or --plot file\n";
 
 bool parse_positive(std::string_view text, double& value) {
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
@@ -53,29 +54,11 @@ bool parse_performance_options(const Arguments& args, std::string_view verb, std
     return true;
 }
 
-// Writes through `write` into `path` ("-" is standard output); false (reported) on failure.
-template <typename Write>
-bool write_output(VerbContext& context, const std::string& path, std::string_view what,
-                  Write&& write) {
-    if (path == "-") {
-        write(context.out);
-        return true;
-    }
-    std::ofstream file(path, std::ios::binary);
-    if (file)
-        write(file);
-    if (!file) {
-        context.err << "mien tracks: cannot write the " << what << " '" << path << "'\n";
-        return false;
-    }
-    return true;
-}
-
 int run_tracks(VerbContext& context) {
     static const OptionSpec specs[] = {
         {"--fps", true},  {"--csv", true},     {"--plot", true},  {"--words"},
         {"--blinks"},     {"--lexicon", true}, {"--rules", true}, {"--idle", true},
-        {"--seed", true}, {"--rate", true},    {"--no-speech"},
+        {"--seed", true}, {"--rate", true},    {"--no-speech"},   kNoClobberOption,
     };
     std::string error;
     const auto args = parse_arguments(context.args, specs, error);
@@ -117,11 +100,12 @@ int run_tracks(VerbContext& context) {
     }
     const PerformanceSampler sampler = loaded.sampler();  // with the speech channel, if spoken
     const std::vector<AuFrame> frames = sample_frames(sampler, loaded.performance.duration(), fps);
-    if (csv && !write_output(context, *csv, "CSV file",
+    const OutputOptions output = read_output_options(*args);
+    if (csv && !write_output(context, "tracks", *csv, output,
                              [&](std::ostream& out) { write_openface_csv(out, frames, fps); })) {
         return kExitIo;
     }
-    if (plot && !write_output(context, *plot, "plot", [&](std::ostream& out) {
+    if (plot && !write_output(context, "tracks", *plot, output, [&](std::ostream& out) {
             write_tracks_svg(out, loaded.performance, frames, fps);
         })) {
         return kExitIo;

@@ -3,6 +3,7 @@
 
 #include "cli/verb.h"
 #include "cli/verb_list.h"
+#include "files/run_inputs.h"
 #include "source/closest_names.h"
 
 namespace mien::cli {
@@ -26,6 +27,7 @@ const Verb* find_verb(std::string_view name) {
 
 int run_mien(std::span<const std::string> args, std::ostream& out, std::ostream& err, bool colour,
              bool terminal) {
+    forget_inputs();  // a run's outputs may not replace its own inputs: a new run, new inputs
     if (args.empty()) {
         VerbContext context{{}, out, err, colour, terminal};
         help_verb().run(context);

@@ -1,5 +1,6 @@
 #include "face/model_import.h"
 
+#include "files/run_inputs.h"
 #include "source/utf16.h"
 
 #include <assimp/commonMetaData.h>
@@ -889,6 +890,7 @@ ModelImport import_face_model(const std::string& path, const ImportOptions& opti
         return result;
     }
     const std::optional<std::string> bytes = read_bytes(path);
+    remember_input(path);  // no output of this run may replace it
     if (!bytes) {
         result.diagnostics.push_back(
             file_error(path, "cannot read the face model: cannot open it"));

@@ -4,7 +4,6 @@ add_library(mien_lexicon STATIC
   entry_search.cpp
   entry_search.cpp
   entry_writer.cpp
-  atomic_file.cpp
   lexicon.cpp
   lexicon_directory.cpp
   name_key.cpp

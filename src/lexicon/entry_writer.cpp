@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "lexicon/atomic_file.h"
+#include "files/output_file.h"
 #include "lexicon/entry_reader.h"
 
 namespace mien {
@@ -346,9 +346,12 @@ std::optional<Diagnostic> save_entry(const LexiconEntry& entry, const std::strin
                           "a space in an alias or symbol?)",
                           {}};
     }
-    if (const auto failure = write_file_atomically(path, text)) {
+    // Saving an entry replaces the file it was read from: that is the point of an editor.
+    OutputOptions output;
+    output.replaces_its_input = true;
+    if (const auto failure = write_file_atomically(path, text, output)) {
         return Diagnostic{Severity::error,
-                          "cannot save entry '" + entry.name + "' to '" + path + "': " + *failure,
+                          "cannot save entry '" + entry.name + "': " + *failure,
                           nullptr,
                           {},
                           {},

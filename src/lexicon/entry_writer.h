@@ -27,7 +27,7 @@ std::string update_entry_text(const EntryDocument& document, const LexiconEntry&
 // in code (entry.file == nullptr).
 std::string entry_text(const LexiconEntry& entry);
 
-// Writes entry_text(entry) to `path` atomically (write_file_atomically), after checking that the
+// Writes entry_text(entry) to `path` atomically (files/output_file.h), after checking that the
 // text reads back as this entry without errors. nullopt on success; otherwise what went wrong,
 // and the file at `path` is unchanged. `entry.file` still holds the text it was loaded from:
 // saving the entry again is correct (the whole entry is compared with that text each time), but

@@ -10,6 +10,9 @@
 #include <fstream>
 #include <iterator>
 
+#include "files/output_file.h"
+#include "files/run_inputs.h"
+
 namespace mien {
 namespace {
 
@@ -21,7 +24,8 @@ void append_bytes(void* context, void* data, int size) {
 
 }  // namespace
 
-bool write_png(const Image& image, const std::string& path, std::string& error) {
+bool write_png(const Image& image, const std::string& path, std::string& error,
+               const OutputOptions& options) {
     if (image.empty() ||
         image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
         error = "the image is empty or its size does not match its pixels";
@@ -34,14 +38,9 @@ bool write_png(const Image& image, const std::string& path, std::string& error) 
         error = "PNG encoding failed";
         return false;
     }
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    if (!out) {
-        error = std::string("cannot create the file: ") + std::strerror(errno);
-        return false;
-    }
-    out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
-    if (!out) {
-        error = "writing the file failed";
+    const std::string_view bytes(reinterpret_cast<const char*>(png.data()), png.size());
+    if (auto failure = write_file_atomically(path, bytes, options)) {
+        error = *failure;
         return false;
     }
     return true;
@@ -53,6 +52,7 @@ std::optional<Image> read_png(const std::string& path, std::string& error) {
         error = std::string("cannot open the file: ") + std::strerror(errno);
         return std::nullopt;
     }
+    remember_input(path);  // no output of this run may replace it
     const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
                                            std::istreambuf_iterator<char>());
     int width = 0, height = 0, channels = 0;

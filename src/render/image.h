@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "files/output_file.h"
+
 // Pictures as plain values: what the renderer captures, what tests compare, what `mien pose`
 // writes. No OpenGL here.
 namespace mien {
@@ -39,8 +41,10 @@ struct PixelRect {
 // The smallest rectangle that holds both (an empty one adds nothing).
 PixelRect united(const PixelRect& a, const PixelRect& b);
 
-// Writes a PNG file; false with `error` set (a readable reason) when it cannot.
-bool write_png(const Image& image, const std::string& path, std::string& error);
+// Writes a PNG file as an output (files/output_file.h: a temporary file renamed when complete,
+// never over an input or a device); false with `error` set (a readable reason) when it cannot.
+bool write_png(const Image& image, const std::string& path, std::string& error,
+               const OutputOptions& options = {});
 // Reads a PNG file into RGBA; nullopt with `error` set when it cannot.
 std::optional<Image> read_png(const std::string& path, std::string& error);
 

@@ -43,7 +43,23 @@ std::string number(double value) {
     return text.str();
 }
 
-std::vector<std::string> ffmpeg_arguments(const VideoOptions& options, const std::string& program) {
+// ffmpeg's muxer for the extensions mien writes: the file ffmpeg writes is a temporary one,
+// whose name says nothing.
+std::optional<std::string> muxer_for(const std::string& path) {
+    const std::string extension = lowercase_extension(path);
+    if (extension == ".mp4")
+        return "mp4";
+    if (extension == ".mov")
+        return "mov";
+    if (extension == ".mkv")
+        return "matroska";
+    if (extension == ".webm")
+        return "webm";
+    return std::nullopt;
+}
+
+std::vector<std::string> ffmpeg_arguments(const VideoOptions& options, const std::string& program,
+                                          const std::string& write_to) {
     std::vector<std::string> args = {
         program,
         "-hide_banner",
@@ -73,8 +89,12 @@ std::vector<std::string> ffmpeg_arguments(const VideoOptions& options, const std
     // players read untagged HD video as BT.709 anyway.
     args.insert(args.end(), {"-colorspace", "bt709", "-color_primaries", "bt709", "-color_trc",
                              "bt709", "-color_range", "tv"});
-    if (audio)
-        args.insert(args.end(), {"-map", "1:a:0"});
+    if (audio) {
+        // The sound stops with the last frame, however many were written: a render stopped
+        // early (Ctrl-C) has only the sound of what it shows. Padded with silence, the sound
+        // is never the shorter stream, which would end the video before its last frames.
+        args.insert(args.end(), {"-map", "1:a:0", "-af", "apad", "-shortest"});
+    }
     if (lowercase_extension(options.path) == ".webm") {
         args.insert(args.end(), {"-c:v", "libvpx-vp9", "-deadline", "realtime", "-cpu-used", "8",
                                  "-b:v", "0", "-crf", std::to_string(options.quality + 12),
@@ -89,7 +109,7 @@ std::vector<std::string> ffmpeg_arguments(const VideoOptions& options, const std
         if (lowercase_extension(options.path) != ".mkv")
             args.insert(args.end(), {"-movflags", "+faststart"});
     }
-    args.push_back(options.path);
+    args.insert(args.end(), {"-f", muxer_for(options.path).value_or("mp4"), "file:" + write_to});
     return args;
 }
 
@@ -127,9 +147,10 @@ std::optional<std::string> find_program(const std::string& name) {
 
 struct VideoEncoder::Shared {
     VideoOptions options;
+    std::unique_ptr<OutputFile> output;  // ffmpeg writes its temporary file
     pid_t child = -1;
     int pipe_fd = -1;
-    std::string log_path;
+    std::unique_ptr<ScratchFile> log;  // ffmpeg's messages
     std::thread writer;
     std::mutex mutex;
     std::condition_variable changed;
@@ -199,6 +220,11 @@ std::unique_ptr<VideoEncoder> VideoEncoder::open(const VideoOptions& options, st
                 "x" + std::to_string(options.height);
         return nullptr;
     }
+    if (!muxer_for(options.path)) {
+        error = "'" + options.path + "' is not a video name mien writes: end it in .mp4, .mov, " +
+                ".mkv or .webm (or write images with a pattern such as frames/%05d.png)";
+        return nullptr;
+    }
     const auto program = find_program(options.ffmpeg);
     if (!program) {
         error = "cannot find the program '" + options.ffmpeg +
@@ -212,20 +238,17 @@ std::unique_ptr<VideoEncoder> VideoEncoder::open(const VideoOptions& options, st
     std::unique_ptr<VideoEncoder> encoder(new VideoEncoder());
     auto shared = std::make_unique<Shared>();
     shared->options = options;
-
-    char log_template[] = "/tmp/mien-ffmpeg-XXXXXX";
-    const int log_fd = mkstemp(log_template);
-    if (log_fd < 0) {
-        error = std::string("cannot make a temporary file for ffmpeg's messages: ") +
-                std::strerror(errno);
+    shared->output = OutputFile::create(options.path, options.output, error);
+    if (!shared->output)
+        return nullptr;
+    shared->log = ScratchFile::create("ffmpeg", ".log", error);
+    if (!shared->log) {
+        error = "cannot keep ffmpeg's messages: " + error;
         return nullptr;
     }
-    shared->log_path = log_template;
     int fds[2];
     if (pipe2(fds, O_CLOEXEC) != 0) {
         error = std::string("cannot make a pipe to ffmpeg: ") + std::strerror(errno);
-        close(log_fd);
-        std::filesystem::remove(shared->log_path);
         return nullptr;
     }
     // Frames are large: a bigger pipe means fewer wake-ups for both sides.
@@ -234,24 +257,33 @@ std::unique_ptr<VideoEncoder> VideoEncoder::open(const VideoOptions& options, st
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
-    posix_spawn_file_actions_adddup2(&actions, log_fd, STDOUT_FILENO);
-    posix_spawn_file_actions_adddup2(&actions, log_fd, STDERR_FILENO);
+    posix_spawn_file_actions_adddup2(&actions, shared->log->descriptor(), STDOUT_FILENO);
+    posix_spawn_file_actions_adddup2(&actions, shared->log->descriptor(), STDERR_FILENO);
+    // ffmpeg in a process group of its own: Ctrl-C in the terminal reaches mien, which stops
+    // feeding frames and lets ffmpeg finish the file; ffmpeg would otherwise stop by itself
+    // with frames still in the pipe. If mien dies, ffmpeg reads the end of its input and ends.
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+    posix_spawnattr_setpgroup(&attributes, 0);
 
-    const std::vector<std::string> args = ffmpeg_arguments(options, *program);
+    const std::vector<std::string> args =
+        ffmpeg_arguments(options, *program, shared->output->temporary_path());
     std::vector<char*> argv;
     for (const std::string& arg : args)
         argv.push_back(const_cast<char*>(arg.c_str()));
     argv.push_back(nullptr);
     pid_t child = -1;
     const int spawned =
-        posix_spawn(&child, program->c_str(), &actions, nullptr, argv.data(), environ);
+        posix_spawn(&child, program->c_str(), &actions, &attributes, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attributes);
     close(fds[0]);
-    close(log_fd);
+    std::string ignored;
+    shared->log->close(ignored);
     if (spawned != 0) {
         error = "cannot start '" + *program + "': " + std::strerror(spawned);
         close(fds[1]);
-        std::filesystem::remove(shared->log_path);
         return nullptr;
     }
     shared->child = child;
@@ -281,11 +313,8 @@ VideoEncoder::~VideoEncoder() {
             close(s.pipe_fd);
         if (s.child > 0)
             s.wait_child();
-        std::error_code ignored;
-        std::filesystem::remove(s.options.path, ignored);
     }
-    std::error_code ignored;
-    std::filesystem::remove(s.log_path, ignored);
+    // The output's temporary file and the log go with `s`.
 }
 
 bool VideoEncoder::write(Image frame, std::optional<PixelRect> changed) {
@@ -313,12 +342,16 @@ bool VideoEncoder::finish(std::string& error) {
     const int status = s.wait_child();
     s.finished = true;
     if (s.failed || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        const std::string messages = tail_of(s.log_path);
+        const std::string messages = tail_of(s.log->path());
         error = "ffmpeg could not make '" + s.options.path + "'";
         if (WIFEXITED(status) && WEXITSTATUS(status) != 0)
             error += " (exit status " + std::to_string(WEXITSTATUS(status)) + ")";
         if (!messages.empty())
             error += ":\n" + messages;
+        return false;
+    }
+    if (auto failure = s.output->commit()) {
+        error = *failure;
         return false;
     }
     return true;

@@ -8,4 +8,4 @@ add_library(mien_source STATIC
   xml_escape.cpp
 )
 target_include_directories(mien_source PUBLIC ${MIEN_SOURCE_ROOT}/src)
-target_link_libraries(mien_source PRIVATE mien_warnings)
+target_link_libraries(mien_source PUBLIC mien_files PRIVATE mien_warnings)

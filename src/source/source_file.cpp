@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "files/run_inputs.h"
+
 namespace mien {
 
 SourceFile::SourceFile(std::string path, std::string text)
@@ -65,6 +67,7 @@ SourceFilePtr read_source_file(const std::string& path, std::string& error) {
         error = "read error";
         return nullptr;
     }
+    remember_input(path);  // no output of this run may replace it (files/run_inputs.h)
     return make_source(path, std::move(buffer).str());
 }
 

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <iterator>
 
+#include "files/run_inputs.h"
+
 namespace mien {
 namespace {
 
@@ -28,7 +30,7 @@ std::uint16_t get_u16(const unsigned char* p) {
 
 }  // namespace
 
-bool write_wav(const std::string& path, const PcmAudio& audio, std::string& error) {
+std::string wav_file_bytes(const PcmAudio& audio) {
     std::string bytes;
     const auto data_size = static_cast<std::uint32_t>(audio.samples.size() * 2);
     bytes.reserve(44 + data_size);
@@ -46,23 +48,13 @@ bool write_wav(const std::string& path, const PcmAudio& audio, std::string& erro
     put_u32(bytes, data_size);
     for (std::int16_t s : audio.samples)
         put_u16(bytes, static_cast<std::uint16_t>(s));
+    return bytes;
+}
 
-    const std::string temporary = path + ".part";
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        if (!out) {
-            error = "cannot write '" + path + "': " + std::strerror(errno);
-            return false;
-        }
-        out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-        if (!out.flush()) {
-            error = "cannot write '" + path + "': " + std::strerror(errno);
-            return false;
-        }
-    }
-    if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-        error = "cannot write '" + path + "': " + std::strerror(errno);
-        std::remove(temporary.c_str());
+bool write_wav(const std::string& path, const PcmAudio& audio, std::string& error,
+               const OutputOptions& options) {
+    if (auto failure = write_file_atomically(path, wav_file_bytes(audio), options)) {
+        error = *failure;
         return false;
     }
     return true;
@@ -74,6 +66,7 @@ bool read_wav(const std::string& path, PcmAudio& audio, std::string& error) {
         error = "cannot read '" + path + "': " + std::strerror(errno);
         return false;
     }
+    remember_input(path);  // no output of this run may replace it
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
     if (bytes.size() < 12 || bytes.compare(0, 4, "RIFF") != 0 || bytes.compare(8, 4, "WAVE") != 0) {

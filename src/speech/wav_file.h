@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "files/output_file.h"
+
 namespace mien {
 
 // Mono 16-bit PCM audio, as espeak-ng makes it and as mien writes and plays it.
@@ -12,9 +14,13 @@ struct PcmAudio {
     std::vector<std::int16_t> samples;
 };
 
-// Writes a RIFF/WAVE file; false with `error` on failure. Written to a temporary file and renamed,
-// so a crash never leaves half a file under the final name.
-bool write_wav(const std::string& path, const PcmAudio& audio, std::string& error);
+// The bytes of a RIFF/WAVE file (PCM, mono, 16-bit) holding `audio`.
+std::string wav_file_bytes(const PcmAudio& audio);
+
+// Writes a RIFF/WAVE file as an output (files/output_file.h: a temporary file renamed when
+// complete, never over an input or a device); false with `error` on failure.
+bool write_wav(const std::string& path, const PcmAudio& audio, std::string& error,
+               const OutputOptions& options = {});
 
 // Reads PCM WAVE files (8/16/24/32-bit integer or 32-bit float, any channel count; channels are
 // mixed down to mono, samples converted to 16 bits).

@@ -1,10 +1,13 @@
 mien_add_tests(mien_cli_tests
-  SOURCES arguments_test.cpp au_gallery_test.cpp verbs_test.cpp
+  SOURCES arguments_test.cpp au_gallery_test.cpp output_files_test.cpp verbs_test.cpp
   LIBS mien_cli)
+# Some tests run the mien program itself (signals, kills, a full disk).
+add_dependencies(mien_cli_tests mien)
 
 # `mien render` needs the renderer, which only exists with the player.
 if(MIEN_BUILD_PLAYER)
   mien_add_tests(mien_render_verb_tests
-    SOURCES verb_render_test.cpp
+    SOURCES render_files_test.cpp verb_render_test.cpp
     LIBS mien_cli mien_graphics)
+  add_dependencies(mien_render_verb_tests mien)
 endif()

@@ -8,7 +8,6 @@
 #include <fstream>
 #include <sstream>
 
-#include "lexicon/atomic_file.h"
 #include "lexicon/entry_reader.h"
 
 namespace mien {
@@ -238,24 +237,6 @@ TEST(SaveEntry, RefusesAnEntryThatWouldNotReadBack) {
               "entry 'fine' not saved: its text would not read back as the same entry");
     EXPECT_EQ(slurp(path), "old content");  // untouched
     EXPECT_EQ(folder.file_count(), 1u);
-}
-
-TEST(AtomicFile, ReplacesKeepsPermissionsAndReportsFailures) {
-    TempFolder folder;
-    const fs::path path = folder.path() / "f.txt";
-    ASSERT_FALSE(write_file_atomically(path.string(), "one"));
-    EXPECT_EQ(slurp(path), "one");
-    ::chmod(path.c_str(), 0600);
-    ASSERT_FALSE(write_file_atomically(path.string(), "two"));
-    EXPECT_EQ(slurp(path), "two");
-    struct stat info {};
-    ASSERT_EQ(::stat(path.c_str(), &info), 0);
-    EXPECT_EQ(info.st_mode & 0777, 0600u);
-    EXPECT_EQ(folder.file_count(), 1u);
-
-    const auto failure = write_file_atomically((folder.path() / "missing" / "f.txt").string(), "x");
-    ASSERT_TRUE(failure);
-    EXPECT_NE(failure->find("cannot create a temporary file"), std::string::npos) << *failure;
 }
 
 }  // namespace
