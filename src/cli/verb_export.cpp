@@ -8,13 +8,14 @@
 
 #include "blend/performance_file.h"
 #include "blend/performance_sampler.h"
+#include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/face_choice.h"
+#include "cli/output_option.h"
 #include "cli/verb_list.h"
 #include "export/au_morph_targets.h"
 #include "export/glb_file.h"
 #include "export/weight_track.h"
-#include "lexicon/atomic_file.h"
 #include "mien_version.h"
 #include "speech/wav_file.h"
 
@@ -24,7 +25,8 @@ namespace {
 constexpr std::string_view kUsage =
     "usage: mien export SCRIPT [-o OUT.glb] [--fps N] [--tolerance W] [--no-audio]\n"
     "                   [--lexicon DIR] [--rules FILE] [--idle on|off] [--seed N] [--rate WPM]\n"
-    "                   [--no-speech] [--face FILE] [--landmarks FILE] [--save-landmarks FILE]\n\n"
+    "                   [--no-speech] [--face FILE] [--landmarks FILE] [--save-landmarks FILE]\n"
+    "                   [--allow-path DIR]... [--no-clobber]\n\n"
     "Writes the performance of SCRIPT (a .mien script or a .anim animation) as a glTF 2.0\n"
     "binary for Blender, three.js, Unity or Unreal: the head as meshes with materials, one\n"
     "morph target per action unit and side (AU12_L, AU12_R; AU12 for what the larger side\n"
@@ -42,6 +44,9 @@ constexpr std::string_view kUsage =
     "  --seed N            seed of idle life (default 1)\n"
     "  --rate WPM          speaking rate regardless of the script's @rate\n"
     "  --no-speech         time by the rate model; no voice, no lip sync\n"
+    "  --allow-path DIR    let the script read under DIR too (repeatable; by default only under\n"
+    "                      its own folder, its dictionary and mien's data)\n"
+    "  --no-clobber        refuse to replace an existing OUT.glb or OUT.wav\n"
     "%FACE%\n";
 
 std::string_view usage() {
@@ -54,7 +59,7 @@ const std::vector<OptionSpec>& options() {
         {"--output", true, "-o"},   {"--fps", true},   {"--tolerance", true}, {"--no-audio"},
         {"--lexicon", true},        {"--rules", true}, {"--idle", true},      {"--seed", true},
         {"--rate", true},           {"--no-speech"},   {"--face", true},      {"--landmarks", true},
-        {"--save-landmarks", true},
+        {"--save-landmarks", true}, kAllowPathOption,  kNoClobberOption,
     };
     return specs;
 }
@@ -123,6 +128,8 @@ int run_export(VerbContext& context) {
     const std::string audio_path = std::filesystem::path(output).replace_extension(".wav").string();
 
     PerformanceFileOptions performance;
+    if (!read_allowed_paths(*args, context.err, "export", performance.allowed_paths))
+        return kExitUsage;
     for (std::string_view name : {"lexicon", "rules", "idle", "seed", "rate"}) {
         const auto value = args->value("--" + std::string(name));
         if (!value)
@@ -172,8 +179,8 @@ int run_export(VerbContext& context) {
         return kExitInputErrors;
     }
     const std::string bytes = std::move(glb).str();
-    // One whole file or none; the writes engineer's output-file concept will take this over.
-    if (const auto problem = write_file_atomically(output, bytes)) {
+    const OutputOptions output_options = read_output_options(*args);
+    if (const auto problem = write_file_atomically(output, bytes, output_options)) {
         context.err << "mien export: cannot write '" << output << "': " << *problem << '\n';
         return kExitIo;
     }
@@ -188,7 +195,7 @@ int run_export(VerbContext& context) {
     }
     if (with_audio) {
         const SynthesizedSpeech& speech = file.speech->speech;
-        if (!write_wav(audio_path, {speech.sample_rate, speech.samples}, error)) {
+        if (!write_wav(audio_path, {speech.sample_rate, speech.samples}, error, output_options)) {
             context.err << "mien export: cannot write '" << audio_path << "': " << error << '\n';
             return kExitIo;
         }

@@ -4,6 +4,7 @@
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/face_choice.h"
+#include "cli/output_option.h"
 #include "cli/verb_list.h"
 
 #if MIEN_HAVE_PLAYER
@@ -30,6 +31,7 @@ constexpr std::string_view kUsage =
     "  --rate WPM          speaking rate regardless of the script's @rate\n"
     "  --allow-path DIR    let the script read under DIR too (repeatable; by default only under\n"
     "                      its own folder, its dictionary and mien's data)\n"
+    "  --no-clobber        refuse to replace an existing screenshot (or --save-landmarks) file\n"
     "%FACE%\n";
 
 // The usage with the face options every rendering verb shares.
@@ -44,6 +46,7 @@ const std::vector<OptionSpec>& options() {
         {"--frames", true},    {"--after-change"},         {"--lexicon", true},
         {"--idle", true},      {"--rate", true},           {"--face", true},
         {"--landmarks", true}, {"--save-landmarks", true}, kAllowPathOption,
+        kNoClobberOption,
     };
     return specs;
 }
@@ -70,6 +73,7 @@ int run_play(VerbContext& context) {
         return kExitUsage;
     }
     player.screenshot_path = args->value("--screenshot");
+    player.screenshot_output = read_output_options(*args);
     player.screenshot_after_change = args->has("--after-change");
     if (player.screenshot_after_change && !player.screenshot_path) {
         context.err << "mien play: --after-change goes with --screenshot\n";

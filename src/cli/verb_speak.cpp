@@ -5,6 +5,7 @@
 #include "blend/performance_file.h"
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
+#include "cli/output_option.h"
 #include "cli/verb_list.h"
 #include "speech/espeak_synthesizer.h"
 #include "speech/wav_file.h"
@@ -23,14 +24,13 @@ constexpr std::string_view kUsage =
     "  --lexicon DIR      the dictionary the script's emblems are checked against\n"
     "  --allow-path DIR   let the script read under DIR too (repeatable; by default only under\n"
     "                     its own folder, its dictionary and mien's data)\n"
-    "  --voices           list the installed voices and exit\n";
+    "  --voices           list the installed voices and exit\n"
+    "  --no-clobber       refuse to replace an existing output file\n";
 
 const std::vector<OptionSpec>& options() {
-    static const std::vector<OptionSpec> specs = {{"--output", true, "-o"},
-                                                  {"--rate", true},
-                                                  {"--lexicon", true},
-                                                  {"--voices", false},
-                                                  kAllowPathOption};
+    static const std::vector<OptionSpec> specs = {{"--output", true, "-o"}, {"--rate", true},
+                                                  {"--lexicon", true},      {"--voices", false},
+                                                  kAllowPathOption,         kNoClobberOption};
     return specs;
 }
 
@@ -88,7 +88,8 @@ int run_speak(VerbContext& context) {
                     << "' has no audio: its @timing times it, but no @audio gives the sound\n";
         return kExitInputErrors;
     }
-    if (!write_wav(output, {speech.sample_rate, speech.samples}, error)) {
+    if (!write_wav(output, {speech.sample_rate, speech.samples}, error,
+                   read_output_options(*args))) {
         context.err << "mien speak: " << error << '\n';
         return kExitIo;
     }

@@ -23,7 +23,8 @@ void append_bytes(void* context, void* data, int size) {
 
 }  // namespace
 
-bool write_png(const Image& image, const std::string& path, std::string& error) {
+bool write_png(const Image& image, const std::string& path, std::string& error,
+               const OutputOptions& options) {
     if (image.empty() ||
         image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
         error = "the image is empty or its size does not match its pixels";
@@ -36,14 +37,9 @@ bool write_png(const Image& image, const std::string& path, std::string& error) 
         error = "PNG encoding failed";
         return false;
     }
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    if (!out) {
-        error = std::string("cannot create the file: ") + std::strerror(errno);
-        return false;
-    }
-    out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
-    if (!out) {
-        error = "writing the file failed";
+    const std::string_view bytes(reinterpret_cast<const char*>(png.data()), png.size());
+    if (auto failure = write_file_atomically(path, bytes, options)) {
+        error = *failure;
         return false;
     }
     return true;

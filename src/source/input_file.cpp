@@ -1,5 +1,7 @@
 #include "source/input_file.h"
 
+#include "files/run_inputs.h"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -96,6 +98,7 @@ std::optional<std::string> read_input_file(const std::string& path, InputLimit l
         error = not_regular(opened.st_mode);
         return std::nullopt;
     }
+    remember_input(file.fd);  // no output of this run may replace it (files/run_inputs.h)
     const auto size = static_cast<std::size_t>(opened.st_size);
     if (size > limit.bytes) {
         error = too_large(size, limit);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+
 namespace mien {
 
 SourceFile::SourceFile(std::string path, std::string text)

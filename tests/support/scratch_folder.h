@@ -5,9 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace mien::test {
 
@@ -21,6 +24,15 @@ class ScratchFolder {
         path_ = std::filesystem::temp_directory_path() /
                 ("mien-" + std::string(test->test_suite_name()) + "-" + test->name() + "-" +
                  std::to_string(::getpid()));
+        std::filesystem::remove_all(path_);
+        std::filesystem::create_directories(path_);
+    }
+    // A folder named after NAME rather than the running test (several in one test).
+    explicit ScratchFolder(const std::string& name) {
+        static int counter = 0;
+        path_ = std::filesystem::temp_directory_path() /
+                ("mien-" + name + "-test-" + std::to_string(::getpid()) + "-" +
+                 std::to_string(counter++));
         std::filesystem::remove_all(path_);
         std::filesystem::create_directories(path_);
     }
@@ -60,8 +72,34 @@ class ScratchFolder {
         return file.string();
     }
 
+    // The names in the folder, sorted (hidden ones included: temporary files start with '.').
+    std::vector<std::string> names() const {
+        std::vector<std::string> all;
+        for (const auto& entry : std::filesystem::directory_iterator(path_))
+            all.push_back(entry.path().filename().string());
+        std::sort(all.begin(), all.end());
+        return all;
+    }
+
   private:
     std::filesystem::path path_;
 };
 
 }  // namespace mien::test
+
+namespace mien {
+
+using test::ScratchFolder;
+
+inline std::string file_text(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    return buffer.str();
+}
+
+inline void put_file(const std::string& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary) << text;
+}
+
+}  // namespace mien
