@@ -151,7 +151,7 @@ TEST(AnimationFile, ADurationOverADayIsAnError) {
 TEST(AnimationFile, ATinyNumberIsZero) {
     EXPECT_EQ(first_error("{\nFEM Animation File\nTRACK01\n{\nEXP Smile\nLENGTH 0." +
                           std::string(400, '0') + "1\n}\n}")
-                  .substr(0, 47),
+                  .substr(0, 48),
               "bad.anim:6:8: error: LENGTH 0 would play nothing");
 }
 

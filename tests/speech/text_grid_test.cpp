@@ -162,10 +162,10 @@ TEST(TextGrid, ACountTheFileCannotHoldIsALocatedError) {
     const std::string many_tiers =
         "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n0\n2\n<exists>\n"
         "99999999999999999999\n";
-    EXPECT_NE(first_diagnostic(many_tiers)
-                  .find("for the number of tiers, but the rest of it "
-                        "holds at most 0"),
-              std::string::npos);
+    EXPECT_NE(
+        first_diagnostic(many_tiers).find("for the number of tiers, but only 0 values follow"),
+        std::string::npos)
+        << first_diagnostic(many_tiers);
 }
 
 TEST(TextGrid, CrOnlyLineEndsAreLines) {
