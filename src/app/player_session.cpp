@@ -281,9 +281,12 @@ PlayerSession::SavedEntry PlayerSession::save_entry_from_frame(const AuFrame& fr
                         .string();
     }
     const std::string path = (std::filesystem::path(directory) / (name + ".exp")).string();
-    if (std::filesystem::exists(path)) {
+    std::error_code unknown;
+    if (std::filesystem::exists(path, unknown)) {
         return {{}, "an entry file '" + path + "' exists already; choose another name"};
     }
+    if (unknown)
+        return {{}, "cannot save '" + path + "': " + unknown.message()};
     if (current_ && current_->lexicon && current_->lexicon->lexicon.find(name)) {
         return {{}, "the dictionary has an entry named '" + name + "' already"};
     }

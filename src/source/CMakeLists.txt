@@ -3,6 +3,7 @@ add_library(mien_source STATIC
   diagnostic.cpp
   input_file.cpp
   line_words.cpp
+  path_policy.cpp
   source_file.cpp
   utf16.cpp
   utf8.cpp
