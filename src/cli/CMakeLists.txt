@@ -14,6 +14,7 @@ add_library(mien_cli STATIC
   verb_play.cpp
   verb_pose.cpp
   verb_render.cpp
+  verb_rig.cpp
   verb_speak.cpp
   verb_tracks.cpp
   verb_version.cpp

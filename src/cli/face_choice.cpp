@@ -99,6 +99,7 @@ std::optional<ChosenFace> choose_face(const Arguments& args, VerbContext& contex
     }
     chosen.model = std::move(*import.model);
     chosen.name = *face;
+    chosen.metres_per_unit = import.report.metres_per_unit;
     context.out << "face: " << *face << ": " << chosen.model.parts.size() << " parts, "
                 << chosen.model.triangle_count()
                 << " triangles, 1 unit = " << import.report.metres_per_unit << " m ("

@@ -19,9 +19,10 @@ namespace mien::cli {
 
 struct ChosenFace {
     FaceModel model;
-    std::optional<FaceRig> rig;  // nullopt: no landmarks, the face stays at rest
-    std::string name;            // "mien's default head" or the file
-    std::string lacking;         // what the rig cannot move on it: "eyeballs, teeth"
+    std::optional<FaceRig> rig;    // nullopt: no landmarks, the face stays at rest
+    std::string name;              // "mien's default head" or the file
+    std::string lacking;           // what the rig cannot move on it: "eyeballs, teeth"
+    float metres_per_unit = 1.0f;  // of the model's file (1 for the default head)
 
     // The face showing `frame` (at rest without a rig). `pose` is reused between calls.
     void pose_for(const AuFrame& frame, Pose& pose) const;

@@ -13,6 +13,7 @@ const Verb& lexicon_verb();
 const Verb& play_verb();
 const Verb& pose_verb();
 const Verb& render_verb();
+const Verb& rig_verb();
 const Verb& speak_verb();
 const Verb& tracks_verb();
 const Verb& version_verb();

@@ -9,20 +9,28 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${MIEN_DEFAULT_RI
 
 add_library(mien_face STATIC
   default_head.cpp
+  displacement_target.cpp
   face_model.cpp
   face_rig.cpp
   head_sculpt.cpp
   landmarks.cpp
   landmark_fit.cpp
+  marker_file.cpp
   model_import.cpp
   point_grid.cpp
   rig_data.cpp
+  rig_fit.cpp
+  rig_fit_report.cpp
+  rig_writer.cpp
+  sculpted_shapes.cpp
+  shape_mapping.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/default_rig_text.cpp
 )
 target_include_directories(mien_face PUBLIC ${MIEN_SOURCE_ROOT}/src)
 target_link_libraries(mien_face PUBLIC mien_facs mien_source glm::glm PRIVATE mien_warnings)
 # Model import (--face FILE): Assimp stays inside model_import.cpp.
 target_link_libraries(mien_face PRIVATE assimp::assimp)
-# The landmark fit (landmark_fit.cpp) solves with Ceres; nothing else in mien sees it.
+# The landmark fit (landmark_fit.cpp) and the rig fit (rig_fit.cpp) solve with Ceres; nothing
+# else in mien sees it.
 find_package(Ceres REQUIRED)
 target_link_libraries(mien_face PRIVATE Ceres::ceres)

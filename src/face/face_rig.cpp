@@ -391,8 +391,8 @@ FrameMotions frame_motions(const FaceRig& rig, const AuFrame& frame) {
     }
     for (int e = 0; e < 2; ++e) {
         // Several closing AUs together still only close the eye once.
-        m.upper_closure[e] = std::clamp(m.upper_closure[e], -0.6f, 1.0f);
-        m.lower_closure[e] = std::clamp(m.lower_closure[e], -0.3f, 1.0f);
+        m.upper_closure[e] = std::clamp(m.upper_closure[e], kUpperClosureMin, kUpperClosureMax);
+        m.lower_closure[e] = std::clamp(m.lower_closure[e], kLowerClosureMin, kLowerClosureMax);
     }
     for (const EyeMotion& e : rig.data.eyes) {
         const float t = intensity(frame, au_slot(e.au), RigSide::both);
@@ -473,7 +473,7 @@ void apply_motions(const FaceRig& rig, const FrameMotions& m, Pose& out, JawPass
                                         : m.lower_closure[static_cast<std::size_t>(e)];
             if (closure == 0.0f)
                 continue;
-            const float lift = upper ? 0.04f * std::max(0.0f, closure) : 0.0f;
+            const float lift = upper ? kUpperLidLift * std::max(0.0f, closure) : 0.0f;
             lid_pass(e, upper == 1, [&](vec3& p, float angle, float weight) {
                 const float a = closure * angle;
                 // Rodrigues' rotation about `axis` through c.
@@ -630,6 +630,33 @@ FaceRig FaceRig::build(const FaceModel& model, const FaceLandmarks& landmarks,
         }
     }
     return rig;
+}
+
+RigPointWeights rig_point_weights(const FaceRig& rig, glm::vec3 v, PartKind kind) {
+    RigPointWeights w;
+    const float above = above_mouth(v, rig.frame_landmarks);
+    w.mask[static_cast<std::size_t>(RigMask::all)] = 1.0f;
+    w.mask[static_cast<std::size_t>(RigMask::above_mouth)] = above;
+    w.mask[static_cast<std::size_t>(RigMask::below_mouth)] = 1.0f - above;
+    w.jaw = jaw_weight(kind, v, rig.frame_landmarks);
+    w.neck = neck_weight(kind, v, rig.frame_landmarks);
+    for (int e = 0; e < 2; ++e) {
+        const LidGeometry lid(rig.frame_landmarks, e == 0,
+                              &rig.eyes[static_cast<std::size_t>(e)].margins);
+        for (int k = 0; k < 2; ++k) {
+            RigPointWeights::Lid& l =
+                w.lids[static_cast<std::size_t>(e)][static_cast<std::size_t>(k)];
+            lid.lid(v, k == 0, l.angle, l.weight);
+            if (l.weight <= 0.0f)
+                l = {};
+            const auto mask =
+                static_cast<std::size_t>(k == 0 ? RigMask::upper_lids : RigMask::lower_lids);
+            w.mask[mask] = std::max(w.mask[mask], std::max(0.0f, l.weight));
+            if (kind != PartKind::skin)
+                l = {};
+        }
+    }
+    return w;
 }
 
 Pose make_pose(const FaceRig& rig) {

@@ -83,6 +83,31 @@ struct FaceRig {
                          const RigData& data);
 };
 
+// Limits of the lid closure all AUs together may ask for (several closing AUs still close the eye
+// once), and the lift of a closing upper lid (a share of its distance from the eye centre at
+// closure 1, scaled by the point's lid weight) so that it rides over the lower one.
+inline constexpr float kUpperClosureMin = -0.6f, kUpperClosureMax = 1.0f;
+inline constexpr float kLowerClosureMin = -0.3f, kLowerClosureMax = 1.0f;
+inline constexpr float kUpperLidLift = 0.04f;
+
+// What the rig's non-linear stages and masks make of one point of the head (face units), as
+// FaceRig::build computes them for its vertices: for evaluating the rig at points that are not
+// vertices (markers) and for fitting it (face/rig_fit.h).
+struct RigPointWeights {
+    std::array<float, 5> mask{};  // by RigMask: all, above_mouth, below_mouth, upper/lower lids
+    float jaw = 0.0f;             // the jaw's share
+    float neck = 1.0f;            // the head's share for head AUs
+    struct Lid {
+        float angle = 0.0f;   // radians at closure 1 (+ moves the point down)
+        float weight = 0.0f;  // 0: not on this lid
+    };
+    std::array<std::array<Lid, 2>, 2> lids{};  // [eye: 0 left, 1 right][0 upper, 1 lower]
+};
+
+// The weights at `frame_point` (face units) of a point of a part of `kind`. Lids move the skin
+// only; linear terms use the masks.
+RigPointWeights rig_point_weights(const FaceRig& rig, glm::vec3 frame_point, PartKind kind);
+
 // Which intensity drives a motion of an AU on a side (both = the larger).
 float intensity(const AuFrame& frame, int slot, RigSide side);
 

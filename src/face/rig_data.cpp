@@ -298,9 +298,12 @@ class Parser {
                                  ") is bilateral only: write 'both' or 'mirror'");
             return;
         }
+        t.mirrored = mirror;
         result_.data.terms.push_back(t);
         if (mirror) {
             LinearTerm right = mirror_term(t);
+            right.mirrored = false;
+            right.mirror_copy = true;
             right.side = info->can_be_unilateral ? RigSide::right : RigSide::both;
             if (!info->can_be_unilateral)
                 result_.data.terms.back().side = RigSide::both;
@@ -310,11 +313,11 @@ class Parser {
 
     void motion(std::string_view kind, int au) {
         std::size_t i = 2;
-        JawMotion jaw{au};
-        LidMotion lid{au};
-        EyeMotion eye{au};
-        HeadMotion head{au};
-        TongueMotion tongue{au};
+        JawMotion jaw{au, line_};
+        LidMotion lid{au, line_};
+        EyeMotion eye{au, line_};
+        HeadMotion head{au, line_};
+        TongueMotion tongue{au, line_};
         std::vector<std::string> keys;
         if (kind == "jaw")
             keys = {"rotate", "translate"};

@@ -43,32 +43,41 @@ struct LinearTerm {
     RigMask mask = RigMask::all;
     PartKind part = PartKind::skin;
     int line = 0;  // where it was written, for messages
+    // Written `mirror`: this is the left term, and the next one in RigData::terms is its mirror
+    // image (mirror_copy), made by the parser. A writer prints the pair as one `mirror` line.
+    bool mirrored = false;
+    bool mirror_copy = false;
 };
 
 // Non-linear AUs: the seed's generic Δ(v) = ψ(v, φ(v), τ), one motion per AU per unit intensity.
 struct JawMotion {
     int au = 0;
+    int line = 0;                 // where it was written (0: made by a program)
     float rotation = 0.0f;        // radians about the jaw axis (face X), positive opens
     glm::vec3 translation{0.0f};  // face units (for AU30: toward the subject's left)
 };
 struct LidMotion {
     int au = 0;
+    int line = 0;
     float upper = 0.0f;  // closure of the upper lid: 1 meets the lower lid, negative opens wider
     float lower = 0.0f;  // closure of the lower lid: 1 meets the upper lid
 };
 struct EyeMotion {
     int au = 0;
+    int line = 0;
     float yaw = 0.0f;    // radians, positive toward the subject's left
     float pitch = 0.0f;  // radians, positive up
 };
 struct HeadMotion {
     int au = 0;
+    int line = 0;
     float yaw = 0.0f, pitch = 0.0f,
           roll = 0.0f;            // radians: left, up, tilt toward the left shoulder
     glm::vec3 translation{0.0f};  // face units
 };
 struct TongueMotion {
     int au = 0;
+    int line = 0;
     glm::vec3 translation{0.0f};  // face units
     float jaw_opening = 0.0f;     // radians of jaw rotation that come with it
 };
