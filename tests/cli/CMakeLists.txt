@@ -1,5 +1,5 @@
 mien_add_tests(mien_cli_tests
-  SOURCES arguments_test.cpp au_gallery_test.cpp verbs_test.cpp
+  SOURCES arguments_test.cpp au_gallery_test.cpp verb_rig_test.cpp verbs_test.cpp
   LIBS mien_cli)
 
 # `mien render` needs the renderer, which only exists with the player.
