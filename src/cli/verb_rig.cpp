@@ -23,6 +23,7 @@
 #include "face/sculpted_shapes.h"
 #include "face/shape_mapping.h"
 #include "facs/action_unit.h"
+#include "source/limits.h"
 
 #if MIEN_HAVE_GRAPHICS
 #include "render/camera.h"
@@ -176,7 +177,7 @@ int run_fit(VerbContext& context, const Arguments& args) {
     if (const auto path = args.value("--rig")) {
         start = load_rig_data(*path);
         std::string error;
-        if (const SourceFilePtr source = read_source_file(*path, error))
+        if (const SourceFilePtr source = read_source_file(*path, input_limits::kRig, error))
             start_text = std::string(source->text());
     }
     context.err << format_diagnostics(start.diagnostics, {context.colour, true});

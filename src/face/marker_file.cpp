@@ -6,10 +6,14 @@
 
 #include "facs/action_unit.h"
 #include "source/closest_names.h"
+#include "source/limits.h"
 #include "source/line_words.h"
 
 namespace mien {
 namespace {
+
+// docs/limits.md says why.
+constexpr InputLimit kMarkers{16 * input_limits::kMiB, "a marker file"};
 
 bool parse_float(std::string_view text, float& value) {
     const char* first = text.data();
@@ -123,7 +127,7 @@ MarkerFileResult parse_marker_file(const SourceFilePtr& source) {
 
 MarkerFileResult load_marker_file(const std::string& path) {
     std::string error;
-    SourceFilePtr source = read_source_file(path, error);
+    SourceFilePtr source = read_source_file(path, kMarkers, error);
     if (!source) {
         MarkerFileResult result;
         Diagnostic d;

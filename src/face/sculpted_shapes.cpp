@@ -7,10 +7,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "source/input_file.h"
+#include "source/limits.h"
 #include "source/line_words.h"
 
 namespace mien {
 namespace {
+
+// docs/limits.md says why.
+constexpr InputLimit kSculptedShape{64 * input_limits::kMiB, "a sculpted shape"};
 
 bool parse_float(std::string_view text, float& value) {
     const char* first = text.data();
@@ -25,7 +30,7 @@ bool parse_float(std::string_view text, float& value) {
 bool read_shape(const std::string& path, std::size_t vertex_count, float metres_per_unit,
                 std::vector<SculptedShapes::Delta>& out, std::vector<Diagnostic>& diagnostics) {
     std::string error;
-    const SourceFilePtr source = read_source_file(path, error);
+    const SourceFilePtr source = read_source_file(path, kSculptedShape, error);
     if (!source) {
         Diagnostic d;
         d.message = "cannot read shape '" + path + "': " + error;
@@ -94,9 +99,12 @@ SculptedShapesLoad load_sculpted_shapes(const std::string& neutral_obj,
         load.diagnostics.push_back(d);
         return load;
     };
-    std::ifstream in(neutral_obj);
-    if (!in)
-        return fail("cannot read the neutral mesh '" + neutral_obj + "'");
+    std::string read_error;
+    const std::optional<std::string> obj =
+        read_input_file(neutral_obj, input_limits::kModel, read_error);
+    if (!obj)
+        return fail("cannot read the neutral mesh '" + neutral_obj + "': " + read_error);
+    std::istringstream in(*obj);
     SculptedShapes shapes;
     shapes.neutral_path = neutral_obj;
     shapes.directory = directory;

@@ -7,10 +7,14 @@
 
 #include "facs/action_unit.h"
 #include "source/closest_names.h"
+#include "source/limits.h"
 #include "source/line_words.h"
 
 namespace mien {
 namespace {
+
+// docs/limits.md says why.
+constexpr InputLimit kShapeMapping{1 * input_limits::kMiB, "a shape mapping"};
 
 bool parse_number(std::string_view text, float& value) {
     const char* first = text.data();
@@ -220,7 +224,7 @@ ShapeMappingResult parse_shape_mapping(const SourceFilePtr& source) {
 
 ShapeMappingResult load_shape_mapping(const std::string& path) {
     std::string error;
-    SourceFilePtr source = read_source_file(path, error);
+    SourceFilePtr source = read_source_file(path, kShapeMapping, error);
     if (!source) {
         ShapeMappingResult result;
         Diagnostic d;
