@@ -255,9 +255,12 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
                 out << "mien play: no sound (" << why_silent
                     << "); the face plays on its own clock\n";
             renderer->upload(session.model());
+            renderer->set_wrinkles(options.wrinkles);
             std::unique_ptr<Renderer> motion_renderer;
             if (session.motion_model()) {
                 motion_renderer = Renderer::create(diagnostics);
+                if (motion_renderer)
+                    motion_renderer->set_wrinkles(options.wrinkles);
                 if (motion_renderer)
                     motion_renderer->upload(*session.motion_model());
             }

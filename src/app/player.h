@@ -27,6 +27,8 @@ struct PlayerOptions {
     bool screenshot_after_change = false;
     // For measurements: exit after this many frames and print the frame-time statistics.
     std::optional<int> frame_limit;
+    // --no-wrinkles: the skin drawn smooth, whatever the AUs (to measure what wrinkles cost).
+    bool wrinkles = true;
 };
 
 // Opens the window and plays until it is closed. Returns a process exit code (cli/verb.h): 0, or

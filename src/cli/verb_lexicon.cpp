@@ -50,12 +50,13 @@ constexpr std::string_view kUsage =
     "  check    validates every entry of DIR (default: the dictionary) and the whole (unique\n"
     "           names, aliases and symbols); prints the diagnostics and a summary. --json prints\n"
     "           the diagnostics as JSON instead. Exit status 1 when there are errors.\n"
-    "  render   renders the picture of every entry (or of the NAMEs given): the entry's apex on\n"
+    "  render   renders the pictures of every entry (or of the NAMEs given): the entry's apex on\n"
     "           mien's default head, without a display. Each picture goes to the entry's\n"
     "           PICTURE path, by default docs/images/lexicon/NAME.png beside the dictionary\n"
-    "           folder; --out DIR writes them all to DIR/NAME.png instead. --size WxH (default\n"
-    "           200x200) and --view VIEW (front, 3q-left, 3q-right, profile-left, profile-right;\n"
-    "           default front) as for 'mien pose'. Progress goes to stderr. --face FILE (with\n"
+    "           folder, and a three-quarter one (the subject's left) beside it as NAME-3q.png;\n"
+    "           --out DIR writes them all to DIR instead. --size WxH (default 200x200); --view\n"
+    "           VIEW (front, 3q-left, 3q-right, profile-left, profile-right) renders only that\n"
+    "           view, as NAME.png. Progress goes to stderr. --face FILE (with\n"
     "           --landmarks, --save-landmarks as for 'mien pose') renders another head; it\n"
     "           needs --out DIR, so that the dictionary's own pictures stay mien's head's.\n";
 
@@ -229,16 +230,30 @@ std::string shown_path(const fs::path& path) {
     return relative.native().starts_with("../..") ? path.string() : relative.string();
 }
 
-// The picture of an entry as an image link from the docs/ folder; while it does not exist yet,
-// a note to render it.
+// The three-quarter picture beside an entry's picture: NAME-3q.png for NAME.png.
+fs::path three_quarter_path(const fs::path& picture) {
+    fs::path p = picture;
+    p.replace_filename(picture.stem().string() + "-3q" + picture.extension().string());
+    return p;
+}
+
+// The pictures of an entry (front, and three-quarter when there is one) as image links from the
+// docs/ folder; while the front one does not exist yet, a note to render it.
 std::string picture_cell(const LexiconEntry& e, const std::string& lexicon_folder) {
     const fs::path picture = picture_path(e, lexicon_folder);
-    const std::string link =
-        picture.lexically_relative(docs_folder(lexicon_folder)).generic_string();
+    const auto link = [&](const fs::path& p) {
+        return p.lexically_relative(docs_folder(lexicon_folder)).generic_string();
+    };
     std::error_code error;
     if (!fs::exists(picture, error))
-        return "`" + link + "` (not rendered yet)";
-    return "<img src=\"" + link + "\" width=\"160\" alt=\"" + e.name + "\">";
+        return "`" + link(picture) + "` (not rendered yet)";
+    std::string cell = "<img src=\"" + link(picture) + "\" width=\"160\" alt=\"" + e.name + "\">";
+    const fs::path side = three_quarter_path(picture);
+    if (fs::exists(side, error)) {
+        cell += "<img src=\"" + link(side) + "\" width=\"160\" alt=\"" + e.name +
+                " from three-quarters\">";
+    }
+    return cell;
 }
 
 // The action units of an entry: its FACS code, then one line per AU with its FACS name.
@@ -267,10 +282,11 @@ void print_markdown(const Lexicon& lexicon, const std::string& folder, std::ostr
            "action units and picture; [lexicon-format.md](lexicon-format.md) describes the entry\n"
            "files, [au-gallery.md](au-gallery.md) shows each action unit alone.\n\n"
            "This page and its pictures are generated: edit the entry files, then run\n\n"
-           "    mien lexicon render                          # docs/images/lexicon/NAME.png\n"
+           "    mien lexicon render                # docs/images/lexicon/NAME.png, NAME-3q.png\n"
            "    mien lexicon list --markdown > docs/lexicon.md\n\n"
-           "The pictures are 200x200 stills from the front, lit by the studio lights of\n"
-           "[rendering.md](rendering.md); `mien pose NAME` renders a larger one.\n"
+           "The pictures are 200x200 stills from the front and from three-quarters (the\n"
+           "subject's left), lit by the studio lights of [rendering.md](rendering.md);\n"
+           "`mien pose NAME` renders a larger one.\n"
            "The FACS codes use the intensity letters A-E (15/30/55/85/100 %; no letter: 100 %),\n"
            "`@n` for other percentages, and L/R for one side of the face (the subject's: on the\n"
            "right of a picture for L).\n\n"
@@ -436,9 +452,14 @@ int run_render(const Arguments& args, const std::string& directory, VerbContext&
     (void)directory;
     return kExitUnavailable;
 #else
+    // Without --view, each entry from the front (NAME.png) and from three-quarters (NAME-3q.png):
+    // some expressions read only from one of them.
     ViewPreset view = ViewPreset::front;
     if (!read_view_option(args, context, "lexicon render", view))
         return kExitUsage;
+    std::vector<ViewPreset> views{view};
+    if (!args.has("--view"))
+        views.push_back(ViewPreset::three_quarter_left);
     const auto loaded = load(directory, context);
     if (!loaded)
         return kExitIo;
@@ -476,39 +497,47 @@ int run_render(const Arguments& args, const std::string& directory, VerbContext&
     StillOptions options;
     options.width = picture_width;
     options.height = picture_height;
-    options.view = view;
-
-    const Camera camera = frame_view(portrait_bounds(*stills, view), view,
-                                     float(options.width) / float(options.height), 0.04f);
 
     std::uintmax_t bytes = 0;
+    std::size_t written = 0;
     const int width = static_cast<int>(std::to_string(entries.size()).size());
     for (std::size_t i = 0; i < entries.size(); ++i) {
         const LexiconEntry& e = *entries[i];
-        const fs::path path =
+        const fs::path front =
             out_folder ? fs::path(*out_folder) / (e.name + ".png") : picture_path(e, directory);
-        char counter[32];
-        std::snprintf(counter, sizeof counter, "[%*zu/%zu] ", width, i + 1, entries.size());
-        context.err << counter << e.name << " -> " << shown_path(path) << '\n' << std::flush;
-        std::error_code error;
-        fs::create_directories(path.parent_path(), error);
-        const Image image = stills->render(frame_from_activations(e.aus), options, camera);
-        if (image.empty()) {
-            context.err << "mien lexicon render: the OpenGL driver cannot make a " << options.width
-                        << "x" << options.height << " picture; try a smaller --size\n";
-            return kExitUnavailable;
+        for (const ViewPreset shown : views) {
+            const fs::path path = shown == view ? front : three_quarter_path(front);
+            options.view = shown;
+            const Camera camera = frame_view(portrait_bounds(*stills, shown), shown,
+                                             float(options.width) / float(options.height), 0.04f);
+            char counter[32];
+            std::snprintf(counter, sizeof counter, "[%*zu/%zu] ", width, i + 1, entries.size());
+            context.err << counter << e.name << " -> " << shown_path(path) << '\n' << std::flush;
+            std::error_code error;
+            fs::create_directories(path.parent_path(), error);
+            const Image image = stills->render(frame_from_activations(e.aus), options, camera);
+            if (image.empty()) {
+                context.err << "mien lexicon render: the OpenGL driver cannot make a "
+                            << options.width << "x" << options.height
+                            << " picture; try a smaller --size\n";
+                return kExitUnavailable;
+            }
+            std::string write_error;
+            if (!write_png(image, path.string(), write_error)) {
+                context.err << "mien lexicon render: cannot write '" << shown_path(path)
+                            << "': " << write_error << '\n';
+                return kExitIo;
+            }
+            bytes += fs::file_size(path, error);
+            ++written;
         }
-        std::string write_error;
-        if (!write_png(image, path.string(), write_error)) {
-            context.err << "mien lexicon render: cannot write '" << shown_path(path)
-                        << "': " << write_error << '\n';
-            return kExitIo;
-        }
-        bytes += fs::file_size(path, error);
     }
-    context.out << "wrote " << entries.size() << (entries.size() == 1 ? " picture" : " pictures")
-                << " (" << options.width << "x" << options.height << ", " << view_preset_name(view)
-                << ", " << (bytes + 512) / 1024 << " KiB)\n";
+    std::string view_names;
+    for (const ViewPreset shown : views)
+        view_names += (view_names.empty() ? "" : " and ") + std::string(view_preset_name(shown));
+    context.out << "wrote " << written << (written == 1 ? " picture" : " pictures") << " ("
+                << options.width << "x" << options.height << ", " << view_names << ", "
+                << (bytes + 512) / 1024 << " KiB)\n";
     return kExitOk;
 #endif
 }

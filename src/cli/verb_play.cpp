@@ -14,7 +14,7 @@ namespace {
 
 constexpr std::string_view kUsage =
     "usage: mien play SCRIPT [--size WxH] [--screenshot OUT.png --at TIME [--after-change]]\n"
-    "                 [--frames N] [--lexicon DIR] [--idle on|off] [--rate WPM]\n"
+    "                 [--frames N] [--lexicon DIR] [--idle on|off] [--rate WPM] [--no-wrinkles]\n"
     "                 [--face FILE] [--landmarks FILE] [--save-landmarks FILE]\n\n"
     "Opens a window in which the face performs SCRIPT (a .mien script or a .anim animation).\n"
     "Edit the script in the window or on disk: the face follows within a fraction of a second.\n"
@@ -27,6 +27,7 @@ constexpr std::string_view kUsage =
     "  --lexicon DIR       the dictionary to use (default: the script's @lexicon, else mien's)\n"
     "  --idle on|off       idle life (blinks, drift) regardless of the script's @idle\n"
     "  --rate WPM          speaking rate regardless of the script's @rate\n"
+    "  --no-wrinkles       draw the skin smooth (to compare the cost of the AUs' wrinkles)\n"
     "%FACE%\n";
 
 // The usage with the face options every rendering verb shares.
@@ -40,7 +41,7 @@ const std::vector<OptionSpec>& options() {
         {"--size", true},      {"--screenshot", true},     {"--at", true},
         {"--frames", true},    {"--after-change"},         {"--lexicon", true},
         {"--idle", true},      {"--rate", true},           {"--face", true},
-        {"--landmarks", true}, {"--save-landmarks", true},
+        {"--landmarks", true}, {"--save-landmarks", true}, {"--no-wrinkles"},
     };
     return specs;
 }
@@ -67,6 +68,7 @@ int run_play(VerbContext& context) {
         return kExitUsage;
     }
     player.screenshot_path = args->value("--screenshot");
+    player.wrinkles = !args->has("--no-wrinkles");
     player.screenshot_after_change = args->has("--after-change");
     if (player.screenshot_after_change && !player.screenshot_path) {
         context.err << "mien play: --after-change goes with --screenshot\n";

@@ -33,7 +33,7 @@ namespace {
 constexpr std::string_view kUsage =
     "usage: mien pose CODE|NAME [-o OUT.png] [--view VIEW] [--size WxH] [--face FILE]\n"
     "                 [--landmarks FILE] [--save-landmarks FILE] [--samples N]\n"
-    "                 [--supersample N]\n\n"
+    "                 [--supersample N] [--no-wrinkles]\n\n"
     "Renders a still of the face showing an expression, without a display (offscreen EGL).\n"
     "CODE is a FACS code (6+12, 1+2+5B+26, R12A); NAME is a dictionary entry (smile) or one of\n"
     "its symbols. 'neutral' shows the face at rest.\n\n"
@@ -49,13 +49,14 @@ constexpr std::string_view kUsage =
     "  --landmarks FILE    the sidecar to read instead (name x y z per line, docs/face.md)\n"
     "  --save-landmarks FILE  write the landmarks used, in the sidecar format\n"
     "  --samples N         MSAA samples per pixel (default 4)\n"
-    "  --supersample N     draw N times larger and filter down, 1-4 (default 2)\n";
+    "  --supersample N     draw N times larger and filter down, 1-4 (default 2)\n"
+    "  --no-wrinkles       draw the skin smooth, without the AUs' wrinkles\n";
 
 const std::vector<OptionSpec>& options() {
     static const std::vector<OptionSpec> specs = {
         {"--output", true, "-o"}, {"--view", true},           {"--size", true},
         {"--face", true},         {"--samples", true},        {"--supersample", true},
-        {"--landmarks", true},    {"--save-landmarks", true},
+        {"--landmarks", true},    {"--save-landmarks", true}, {"--no-wrinkles"},
     };
     return specs;
 }
@@ -163,6 +164,7 @@ int run_pose(VerbContext& context) {
         return kExitUnavailable;
     }
     renderer->set_model(*model);
+    renderer->renderer().set_wrinkles(!args->has("--no-wrinkles"));
     renderer->set_pose(pose);
     StillOptions still;
     still.width = width;

@@ -36,7 +36,8 @@ namespace {
 constexpr std::string_view kUsage =
     "usage: mien render SCRIPT [-o OUT.mp4] [--fps N] [--size WxH] [--from T] [--to T]\n"
     "                   [--view VIEW] [--samples N] [--preset P] [--quality CRF] [--no-audio]\n"
-    "                   [--lexicon DIR] [--idle on|off] [--rate WPM] [--no-speech]\n"
+    "                   [--best] [--no-wrinkles] [--lexicon DIR] [--idle on|off]\n"
+    "                   [--rate WPM] [--no-speech]\n"
     "                   [--face FILE] [--landmarks FILE] [--save-landmarks FILE]\n\n"
     "Renders the performance of SCRIPT (a .mien script or a .anim animation) without a display\n"
     "and encodes it with ffmpeg, with the speech as its sound track.\n\n"
@@ -52,6 +53,7 @@ constexpr std::string_view kUsage =
     "                      veryfast makes files about 4x smaller, 10 % slower)\n"
     "  --quality CRF       constant rate factor, 0 (lossless) to 51 (default 20)\n"
     "  --best              the soft shadows of stills (slower; default: the player's)\n"
+    "  --no-wrinkles       draw the skin smooth (to compare the cost of the AUs' wrinkles)\n"
     "  --no-audio          leave the sound track out\n"
     "  --lexicon DIR       the dictionary to use (default: the script's @lexicon, else mien's)\n"
     "  --idle on|off       idle life (blinks, drift) regardless of the script's @idle\n"
@@ -85,6 +87,7 @@ const std::vector<OptionSpec>& options() {
         {"--no-speech"},
         {"--stats"},
         {"--best"},
+        {"--no-wrinkles"},
         {"--face", true},
         {"--landmarks", true},
         {"--save-landmarks", true},
@@ -141,6 +144,7 @@ struct RenderRequest {
     bool audio = true;
     bool stats = false;
     bool best = false;
+    bool wrinkles = true;
     PerformanceFileOptions performance;
 };
 
@@ -207,6 +211,7 @@ bool read_request(const Arguments& args, RenderRequest& request, std::ostream& e
     request.audio = !args.has("--no-audio");
     request.stats = args.has("--stats");
     request.best = args.has("--best");
+    request.wrinkles = !args.has("--no-wrinkles");
     if (args.has("--no-speech"))
         request.performance.speech = false;
     for (const char* name : {"lexicon", "idle", "rate"}) {
@@ -376,6 +381,7 @@ int render_performance(const RenderRequest& request, const Arguments& args, View
     renderer->set_model(face->model);
     if (face->caster)
         renderer->renderer().set_shadow_caster(&*face->caster);
+    renderer->renderer().set_wrinkles(request.wrinkles);
     renderer->renderer().set_quality(request.best ? RenderQuality::still()
                                                   : RenderQuality::motion());
     // One camera for the whole video, framed on the head at rest, so that head movements show

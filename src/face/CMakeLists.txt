@@ -6,6 +6,11 @@ set(MIEN_DEFAULT_RIG ${MIEN_SOURCE_ROOT}/assets/rig/default_rig.txt)
 file(READ ${MIEN_DEFAULT_RIG} MIEN_DEFAULT_RIG_TEXT)
 configure_file(default_rig_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_rig_text.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${MIEN_DEFAULT_RIG})
+# So are the wrinkles the AUs make.
+set(MIEN_DEFAULT_WRINKLES ${MIEN_SOURCE_ROOT}/assets/face/wrinkles.txt)
+file(READ ${MIEN_DEFAULT_WRINKLES} MIEN_DEFAULT_WRINKLE_TEXT)
+configure_file(default_wrinkle_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_wrinkle_text.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${MIEN_DEFAULT_WRINKLES})
 
 add_library(mien_face STATIC
   default_head.cpp
@@ -17,7 +22,9 @@ add_library(mien_face STATIC
   model_import.cpp
   point_grid.cpp
   rig_data.cpp
+  wrinkles.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/default_rig_text.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/default_wrinkle_text.cpp
 )
 target_include_directories(mien_face PUBLIC ${MIEN_SOURCE_ROOT}/src)
 target_link_libraries(mien_face PUBLIC mien_facs mien_source glm::glm PRIVATE mien_warnings)

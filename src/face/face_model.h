@@ -53,11 +53,29 @@ struct FaceModel {
     std::size_t triangle_count() const;
 };
 
+// One wrinkle patch as the renderer draws it for one frame (face/wrinkles.h makes them from the
+// AUs): relief on the skin at rest, in the model's units and axes. A rest point r has the patch
+// coordinates q = (dot(r - centre, across), dot(r - centre, along), dot(r - centre, out)), each
+// axis already divided by the patch's half-extent, so the patch is where |q| < 1 and fades
+// smoothly to its edge.
+struct WrinkleShape {
+    glm::vec3 centre{0.0f};
+    glm::vec3 across{0.0f};    // unit direction across the creases / half-width
+    glm::vec3 along{0.0f};     // unit direction along the creases / half-length
+    glm::vec3 out{0.0f};       // the patch's plane normal / its reach
+    float creases_across = 0;  // creases per unit of q.x (half-width / spacing)
+    float creases_along = 0;   // 0 for lines; pits per unit of q.y for dimples
+    float depth = 0;           // model units into the skin at a crease floor (negative: ridge)
+    float depth_mm = 0;        // the same on a 63 mm face, for how dark the floor is
+};
+
 // The deformed state of a FaceModel: positions and normals of every part, same layout as the
-// model's parts. Produced by the rig from an AuFrame; consumed by the renderer and exporters.
+// model's parts, and the wrinkles the AUs make on the skin (only those with depth; empty at
+// rest). Produced by the rig from an AuFrame; consumed by the renderer and exporters.
 struct Pose {
     std::vector<std::vector<glm::vec3>> positions;
     std::vector<std::vector<glm::vec3>> normals;
+    std::vector<WrinkleShape> wrinkles;
 };
 
 // The rest pose of a model (every part as modelled).

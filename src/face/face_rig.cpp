@@ -538,7 +538,13 @@ float intensity(const AuFrame& frame, int slot, RigSide side) {
 
 FaceRig FaceRig::build(const FaceModel& model, const FaceLandmarks& landmarks,
                        const RigData& data) {
+    return build(model, landmarks, data, default_wrinkle_data().data);
+}
+
+FaceRig FaceRig::build(const FaceModel& model, const FaceLandmarks& landmarks, const RigData& data,
+                       const WrinkleData& wrinkles) {
     FaceRig rig;
+    rig.wrinkles = WrinkleRig::build(model, landmarks, wrinkles);
     rig.landmarks = landmarks;
     rig.frame = face_frame(landmarks);
     rig.frame_landmarks = landmarks_in_frame(landmarks, rig.frame);
@@ -636,11 +642,13 @@ Pose make_pose(const FaceRig& rig) {
     Pose pose;
     pose.positions = rig.rest_positions;
     pose.normals = rig.rest_normals;
+    pose.wrinkles.reserve(rig.wrinkles.wrinkles.size());
     return pose;
 }
 
 void deform_positions(const FaceRig& rig, const AuFrame& frame, Pose& out) {
     copy_rest(rig, out);
+    shape_wrinkles(rig.wrinkles, frame, out.wrinkles);
     for (const FaceRig::SparseTerm& t : rig.terms) {
         const float tau = intensity(frame, t.slot, t.side);
         if (tau == 0.0f)

@@ -10,6 +10,7 @@
 #include "face/face_model.h"
 #include "face/landmarks.h"
 #include "face/rig_data.h"
+#include "face/wrinkles.h"
 #include "facs/au_frame.h"
 
 namespace mien {
@@ -78,9 +79,13 @@ struct FaceRig {
     std::vector<std::vector<Weighted>> jaw;  // per part
     std::vector<std::vector<float>> neck;    // per part: head-motion weight (empty = all 1)
     std::array<Eye, 2> eyes;                 // [0] subject's left, [1] right
+    WrinkleRig wrinkles;                     // what the AUs crease (face/wrinkles.h)
 
+    // With mien's own wrinkles (assets/face/wrinkles.txt), or the ones given.
     static FaceRig build(const FaceModel& model, const FaceLandmarks& landmarks,
                          const RigData& data);
+    static FaceRig build(const FaceModel& model, const FaceLandmarks& landmarks,
+                         const RigData& data, const WrinkleData& wrinkles);
 };
 
 // Which intensity drives a motion of an AU on a side (both = the larger).
@@ -91,8 +96,8 @@ Pose make_pose(const FaceRig& rig);
 
 // Deforms the rest head by the frame: linear AUs added, then jaw (lower teeth, tongue and mouth
 // inside with it), the tongue's own motion, lids, eyes and head (that order, always), then smooth
-// normals. `out` must come from make_pose() (its buffers are reused: no
-// allocation). The same frame always gives the same pose.
+// normals; the pose's wrinkles are those the frame drives. `out` must come from make_pose() (its
+// buffers are reused: no allocation). The same frame always gives the same pose.
 void deform(const FaceRig& rig, const AuFrame& frame, Pose& out);
 
 // The two halves of deform(), for callers (and benchmarks) that need only one.

@@ -16,6 +16,7 @@ namespace mien {
 struct Renderer::GpuPart {
     GLuint vertex_array = 0;
     GLuint positions = 0, normals = 0, colours = 0, indices = 0;
+    GLuint rest = 0;  // the skin's positions at rest, where wrinkles are placed (0: not skin)
     GLsizei index_count = 0;
     bool has_colours = false;
     int shading = shaders::kShadingPlain;
@@ -173,7 +174,8 @@ GLuint index_buffer(const std::vector<std::uint32_t>& indices) {
 std::unique_ptr<Renderer> Renderer::create(std::vector<Diagnostic>& diagnostics) {
     std::unique_ptr<Renderer> r(new Renderer());
     std::string error;
-    if (r->mesh_program_for(r->quality_.shadow_taps, false, &error)) {
+    if (r->mesh_program_for(r->quality_.shadow_taps, false, 0, &error) &&
+        r->mesh_program_for(r->quality_.shadow_taps, false, 2, &error)) {
         r->depth_program_ =
             link(shaders::kDepthVertex, shaders::kDepthFragment, "shadow shader", error);
     }
@@ -229,8 +231,18 @@ std::unique_ptr<Renderer> Renderer::create(std::vector<Diagnostic>& diagnostics)
     return r;
 }
 
-GLuint Renderer::mesh_program_for(int shadow_taps, bool per_vertex, std::string* error) {
-    const int key = shadow_taps * 2 + (per_vertex ? 1 : 0);
+int Renderer::wrinkle_slots(std::size_t wrinkles) {
+    if (wrinkles == 0)
+        return 0;
+    int slots = 2;
+    while (slots < kMaxWrinkles && std::size_t(slots) < wrinkles)
+        slots *= 2;
+    return std::min(slots, kMaxWrinkles);
+}
+
+GLuint Renderer::mesh_program_for(int shadow_taps, bool per_vertex, int wrinkles,
+                                  std::string* error) {
+    const int key = (wrinkles * 64 + shadow_taps) * 2 + (per_vertex ? 1 : 0);
     for (const auto& [k, program] : mesh_programs_) {
         if (k == key)
             return program;
@@ -238,6 +250,7 @@ GLuint Renderer::mesh_program_for(int shadow_taps, bool per_vertex, std::string*
     std::string source = shaders::kMeshFragment;
     const std::size_t line_end = source.find('\n');  // after #version
     source.insert(line_end + 1, "#define SHADOW_TAPS " + std::to_string(shadow_taps) + "\n" +
+                                    "#define WRINKLES " + std::to_string(wrinkles) + "\n" +
                                     (per_vertex ? "#define LIT_PER_VERTEX\n" : ""));
     std::string problem;
     const GLuint program =
@@ -352,8 +365,8 @@ bool Renderer::update_shadow_caster(const Pose& pose) {
 void Renderer::release_parts() {
     for (GpuPart& p : parts_) {
         glDeleteVertexArrays(1, &p.vertex_array);
-        const GLuint buffers[4] = {p.positions, p.normals, p.colours, p.indices};
-        glDeleteBuffers(4, buffers);
+        const GLuint buffers[5] = {p.positions, p.normals, p.colours, p.indices, p.rest};
+        glDeleteBuffers(5, buffers);
     }
     parts_.clear();
 }
@@ -373,6 +386,9 @@ void Renderer::upload(const FaceModel& model) {
         gpu.has_colours = part.colours.size() == n && !part.colours.empty();
         if (gpu.has_colours)
             gpu.colours = attribute_buffer(2, part.colours.data(), n, GL_STATIC_DRAW);
+        // Wrinkles are placed on the skin at rest and move with it.
+        if (part.kind == PartKind::skin)
+            gpu.rest = attribute_buffer(3, part.positions.data(), n, GL_STATIC_DRAW);
         gpu.indices = index_buffer(part.indices);
         gpu.index_count = static_cast<GLsizei>(part.indices.size());
         gpu.shading = shading_for(part.kind);
@@ -419,6 +435,10 @@ bool Renderer::update(const Pose& pose) {
     }
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     framing_ = head_bounds(model_, pose);
+    // Kept for the draws (a frame's few wrinkles: the vector's storage is reused).
+    wrinkles_.assign(pose.wrinkles.begin(),
+                     pose.wrinkles.begin() +
+                         std::ptrdiff_t(std::min<std::size_t>(pose.wrinkles.size(), kMaxWrinkles)));
     return true;
 }
 
@@ -574,6 +594,17 @@ void Renderer::draw_scene(const Camera& camera, const Lights& lights, const View
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
         const glm::mat4 view_projection = camera.projection(viewport.aspect()) * camera.view();
+        // The wrinkles' programs have room for the frame's count rounded up to a power of two
+        // (2 to kMaxWrinkles), the rest of the room filled with flat patches.
+        const int slots = wrinkles_enabled_ ? wrinkle_slots(wrinkles_.size()) : 0;
+        wrinkle_uniforms_.assign(std::size_t(slots) * 4, glm::vec4(0.0f));
+        for (std::size_t w = 0; w < wrinkles_.size() && int(w) < slots; ++w) {
+            const WrinkleShape& k = wrinkles_[w];
+            wrinkle_uniforms_[w * 4] = glm::vec4(k.centre, k.depth);
+            wrinkle_uniforms_[w * 4 + 1] = glm::vec4(k.across, k.creases_across);
+            wrinkle_uniforms_[w * 4 + 2] = glm::vec4(k.along, k.creases_along);
+            wrinkle_uniforms_[w * 4 + 3] = glm::vec4(k.out, k.depth_mm);
+        }
         // Every program used this frame gets the same uniforms once, when it is first used.
         GLuint current = 0;
         std::vector<GLuint> prepared;
@@ -614,12 +645,16 @@ void Renderer::draw_scene(const Camera& camera, const Lights& lights, const View
                         2.0f * radius / float(quality_.shadow_map_size));
             glUniform1f(location(program, "u_shadow_softness"), std::max(radius * 0.02f, 1e-4f));
             glUniform1f(location(program, "u_shadow_depth"), reach * 2.0f);
+            if (slots > 0) {
+                glUniform4fv(location(program, "u_wrinkle"), slots * 4,
+                             glm::value_ptr(wrinkle_uniforms_[0]));
+            }
         };
         // In motion, parts seen from the front only are lit per vertex (the mesh is dense
         // enough that it does not show); the eyes keep their per-pixel wet highlight.
         const bool motion = quality_.shadow_taps <= 4;
-        const GLuint per_pixel = mesh_program_for(quality_.shadow_taps, false);
-        const GLuint per_vertex = motion ? mesh_program_for(quality_.shadow_taps, true) : 0;
+        const GLuint per_pixel = mesh_program_for(quality_.shadow_taps, false, slots);
+        const GLuint per_vertex = motion ? mesh_program_for(quality_.shadow_taps, true, slots) : 0;
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, shadow_textures_[shadow_current_]);
         for (const GpuPart& p : parts_) {
@@ -629,11 +664,15 @@ void Renderer::draw_scene(const Camera& camera, const Lights& lights, const View
             glUniform1i(location(current, "u_shading"), p.shading);
             glUniform1f(location(current, "u_roughness"), p.roughness);
             glUniform1f(location(current, "u_f0"), p.f0);
+            if (slots > 0)
+                glUniform1f(location(current, "u_wrinkled"), p.rest ? 1.0f : 0.0f);
             set_culling(p.cull_back_faces);
             glBindVertexArray(p.vertex_array);
             // Parts without vertex colours use one colour: the attribute's constant value.
             if (!p.has_colours)
                 glVertexAttrib3f(2, p.base_colour.r, p.base_colour.g, p.base_colour.b);
+            if (!p.rest)
+                glVertexAttrib3f(3, 0.0f, 0.0f, 0.0f);
             glDrawElements(GL_TRIANGLES, p.index_count, GL_UNSIGNED_INT, nullptr);
         }
         glBindTexture(GL_TEXTURE_2D, 0);

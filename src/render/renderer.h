@@ -5,6 +5,8 @@
 #include <utility>
 #include <vector>
 
+#include <glm/vec4.hpp>
+
 #include "face/face_model.h"
 #include "render/camera.h"
 #include "render/lights.h"
@@ -88,6 +90,11 @@ class Renderer {
     bool update_shadow_caster(const Pose& pose);
 
     void set_quality(const RenderQuality& quality);
+    // Whether the pose's wrinkles are drawn (on by default; off to compare, `--no-wrinkles`).
+    void set_wrinkles(bool enabled) { wrinkles_enabled_ = enabled; }
+    bool wrinkles() const { return wrinkles_enabled_; }
+    // At most this many wrinkles are drawn at once (the pose's first ones).
+    static constexpr int kMaxWrinkles = 32;
     // 2 when frames are drawn while earlier ones are still being rasterised (pipelined video
     // frames, HeadlessRenderer::render_next): each frame's shadow pass then draws into the map the
     // frame before last used, instead of waiting for the last frame to finish with its map.
@@ -142,10 +149,17 @@ class Renderer {
     int allocated_shadow_maps_ = 0, allocated_shadow_size_ = 0;
     void allocate_shadow_maps(int count, int size);
     void ensure_shadow_maps();  // storage for shadow_maps_ maps at the quality's size
-    // The mesh shader compiled for a tap count, lit per pixel or per vertex (0 when it does not
-    // compile), made on first use.
-    unsigned mesh_program_for(int shadow_taps, bool per_vertex, std::string* error = nullptr);
+    // The mesh shader compiled for a tap count, lit per pixel or per vertex, with room for
+    // `wrinkles` wrinkles (0 when it does not compile), made on first use.
+    unsigned mesh_program_for(int shadow_taps, bool per_vertex, int wrinkles,
+                              std::string* error = nullptr);
     std::vector<std::pair<int, unsigned>> mesh_programs_;
+    // The room a program needs for this many wrinkles: 0, or a power of two up to kMaxWrinkles
+    // (one program per size, not per count).
+    static int wrinkle_slots(std::size_t wrinkles);
+    std::vector<WrinkleShape> wrinkles_;  // the pose's
+    std::vector<glm::vec4> wrinkle_uniforms_;
+    bool wrinkles_enabled_ = true;
 };
 
 }  // namespace mien

@@ -6,14 +6,17 @@ const char* const kMeshVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec3 a_colour;
+layout(location = 3) in vec3 a_rest;
 uniform mat4 u_view_projection;
 out vec3 v_position;
 out vec3 v_normal;
 out vec3 v_colour;
+out vec3 v_rest;
 void main() {
     v_position = a_position;
     v_normal = a_normal;
     v_colour = a_colour;
+    v_rest = a_rest;
     gl_Position = u_view_projection * vec4(a_position, 1.0);
 }
 )";
@@ -29,16 +32,19 @@ const char* const kMeshFragment = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec3 a_colour;
+layout(location = 3) in vec3 a_rest;
 uniform mat4 u_view_projection;
 out vec4 v_lit;
 #define v_position a_position
 #define v_normal a_normal
 #define v_colour a_colour
+#define v_rest a_rest
 #define out_colour v_lit
 #else
 in vec3 v_position;
 in vec3 v_normal;
 in vec3 v_colour;
+in vec3 v_rest;
 out vec4 out_colour;
 #endif
 
@@ -113,6 +119,52 @@ float key_visibility(vec3 geometric_normal, vec3 l) {
 #endif
 }
 
+#if WRINKLES > 0
+// The wrinkles the AUs make this frame (face/face_model.h WrinkleShape), four vec4 each: centre
+// and depth (model units); across / half-width and creases across; along / half-length and pits
+// along (0 for lines); out / reach and the depth in mm on a 63 mm face. Only the ones with depth
+// are sent, and their count is compiled in (WRINKLES): llvmpipe would run a loop bounded by a
+// uniform to its longest length on every pixel.
+uniform vec4 u_wrinkle[WRINKLES * 4];
+uniform float u_wrinkled;  // 1 on the skin, 0 elsewhere
+
+// The wrinkles' relief at a point of the skin at rest: xyz the gradient of the depth into the
+// skin (model units per model unit), w how dark the crease floors make it (0..1).
+vec4 wrinkle_relief(vec3 rest) {
+    vec3 gradient = vec3(0.0);
+    float floor_mm = 0.0;
+    for (int i = 0; i < WRINKLES; ++i) {
+        vec4 a = u_wrinkle[i * 4];
+        vec4 b = u_wrinkle[i * 4 + 1];
+        vec4 c = u_wrinkle[i * 4 + 2];
+        vec4 d = u_wrinkle[i * 4 + 3];
+        vec3 r = rest - a.xyz;
+        vec3 q = vec3(dot(r, b.xyz), dot(r, c.xyz), dot(r, d.xyz));
+        // A smooth bump that is 1 at the centre and 0 from |q| = 1 on, and its slope.
+        float e = max(1.0 - dot(q, q), 0.0);
+        float envelope = e * e;
+        // Creases: (0.5 + 0.5 cos)^2, floors narrower than the lands between them; a floor at
+        // q.x = 0.
+        float tu = 6.2831853 * b.w * q.x;
+        float su = 0.5 + 0.5 * cos(tu);
+        float pu = su * su;
+        float dpu = -su * sin(tu) * 6.2831853 * b.w;
+        float tv = 6.2831853 * c.w * q.y;
+        float sv = 0.5 + 0.5 * cos(tv);
+        float pv = sv * sv;
+        float dpv = -sv * sin(tv) * 6.2831853 * c.w;
+        float profile = pu * pv;
+        vec3 slope_q = vec3(dpu * pv, pu * dpv, 0.0) * envelope - (4.0 * e * profile) * q;
+        gradient += a.w * (slope_q.x * b.xyz + slope_q.y * c.xyz + slope_q.z * d.xyz);
+        floor_mm += d.w * envelope * profile;
+    }
+    // A crease a millimetre deep is about a third darker in its floor: the light that reaches
+    // it comes from a narrow slot of sky.
+    float dark = clamp(max(floor_mm, 0.0) * 0.35, 0.0, 0.6);
+    return vec4(gradient, dark) * u_wrinkled;
+}
+#endif
+
 float ggx(float n_dot_h, float alpha) {
     float a2 = alpha * alpha;
     float d = n_dot_h * n_dot_h * (a2 - 1.0) + 1.0;
@@ -160,8 +212,16 @@ void main() {
     if (!gl_FrontFacing) n = -n;
 #endif
     vec3 geometric_normal = n;
-    float n_dot_v = max(dot(n, v), 1e-4);
     vec3 albedo = v_colour;
+#if WRINKLES > 0
+    // The skin's normal tilts with the creases' slopes (the surface sunk by their depth along
+    // it), and their floors are darker. The shadow keeps the smooth surface's normal.
+    vec4 relief = wrinkle_relief(v_rest);
+    vec3 tangential = relief.xyz - n * dot(relief.xyz, n);
+    n = normalize(n + tangential);
+    albedo *= 1.0 - relief.w;
+#endif
+    float n_dot_v = max(dot(n, v), 1e-4);
 
     // Per kind: how far light wraps past the terminator (a cheap stand-in for light scattered
     // under the surface), the colour of that scattered light, and how much of the room's light

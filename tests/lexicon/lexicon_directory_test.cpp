@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -114,18 +115,23 @@ void expect_code(const Lexicon& lexicon, const std::string& name, const std::str
     EXPECT_EQ(format_facs_code(e->aus), code);
 }
 
-TEST_F(RepositoryLexicon, SevenBasicEmotionsAreTheFacsPrototypes) {
-    expect_code(lexicon(), "happy", "6+12");
-    expect_code(lexicon(), "sad", "1+4+15");
-    expect_code(lexicon(), "surprise", "1+2+5B+26");
-    expect_code(lexicon(), "fear", "1+2+4+5+7+20+26");
-    expect_code(lexicon(), "anger", "4+5+7+23");
-    expect_code(lexicon(), "disgust", "9+15+16");
-    expect_code(lexicon(), "contempt", "R12A+R14A");
+// The seven basic emotions as mien shows them: the EMFACS prototypes of ../shared/data/FACS.md
+// adjusted until each read as its emotion on mien's head at 512 px, front and three-quarter
+// (issue 12; every entry's comment says what changed and why).
+TEST_F(RepositoryLexicon, SevenBasicEmotionsAreMiensReadingsOfThePrototypes) {
+    expect_code(lexicon(), "happy", "6+12+25B");
+    expect_code(lexicon(), "sad", "1+4@80+15+17@40+64@25");
+    expect_code(lexicon(), "surprise", "1+2+5@60+26");
+    expect_code(lexicon(), "fear", "1D+2+4@25+5+20+25+26@40");
+    expect_code(lexicon(), "anger", "4+5@60+7+17@60+23");
+    expect_code(lexicon(), "disgust", "4B+9+10@70+15B+17@60");
+    expect_code(lexicon(), "contempt", "R12@45+R14@70");
 }
 
-// The same, read from the table in ../shared/data/FACS.md itself.
-TEST_F(RepositoryLexicon, PrototypesMatchTheFacsTable) {
+// Each keeps its prototype's action units from the table in ../shared/data/FACS.md, on the same
+// side, except the two that made it read as another emotion on mien's head: disgust's 16 (an
+// open mouth: surprise) and fear's 7 (narrowed eyes).
+TEST_F(RepositoryLexicon, BasicEmotionsKeepTheirPrototypesActionUnits) {
     std::ifstream in(std::string(MIEN_SHARED_DIR) + "/data/FACS.md");
     if (!in)
         GTEST_SKIP() << "../shared/data/FACS.md is absent";
@@ -151,7 +157,20 @@ TEST_F(RepositoryLexicon, PrototypesMatchTheFacsTable) {
             s.erase(s.find_last_not_of(' ') + 1);
             return s;
         };
-        expect_code(lexicon(), trim(emotion), trim(code));  // "happiness" is an alias of happy
+        const std::string name = trim(emotion);  // "happiness" is an alias of happy
+        SCOPED_TRACE(name);
+        const LexiconEntry* e = lexicon().find(name);
+        ASSERT_NE(e, nullptr);
+        const FacsCode prototype = parse_facs_code(trim(code));
+        ASSERT_TRUE(prototype.ok());
+        for (const AuActivation& a : prototype.activations) {
+            if ((e->name == "disgust" && a.au == 16) || (e->name == "fear" && a.au == 7))
+                continue;
+            const bool kept = std::any_of(e->aus.begin(), e->aus.end(), [&](const AuActivation& b) {
+                return b.au == a.au && b.side == a.side && b.intensity > 0.0;
+            });
+            EXPECT_TRUE(kept) << "AU" << a.au;
+        }
         ++rows;
     }
     EXPECT_EQ(rows, 7);
