@@ -645,6 +645,7 @@ void Renderer::draw_scene(const Camera& camera, const Lights& lights, const View
                         2.0f * radius / float(quality_.shadow_map_size));
             glUniform1f(location(program, "u_shadow_softness"), std::max(radius * 0.02f, 1e-4f));
             glUniform1f(location(program, "u_shadow_depth"), reach * 2.0f);
+            // Only the skin's programs have wrinkles (location -1 elsewhere: ignored).
             if (slots > 0) {
                 glUniform4fv(location(program, "u_wrinkle"), slots * 4,
                              glm::value_ptr(wrinkle_uniforms_[0]));
@@ -653,19 +654,27 @@ void Renderer::draw_scene(const Camera& camera, const Lights& lights, const View
         // In motion, parts seen from the front only are lit per vertex (the mesh is dense
         // enough that it does not show); the eyes keep their per-pixel wet highlight.
         const bool motion = quality_.shadow_taps <= 4;
-        const GLuint per_pixel = mesh_program_for(quality_.shadow_taps, false, slots);
-        const GLuint per_vertex = motion ? mesh_program_for(quality_.shadow_taps, true, slots) : 0;
+        // The skin is drawn with the wrinkles' program, everything else (eyes, teeth, the mouth's
+        // inside) without: their pixels and vertices need not evaluate wrinkles that are not on
+        // them.
+        const GLuint per_pixel = mesh_program_for(quality_.shadow_taps, false, 0);
+        const GLuint per_vertex = motion ? mesh_program_for(quality_.shadow_taps, true, 0) : 0;
+        const GLuint skin_per_pixel =
+            slots > 0 ? mesh_program_for(quality_.shadow_taps, false, slots) : per_pixel;
+        const GLuint skin_per_vertex =
+            slots > 0 && motion ? mesh_program_for(quality_.shadow_taps, true, slots) : per_vertex;
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, shadow_textures_[shadow_current_]);
         for (const GpuPart& p : parts_) {
             const bool lit_per_vertex =
                 per_vertex != 0 && p.cull_back_faces && p.shading != shaders::kShadingEye;
-            use(lit_per_vertex ? per_vertex : per_pixel);
+            if (p.rest)
+                use(lit_per_vertex ? skin_per_vertex : skin_per_pixel);
+            else
+                use(lit_per_vertex ? per_vertex : per_pixel);
             glUniform1i(location(current, "u_shading"), p.shading);
             glUniform1f(location(current, "u_roughness"), p.roughness);
             glUniform1f(location(current, "u_f0"), p.f0);
-            if (slots > 0)
-                glUniform1f(location(current, "u_wrinkled"), p.rest ? 1.0f : 0.0f);
             set_culling(p.cull_back_faces);
             glBindVertexArray(p.vertex_array);
             // Parts without vertex colours use one colour: the attribute's constant value.

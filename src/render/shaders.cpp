@@ -125,8 +125,7 @@ float key_visibility(vec3 geometric_normal, vec3 l) {
 // along (0 for lines); out / reach and the depth in mm on a 63 mm face. Only the ones with depth
 // are sent, and their count is compiled in (WRINKLES): llvmpipe would run a loop bounded by a
 // uniform to its longest length on every pixel.
-uniform vec4 u_wrinkle[WRINKLES * 4];
-uniform float u_wrinkled;  // 1 on the skin, 0 elsewhere
+uniform vec4 u_wrinkle[WRINKLES * 4];  // only the skin is drawn with these programs
 
 // The wrinkles' relief at a point of the skin at rest: xyz the gradient of the depth into the
 // skin (model units per model unit), w how dark the crease floors make it (0..1).
@@ -161,7 +160,7 @@ vec4 wrinkle_relief(vec3 rest) {
     // A crease a millimetre deep is about a third darker in its floor: the light that reaches
     // it comes from a narrow slot of sky.
     float dark = clamp(max(floor_mm, 0.0) * 0.35, 0.0, 0.6);
-    return vec4(gradient, dark) * u_wrinkled;
+    return vec4(gradient, dark);
 }
 #endif
 
