@@ -369,7 +369,8 @@ WrinkleDataResult parse_wrinkle_data(const SourceFilePtr& source) {
 
 WrinkleDataResult load_wrinkle_data(const std::string& path) {
     std::string error;
-    SourceFilePtr source = read_source_file(path, error);
+    // A wrinkle file is rig data: the rig's limit.
+    SourceFilePtr source = read_source_file(path, input_limits::kRig, error);
     if (!source) {
         WrinkleDataResult result;
         Diagnostic d;
