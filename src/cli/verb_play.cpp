@@ -16,7 +16,7 @@ namespace {
 
 constexpr std::string_view kUsage =
     "usage: mien play SCRIPT [--size WxH] [--screenshot OUT.png --at TIME [--after-change]]\n"
-    "                 [--frames N] [--lexicon DIR] [--idle on|off] [--rate WPM]\n"
+    "                 [--frames N] [--lexicon DIR] [--idle on|off] [--rate WPM] [--no-wrinkles]\n"
     "                 [--face FILE] [--landmarks FILE] [--save-landmarks FILE]\n\n"
     "Opens a window in which the face performs SCRIPT (a .mien script or a .anim animation).\n"
     "Edit the script in the window or on disk: the face follows within a fraction of a second.\n"
@@ -29,6 +29,7 @@ constexpr std::string_view kUsage =
     "  --lexicon DIR       the dictionary to use (default: the script's @lexicon, else mien's)\n"
     "  --idle on|off       idle life (blinks, drift) regardless of the script's @idle\n"
     "  --rate WPM          speaking rate regardless of the script's @rate\n"
+    "  --no-wrinkles       draw the skin smooth (to compare the cost of the AUs' wrinkles)\n"
     "  --allow-path DIR    let the script read under DIR too (repeatable; by default only under\n"
     "                      its own folder, its dictionary and mien's data)\n"
     "  --no-clobber        refuse to replace an existing screenshot (or --save-landmarks) file\n"
@@ -47,6 +48,7 @@ const std::vector<OptionSpec>& options() {
         {"--idle", true},      {"--rate", true},           {"--face", true},
         {"--landmarks", true}, {"--save-landmarks", true}, kAllowPathOption,
         kNoClobberOption,
+        {"--no-wrinkles"},
     };
     return specs;
 }
@@ -74,6 +76,7 @@ int run_play(VerbContext& context) {
     }
     player.screenshot_path = args->value("--screenshot");
     player.screenshot_output = read_output_options(*args);
+    player.wrinkles = !args->has("--no-wrinkles");
     player.screenshot_after_change = args->has("--after-change");
     if (player.screenshot_after_change && !player.screenshot_path) {
         context.err << "mien play: --after-change goes with --screenshot\n";

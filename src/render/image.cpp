@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "files/output_file.h"
 #include "source/input_file.h"
 
 namespace mien {
