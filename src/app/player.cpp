@@ -196,6 +196,24 @@ void follow_audio(AudioPlayer& audio, PlayerState& state) {
         state.time = Seconds(*heard);
 }
 
+// One line for a reload after a change on disk (--stats, --after-change): from the file written
+// to the frame that shows the new performance, then the parts: the worker's look, the wait for
+// the stamp to settle (PlayerSession::settle), the load (read, parse, check, speak, schedule) and
+// the way to the screen (the next frame takes the result and draws it).
+void report_reload(std::ostream& out, const std::string& path,
+                   const PlayerSession::ReloadTiming& timing,
+                   std::chrono::steady_clock::time_point shown) {
+    auto ms = [](auto from, auto to) {
+        return static_cast<long long>(
+            std::llround(std::chrono::duration<double, std::milli>(to - from).count()));
+    };
+    out << "reloaded " << path << ": written -> face " << ms(timing.written, shown) << " ms, "
+        << ms(timing.written, shown) - ms(timing.seen, timing.started) << " ms without settling"
+        << " (seen " << ms(timing.written, timing.seen) << " ms, settled "
+        << ms(timing.seen, timing.started) << " ms, loaded " << ms(timing.started, timing.finished)
+        << " ms, shown " << ms(timing.finished, shown) << " ms)" << std::endl;
+}
+
 }  // namespace
 
 int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& err) {
@@ -280,16 +298,22 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
             double last = glfwGetTime();
             int frames = 0;
             int settle_frames = 0;
-            int loads_taken = 0;
+            int loads_taken = 0;  // good ones
+            // A reload after a change on disk, to report once its frame is on the screen.
+            std::optional<PlayerSession::ReloadTiming> to_report;
+            const bool report_reloads = options.reload_stats || options.screenshot_after_change;
             while (!glfwWindowShouldClose(window)) {
                 glfwPollEvents();
                 const double now = glfwGetTime();
                 const double dt = std::min(0.1, now - last);
                 last = now;
 
-                session.watch_file();
+                // The session watches the file on its own worker; a frame only takes what it
+                // loaded.
                 if (session.take_result()) {
                     ++loads_taken;
+                    if (report_reloads && session.reload_timing())
+                        to_report = session.reload_timing();
                     if (options.screenshot_after_change && loads_taken == 1) {
                         out << "loaded " << options.script_path << "; waiting for it to change"
                             << std::endl;
@@ -443,6 +467,11 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
                     break;
                 }
                 glfwSwapBuffers(window);
+                if (to_report) {
+                    report_reload(out, options.script_path, *to_report,
+                                  std::chrono::steady_clock::now());
+                    to_report.reset();
+                }
                 const double frame_ms = (glfwGetTime() - now) * 1000.0;
                 if (options.frame_limit) {
                     if (frames > 10)

@@ -22,9 +22,13 @@ struct PlayerOptions {
     // --screenshot FILE --at T: render the window at T seconds, save it as PNG and exit.
     std::optional<std::string> screenshot_path;
     double screenshot_at = 0.0;
-    // With a screenshot: after the first load, say so on stdout and wait for the script to change
-    // on disk; the screenshot shows the reloaded script (for tests of hot reload).
+    // With a screenshot: after the first load, say so on stdout and wait for the script's text to
+    // change on disk (a new stamp alone, such as a `touch`, is no change); the screenshot shows
+    // the reloaded script (for tests of hot reload). Implies reload_stats.
     bool screenshot_after_change = false;
+    // --stats: for every reload after a change on disk, print how long it took from the file
+    // written to the face showing it, and the parts of that time.
+    bool reload_stats = false;
     // For measurements: exit after this many frames and print the frame-time statistics.
     std::optional<int> frame_limit;
 };

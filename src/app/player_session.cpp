@@ -10,12 +10,6 @@
 namespace mien {
 namespace {
 
-std::filesystem::file_time_type modification_time(const std::string& path) {
-    std::error_code error;
-    const auto time = std::filesystem::last_write_time(path, error);
-    return error ? std::filesystem::file_time_type{} : time;
-}
-
 bool is_permutation_of(const std::vector<std::size_t>& order, std::size_t size) {
     if (order.size() != size)
         return false;
@@ -84,8 +78,11 @@ PlayerSession::PlayerSession(Options options) : options_(std::move(options)) {
         motion_pose_ = make_pose(*motion_rig_);
     }
     pose_ = rig_ ? make_pose(*rig_) : rest_pose(*model_);
+    // The first load is asked for before the worker starts, so that it is the worker's first
+    // read of the file: its stamp and text are what every later look compares with.
+    request_ = Request{};
+    pending_ = true;
     worker_ = std::thread([this] { worker_loop(); });
-    reload();
 }
 
 PlayerSession::~PlayerSession() {
@@ -106,53 +103,145 @@ void PlayerSession::reload(std::optional<std::string> text) {
     wake_.notify_one();
 }
 
-void PlayerSession::watch_file() {
-    if (pending_)
-        return;
-    const auto time = modification_time(options_.script_path);
-    if (time != std::filesystem::file_time_type{} && time != loaded_time_) {
-        loaded_time_ = time;  // ask once per change
-        reload();
+void PlayerSession::check_file() {
+    {
+        std::lock_guard lock(mutex_);
+        if (!request_)
+            request_ = Request{std::nullopt, true};
+        pending_ = true;
     }
+    wake_.notify_one();
 }
 
 void PlayerSession::worker_loop() {
     std::unique_lock lock(mutex_);
     while (true) {
-        wake_.wait(lock, [&] { return stopping_ || request_.has_value(); });
+        // A change waiting to settle is looked at again when it has; otherwise every look_every.
+        const auto next_look =
+            settling_ ? settled_at_ : std::chrono::steady_clock::now() + look_every;
+        wake_.wait_until(lock, next_look, [&] { return stopping_ || request_.has_value(); });
         if (stopping_)
             return;
-        Request request = std::move(*request_);
-        request_.reset();
-        lock.unlock();
-
-        Result result;
-        result.time = modification_time(options_.script_path);
-        if (request.text) {
-            result.text = *request.text;
+        if (request_) {
+            Request request = std::move(*request_);
+            request_.reset();
+            lock.unlock();
+            if (request.text)
+                load_text(std::move(*request.text), std::nullopt);
+            else
+                load_from_disk(request.only_if_changed, std::nullopt);
         } else {
-            std::ifstream in(options_.script_path, std::ios::binary);
-            std::ostringstream buffer;
-            buffer << in.rdbuf();
-            result.text = buffer.str();
-            if (!in.good() && !in.eof())
-                result.text.clear();
+            lock.unlock();
+            look_at_file();
         }
-        if (!request.text && !std::filesystem::exists(options_.script_path)) {
-            result.file = std::make_shared<PerformanceFile>(
-                load_performance_file(options_.script_path, options_.performance));
-        } else {
-            result.file = std::make_shared<PerformanceFile>(load_performance_source(
-                make_source(options_.script_path, result.text), options_.performance));
-        }
-
         lock.lock();
-        result_ = std::move(result);
-        if (!request_) {
+        if (!request_ && pending_) {
             pending_ = false;
             idle_.notify_all();
         }
     }
+}
+
+void PlayerSession::look_at_file() {
+    const FileStamp stamp = file_stamp(options_.script_path);
+    const auto now = std::chrono::steady_clock::now();
+    auto load = [&](std::chrono::steady_clock::time_point seen) {
+        {
+            std::lock_guard lock(mutex_);
+            pending_ = true;  // loading() while the worker loads on its own
+        }
+        load_from_disk(true, seen);
+    };
+    if (stamp == read_stamp_) {
+        settling_.reset();  // changed and changed back (or deleted and put back) while settling
+        if (recheck_at_ && now >= *recheck_at_) {
+            recheck_at_.reset();
+            load(now);
+        }
+        return;
+    }
+    if (!settling_)
+        change_seen_ = now;
+    if (settling_ != stamp) {
+        settling_ = stamp;
+        settled_at_ = now + settle;
+        return;
+    }
+    if (now < settled_at_)
+        return;
+    settling_.reset();
+    load(change_seen_);
+}
+
+bool PlayerSession::load_from_disk(bool only_if_changed,
+                                   std::optional<std::chrono::steady_clock::time_point> seen) {
+    const auto started = std::chrono::steady_clock::now();
+    const FileStamp stamp = file_stamp(options_.script_path);
+    std::string text;
+    bool readable = stamp.exists;
+    if (readable) {
+        std::ifstream in(options_.script_path, std::ios::binary);
+        std::ostringstream buffer;
+        buffer << in.rdbuf();
+        text = buffer.str();
+        readable = in.good() || in.eof();
+    }
+    if (only_if_changed) {
+        // A file gone or unreadable keeps the last performance playing; it is loaded when it
+        // comes back (another stamp).
+        if (!readable) {
+            read_stamp_ = stamp;
+            return false;
+        }
+        // Written while it was read: the text may be half of it. Let the new stamp settle.
+        if (const FileStamp after = file_stamp(options_.script_path); after != stamp) {
+            settling_ = after;
+            settled_at_ = std::chrono::steady_clock::now() + settle;
+            return false;
+        }
+    }
+    read_stamp_ = stamp;
+    if (!readable) {
+        // Asked for, but not there or not readable: the loader says so, with the file's name.
+        auto file = std::make_shared<PerformanceFile>(
+            load_performance_file(options_.script_path, options_.performance));
+        ++loads_made_;
+        std::lock_guard lock(mutex_);
+        result_ = Result{std::move(file), {}, std::nullopt};
+        return true;
+    }
+    if (std::chrono::system_clock::now() - stamp.changed_at() < settle)
+        recheck_at_ = std::chrono::steady_clock::now() + settle;
+    else
+        recheck_at_.reset();
+    const bool same = text == read_text_ || text == performed_text_;
+    read_text_ = text;
+    if (only_if_changed && same)
+        return false;
+    std::optional<ReloadTiming> timing;
+    if (seen) {
+        // The change time is on the system clock; carry it over to the steady one through now.
+        const auto ago = std::chrono::system_clock::now() - stamp.changed_at();
+        timing =
+            ReloadTiming{std::chrono::steady_clock::now() -
+                             std::chrono::duration_cast<std::chrono::steady_clock::duration>(ago),
+                         *seen,
+                         started,
+                         {}};
+    }
+    load_text(std::move(text), timing);
+    return true;
+}
+
+void PlayerSession::load_text(std::string text, std::optional<ReloadTiming> timing) {
+    auto file = std::make_shared<PerformanceFile>(
+        load_performance_source(make_source(options_.script_path, text), options_.performance));
+    ++loads_made_;
+    performed_text_ = text;
+    if (timing)
+        timing->finished = std::chrono::steady_clock::now();
+    std::lock_guard lock(mutex_);
+    result_ = Result{std::move(file), std::move(text), timing};
 }
 
 bool PlayerSession::take_result() {
@@ -166,7 +255,7 @@ bool PlayerSession::take_result() {
     ++load_count_;
     script_text_ = std::move(result->text);
     diagnostics_ = result->file->diagnostics;
-    loaded_time_ = result->time;
+    reload_timing_ = result->timing;
     if (!result->file->ok())
         return false;
     current_ = std::move(result->file);

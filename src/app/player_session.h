@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "app/file_stamp.h"
 #include "blend/performance_file.h"
 #include "blend/performance_sampler.h"
 #include "face/default_head.h"
@@ -22,8 +23,23 @@ namespace mien {
 // What the player shows, without any window or UI: the script's performance (loaded on a worker
 // thread so that the UI never waits for parsing and scheduling), the face and its rig, and the
 // AuFrame -> Pose step. The UI reads it every frame and asks it to reload.
+//
+// The worker also watches the script on disk. It loads the file once at the start, and again
+// only when the file really changed: every look_every it compares the file's stamp (FileStamp:
+// inode, size, modification and change times) with the stamp taken just before the last read;
+// a new stamp must then hold for `settle` (an in-place write is truncation, then writing), and
+// the file is read and loaded only when its text differs from the last text read from it and
+// from the text performed (a `touch`, or a save of what the editor already performs, costs no
+// reload). A read made within `settle` of the file's change time is compared by content again
+// once `settle` has passed, for a write in the same clock tick leaves the stamp as it was.
 class PlayerSession {
   public:
+    // How often the worker looks at the file (a stat), and how long a changed stamp must hold
+    // before the file is read: long enough for an editor to finish an in-place write, short
+    // enough not to be felt (it comes before the load, in the edit -> face time).
+    static constexpr std::chrono::milliseconds look_every{10};
+    static constexpr std::chrono::milliseconds settle{50};
+
     struct Options {
         std::string script_path;
         PerformanceFileOptions performance;
@@ -41,8 +57,10 @@ class PlayerSession {
     // Queues a reload of the script from disk, or from `text` (an editor's buffer, read as if it
     // were the file). A newer request replaces one not yet started.
     void reload(std::optional<std::string> text = std::nullopt);
-    // Reloads when the file's modification time changed since the last load. Cheap (one stat).
-    void watch_file();
+    // Looks at the file at once, as the worker does every look_every but without waiting for the
+    // stamp to settle, and loads it if it changed (above). For tests: loading() is true until the
+    // look is done, so wait_idle() then take_result() sees its outcome.
+    void check_file();
     // Installs a finished load, if there is one; true when the performance changed. A load with
     // errors keeps the last good performance playing and only replaces the diagnostics.
     bool take_result();
@@ -57,7 +75,21 @@ class PlayerSession {
     // The performance playing (the last good one); null before the first good load.
     const PerformanceFile* performance() const { return current_.get(); }
     std::chrono::duration<double> duration() const;
+    // Loads installed by take_result (with or without errors).
     int load_count() const { return load_count_; }
+    // Loads the worker made (each one parses, checks, speaks and schedules the script), counted
+    // when they finish; a load replaced before take_result took it counts here and not above.
+    int loads_made() const { return loads_made_.load(); }
+
+    // How the installed load went when a change on disk caused it (for `mien play --stats`): the
+    // times, on the steady clock, the file was written (its change time, moved from the system
+    // clock when the change was seen), the worker saw the new stamp, the stamp had settled and
+    // reading began, and the performance was ready. Null for the first load, the editor's loads
+    // and explicit reloads.
+    struct ReloadTiming {
+        std::chrono::steady_clock::time_point written, seen, started, finished;
+    };
+    const std::optional<ReloadTiming>& reload_timing() const { return reload_timing_; }
     // Changes whenever sample() may give other frames than before (a load, a mixer edit), so
     // views can cache what they sampled.
     int sampler_generation() const { return sampler_generation_; }
@@ -109,6 +141,18 @@ class PlayerSession {
 
   private:
     void worker_loop();
+    // Worker side, called without the lock. One look at the file (look_every): a new stamp is
+    // remembered and must settle; a settled one (or a racy read's content check) is read.
+    void look_at_file();
+    // Reads the file (stamp first, so that a write after it changes the stamp again) and loads
+    // it; with `only_if_changed`, only when the text differs from the last read and from what is
+    // performed. `seen`: when the change was first seen, for its ReloadTiming (none for loads
+    // asked for). False when nothing was loaded.
+    bool load_from_disk(bool only_if_changed,
+                        std::optional<std::chrono::steady_clock::time_point> seen);
+    // Parses, checks, speaks and schedules `text` read as options_.script_path, and hands the
+    // result over to take_result.
+    void load_text(std::string text, std::optional<ReloadTiming> timing);
     // Samples current_ with its rules in mixer_order_ (when edited) and its speech.
     void install_sampler();
 
@@ -131,18 +175,31 @@ class PlayerSession {
     std::string edited_from_;
     std::string script_text_;
     std::vector<Diagnostic> diagnostics_;
-    std::filesystem::file_time_type loaded_time_{};
+    std::optional<ReloadTiming> reload_timing_;
     int load_count_ = 0;
     int sampler_generation_ = 0;
+
+    // The worker's own state (touched on its thread only): what it last read from disk and
+    // what it last performed, and a change it has seen and waits to settle.
+    FileStamp read_stamp_;
+    std::string read_text_;
+    std::string performed_text_;
+    std::optional<FileStamp> settling_;                 // the newest stamp seen since the last read
+    std::chrono::steady_clock::time_point settled_at_;  // when settling_ has held for `settle`
+    std::chrono::steady_clock::time_point change_seen_;  // the first look at this change
+    // The last read came within `settle` of the file's change: look at its content again then.
+    std::optional<std::chrono::steady_clock::time_point> recheck_at_;
+    std::atomic<int> loads_made_{0};
 
     // Worker hand-over.
     struct Request {
         std::optional<std::string> text;
+        bool only_if_changed = false;  // check_file()
     };
     struct Result {
         std::shared_ptr<PerformanceFile> file;
         std::string text;
-        std::filesystem::file_time_type time;
+        std::optional<ReloadTiming> timing;
     };
     std::mutex mutex_;
     std::condition_variable wake_;

@@ -14,7 +14,7 @@ namespace {
 
 constexpr std::string_view kUsage =
     "usage: mien play SCRIPT [--size WxH] [--screenshot OUT.png --at TIME [--after-change]]\n"
-    "                 [--frames N] [--lexicon DIR] [--idle on|off] [--rate WPM]\n"
+    "                 [--frames N] [--stats] [--lexicon DIR] [--idle on|off] [--rate WPM]\n"
     "                 [--face FILE] [--landmarks FILE] [--save-landmarks FILE]\n\n"
     "Opens a window in which the face performs SCRIPT (a .mien script or a .anim animation).\n"
     "Edit the script in the window or on disk: the face follows within a fraction of a second.\n"
@@ -22,8 +22,11 @@ constexpr std::string_view kUsage =
     "  --size WxH          window size (default 1280x720)\n"
     "  --screenshot FILE   render the window at --at, save it as PNG and exit\n"
     "  --at TIME           the time of the screenshot: 2.5, 2.5s or 2500ms (default 0)\n"
-    "  --after-change      with --screenshot: wait until SCRIPT changes on disk, then take it\n"
+    "  --after-change      with --screenshot: wait until SCRIPT's text changes on disk, then\n"
+    "                      take it of the changed script\n"
     "  --frames N          play N frames, print frame-time statistics and exit\n"
+    "  --stats             print, for each reload after SCRIPT changed on disk, the time from\n"
+    "                      the file written to the face showing it\n"
     "  --lexicon DIR       the dictionary to use (default: the script's @lexicon, else mien's)\n"
     "  --idle on|off       idle life (blinks, drift) regardless of the script's @idle\n"
     "  --rate WPM          speaking rate regardless of the script's @rate\n"
@@ -37,10 +40,10 @@ std::string_view usage() {
 
 const std::vector<OptionSpec>& options() {
     static const std::vector<OptionSpec> specs = {
-        {"--size", true},      {"--screenshot", true},     {"--at", true},
-        {"--frames", true},    {"--after-change"},         {"--lexicon", true},
-        {"--idle", true},      {"--rate", true},           {"--face", true},
-        {"--landmarks", true}, {"--save-landmarks", true},
+        {"--size", true},    {"--screenshot", true}, {"--at", true},
+        {"--frames", true},  {"--after-change"},     {"--stats"},
+        {"--lexicon", true}, {"--idle", true},       {"--rate", true},
+        {"--face", true},    {"--landmarks", true},  {"--save-landmarks", true},
     };
     return specs;
 }
@@ -68,6 +71,7 @@ int run_play(VerbContext& context) {
     }
     player.screenshot_path = args->value("--screenshot");
     player.screenshot_after_change = args->has("--after-change");
+    player.reload_stats = args->has("--stats");
     if (player.screenshot_after_change && !player.screenshot_path) {
         context.err << "mien play: --after-change goes with --screenshot\n";
         return kExitUsage;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "cli/verb.h"
 
@@ -96,10 +97,9 @@ TEST(PlayerSession, FollowsEditsOnDiskAndInTheEditor) {
     ASSERT_NE(session.performance(), nullptr);
     const double short_length = session.duration().count();
 
-    // On disk: a later modification time makes watch_file() reload.
+    // On disk: another text, which check_file() sees at once (the worker, a moment later).
     write(script, "@idle off\nHello, it is so very good to see you again after all this time.\n");
-    fs::last_write_time(script, fs::last_write_time(script) + std::chrono::seconds(2));
-    session.watch_file();
+    session.check_file();
     settle(session);
     EXPECT_GT(session.duration().count(), short_length + 1.0);
     EXPECT_NE(session.script_text().find("after all this time"), std::string::npos);
@@ -112,6 +112,126 @@ TEST(PlayerSession, FollowsEditsOnDiskAndInTheEditor) {
     std::stringstream text;
     text << in.rdbuf();
     EXPECT_NE(text.str().find("after all this time"), std::string::npos);
+}
+
+// Takes results as the player's frames do until the worker has loaded something, for at most
+// `within`; true when it did.
+bool reloads_within(PlayerSession& session, std::chrono::milliseconds within) {
+    const auto until = std::chrono::steady_clock::now() + within;
+    while (std::chrono::steady_clock::now() < until) {
+        if (session.take_result())
+            return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return false;
+}
+
+// Longer than the worker takes to see a change, let it settle and look at a racy read's content
+// again, many times over.
+constexpr std::chrono::milliseconds kQuietSpell{600};
+
+void replace_atomically(const fs::path& path, const std::string& text) {
+    const fs::path temporary = path.string() + ".new";
+    write(temporary, text);
+    fs::rename(temporary, path);
+}
+
+// The player's first frames look at the file before the first load is taken (issue 19): the
+// script must still be loaded, and spoken, once.
+TEST(PlayerSession, LoadsTheScriptOnceAtTheStart) {
+    TempDir dir("session_once");
+    const fs::path script = dir.path / "once.mien";
+    write(script, "@idle off\nHello there, my friend.\n");
+    PlayerSession session({script.string(), {}});
+    const auto until = std::chrono::steady_clock::now() + kQuietSpell;
+    while (std::chrono::steady_clock::now() < until) {
+        session.check_file();
+        session.take_result();
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    settle(session);
+    ASSERT_NE(session.performance(), nullptr) << format_diagnostics(session.diagnostics());
+    EXPECT_EQ(session.loads_made(), 1);
+    EXPECT_EQ(session.load_count(), 1);
+    EXPECT_FALSE(session.reload_timing()) << "the first load is no reload";
+}
+
+// A new stamp alone is no change: touching the file, or saving the same text again (as the
+// player's Save does after the editor's buffer was performed), costs no reload.
+TEST(PlayerSession, ATouchOrTheSameTextSavedAgainIsNoChange) {
+    TempDir dir("session_touch");
+    const fs::path script = dir.path / "touch.mien";
+    const std::string text = "@idle off\nHello there, my friend.\n";
+    write(script, text);
+    PlayerSession session({script.string(), {}});
+    settle(session);
+    ASSERT_NE(session.performance(), nullptr) << format_diagnostics(session.diagnostics());
+
+    fs::last_write_time(script, fs::last_write_time(script) + std::chrono::seconds(3));
+    EXPECT_FALSE(reloads_within(session, kQuietSpell)) << "a touch reloaded the script";
+    replace_atomically(script, text);
+    EXPECT_FALSE(reloads_within(session, kQuietSpell)) << "the same text reloaded the script";
+    session.check_file();
+    settle(session);
+    EXPECT_EQ(session.loads_made(), 1);
+
+    // The editor's buffer is performed, then saved: the file now holds what plays.
+    const std::string edited = "@idle off\nHi there.\n";
+    session.reload(edited);
+    settle(session);
+    replace_atomically(script, edited);
+    EXPECT_FALSE(reloads_within(session, kQuietSpell)) << "saving what plays reloaded it";
+    EXPECT_EQ(session.loads_made(), 2);
+}
+
+// An editor's atomic save keeps the modification time it is given (`cp -p`, a sync tool, a
+// save within the same second on a coarse file system): the new inode tells. The worker sees it
+// by itself, and says how the reload went.
+TEST(PlayerSession, SeesAnAtomicReplaceThatKeepsTheModificationTime) {
+    TempDir dir("session_replace");
+    const fs::path script = dir.path / "replace.mien";
+    write(script, "@idle off\nHello there, my friend.\n");
+    const auto modified = fs::last_write_time(script);
+    PlayerSession session({script.string(), {}});
+    settle(session);
+    ASSERT_NE(session.performance(), nullptr) << format_diagnostics(session.diagnostics());
+    const double length = session.duration().count();
+
+    const fs::path temporary = dir.path / "replace.mien.new";
+    write(temporary, "@idle off\nHello there, my friend. It is so good to see you again.\n");
+    fs::last_write_time(temporary, modified);
+    fs::rename(temporary, script);
+    ASSERT_EQ(fs::last_write_time(script), modified);
+    ASSERT_TRUE(reloads_within(session, std::chrono::seconds(10)));
+    EXPECT_NE(session.script_text().find("so good to see you"), std::string::npos);
+    EXPECT_GT(session.duration().count(), length + 1.0);
+    EXPECT_EQ(session.loads_made(), 2);
+
+    ASSERT_TRUE(session.reload_timing());
+    const PlayerSession::ReloadTiming& timing = *session.reload_timing();
+    EXPECT_LE(timing.seen, timing.started);
+    EXPECT_GE(timing.started - timing.seen, PlayerSession::settle) << "it did not settle";
+    EXPECT_LE(timing.started, timing.finished);
+    // The change time comes from the kernel's coarse clock, up to a tick behind.
+    EXPECT_LE(timing.written, timing.seen + std::chrono::milliseconds(20));
+}
+
+// A rewrite in place to a text of the same length, its modification time set back: the change
+// time (or, within a clock tick of the first read, the content) tells.
+TEST(PlayerSession, SeesAnInPlaceRewriteOfTheSameSizeAndModificationTime) {
+    TempDir dir("session_rewrite");
+    const fs::path script = dir.path / "rewrite.mien";
+    write(script, "@idle off\n{smile} Hello there.\n");
+    const auto modified = fs::last_write_time(script);
+    PlayerSession session({script.string(), {}});
+    settle(session);
+    ASSERT_NE(session.performance(), nullptr) << format_diagnostics(session.diagnostics());
+
+    write(script, "@idle off\n{frown} Hello there.\n");
+    fs::last_write_time(script, modified);
+    ASSERT_TRUE(reloads_within(session, std::chrono::seconds(10)));
+    EXPECT_NE(session.script_text().find("frown"), std::string::npos);
+    EXPECT_EQ(session.loads_made(), 2);
 }
 
 TEST(PlayerSession, AnErrorKeepsTheLastGoodPerformance) {

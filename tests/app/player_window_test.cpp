@@ -123,49 +123,102 @@ Image viewport_of(const std::string& png) {
     return crop(*window, kLeft, 0, kWidth - kLeft - kRight, kHeight - kBottom);
 }
 
-TEST(PlayerWindow, EditingTheScriptOnDiskChangesTheFaceWhileItRuns) {
+// The window's panels in a screenshot: where the script's text, the face and the timeline are.
+struct Region {
+    const char* name;
+    int x, y, width, height;
+};
+constexpr Region kScriptPanel{"script panel", kWidth - kRight, 0, kRight, kHeight - kBottom};
+constexpr Region kFace{"face", kLeft, 0, kWidth - kLeft - kRight, kHeight - kBottom};
+constexpr Region kTimeline{"timeline", 0, kHeight - kBottom, kWidth, kBottom};
+
+Image region_of(const std::string& png, const Region& region) {
+    std::string error;
+    const std::optional<Image> window = read_png(png, error);
+    if (!window || window->width != kWidth || window->height != kHeight)
+        return {};
+    return crop(*window, region.x, region.y, region.width, region.height);
+}
+
+// How an editor saves: a new file renamed over the old one, or the old one rewritten in place
+// (truncated, then written).
+enum class Save { atomic_replace, in_place };
+
+class PlayerAfterChange : public ::testing::TestWithParam<Save> {};
+
+// `--after-change` waits for the script's text to change on disk (issue 19: it used to take its
+// screenshot of the unchanged script, after loading it a second time at the start), and then
+// shows the edited script: its text, its face and its timeline.
+TEST_P(PlayerAfterChange, WaitsForAnEditAndShowsTheEditedScript) {
     if (!have_xvfb())
         GTEST_SKIP() << "xvfb-run not installed (scripts/setup.sh installs it)";
-    const std::string script = testing::TempDir() + "/edited.mien";
-    const std::string before = testing::TempDir() + "/edited-before.png";
-    const std::string after = testing::TempDir() + "/edited-after.png";
+    const bool atomic = GetParam() == Save::atomic_replace;
+    const std::string dir = testing::TempDir();
+    const std::string name = dir + (atomic ? "/replaced" : "/rewritten");
+    const std::string script = name + ".mien";
+    const std::string before = name + "-before.png", after = name + "-after.png";
+    const std::string fresh = name + "-fresh.png";
     const std::string calm = "@idle off\nHello there, my friend.\n";
-    const std::string surprised = "@idle off\n{1+2+5E+26E ~1.5s} Hello there, my friend.\n";
+    const std::string surprised =
+        "@idle off\n{1+2+5E+26E ~1.5s} Hello there, my friend. How are you today?\n";
     std::ofstream(script) << calm;
+    fs::remove(after);
     ASSERT_EQ(run(screenshot(script, 0.6, before)), 0);
 
-    // The same script while a player runs: change it on disk once the player has loaded it.
     FILE* player = popen(
         ("timeout 120 " + screenshot(script, 0.6, after) + " --after-change 2>&1").c_str(), "r");
     ASSERT_NE(player, nullptr);
     std::string printed;
     char line[1024];
-    bool edited = false;
+    bool edited = false, shot_before_the_edit = false;
     while (std::fgets(line, sizeof line, player)) {
         printed += line;
         if (!edited && printed.find("waiting for it to change") != std::string::npos) {
-            std::this_thread::sleep_for(std::chrono::milliseconds(50));
-            std::ofstream(script) << surprised;
+            // Far longer than a reload at the start takes (well under a second here), with a
+            // touch in the middle, which changes the stamp but not the text.
+            std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+            fs::last_write_time(script, fs::file_time_type::clock::now());
+            std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+            shot_before_the_edit = fs::exists(after);
+            if (atomic) {
+                std::ofstream(script + ".new") << surprised;
+                fs::rename(script + ".new", script);
+            } else {
+                std::ofstream(script) << surprised;
+            }
             edited = true;
         }
     }
     const int status = pclose(player);
     ASSERT_TRUE(edited) << printed;
+    EXPECT_FALSE(shot_before_the_edit) << "the screenshot came before the script changed\n"
+                                       << printed;
     ASSERT_EQ(status, 0) << printed;
+    EXPECT_NE(printed.find("reloaded " + script + ": written -> face"), std::string::npos)
+        << printed;
 
-    const Image calm_face = viewport_of(before), edited_face = viewport_of(after);
-    ASSERT_FALSE(calm_face.empty());
-    ASSERT_FALSE(edited_face.empty());
-    // Raised brows, widened eyes and a dropped jaw change a good part of the face.
-    const ImageDifference difference = compare_images(calm_face, edited_face, 40);
-    EXPECT_GT(difference.fraction_over, 0.01) << "the face did not follow the edit";
-
-    // And it is the edited script's face: the same as a fresh player showing it.
-    const std::string fresh = testing::TempDir() + "/edited-fresh.png";
+    // Each part differs from the unedited script's and is what a fresh player of the edited
+    // script shows.
     ASSERT_EQ(run(screenshot(script, 0.6, fresh)), 0);
-    const ImageDifference same = compare_images(viewport_of(fresh), edited_face, 40);
-    EXPECT_LT(same.mean, 1.0);
+    for (const Region& region : {kScriptPanel, kFace, kTimeline}) {
+        const Image was = region_of(before, region), now = region_of(after, region);
+        const Image expected = region_of(fresh, region);
+        ASSERT_FALSE(was.empty());
+        ASSERT_FALSE(now.empty());
+        ASSERT_FALSE(expected.empty());
+        EXPECT_GT(compare_images(was, now, 40).fraction_over, 0.002)
+            << "the " << region.name << " did not follow the edit";
+        EXPECT_LT(compare_images(expected, now, 40).mean, 1.0)
+            << "the " << region.name << " is not the edited script's";
+    }
 }
+
+INSTANTIATE_TEST_SUITE_P(Saves, PlayerAfterChange,
+                         ::testing::Values(Save::atomic_replace, Save::in_place),
+                         [](const ::testing::TestParamInfo<Save>& case_info) {
+                             return case_info.param == Save::atomic_replace ? "AtomicReplace"
+                                                                            : "InPlaceRewrite";
+                         });
 
 TEST(PlayerWindow, PlaysAnotherFaceWithTheRigCarriedToIt) {
     if (!have_xvfb())
