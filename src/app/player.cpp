@@ -197,9 +197,10 @@ void follow_audio(AudioPlayer& audio, PlayerState& state) {
 }
 
 // One line for a reload after a change on disk (--stats, --after-change): from the file written
-// to the frame that shows the new performance, then the parts: the worker's look, the wait for
-// the stamp to settle (PlayerSession::settle), the load (read, parse, check, speak, schedule) and
-// the way to the screen (the next frame takes the result and draws it).
+// to the frame that shows the new performance, and its parts: the worker's look, the load (read,
+// parse, check, speak, schedule), the wait for the stamp to hold PlayerSession::Options::settle
+// from the look (nothing when the load took longer) and the way to the screen (the next frame takes
+// the result and draws it).
 void report_reload(std::ostream& out, const std::string& path,
                    const PlayerSession::ReloadTiming& timing,
                    std::chrono::steady_clock::time_point shown) {
@@ -207,11 +208,12 @@ void report_reload(std::ostream& out, const std::string& path,
         return static_cast<long long>(
             std::llround(std::chrono::duration<double, std::milli>(to - from).count()));
     };
-    out << "reloaded " << path << ": written -> face " << ms(timing.written, shown) << " ms, "
-        << ms(timing.written, shown) - ms(timing.seen, timing.started) << " ms without settling"
-        << " (seen " << ms(timing.written, timing.seen) << " ms, settled "
-        << ms(timing.seen, timing.started) << " ms, loaded " << ms(timing.started, timing.finished)
-        << " ms, shown " << ms(timing.finished, shown) << " ms)" << std::endl;
+    const long long total = ms(timing.written, shown);
+    const long long waited = ms(timing.finished, timing.settled);
+    out << "reloaded " << path << ": written -> face " << total << " ms, " << total - waited
+        << " ms without the settle wait (seen " << ms(timing.written, timing.seen) << " ms, loaded "
+        << ms(timing.started, timing.finished) << " ms, settle wait " << waited << " ms, shown "
+        << ms(timing.settled, shown) << " ms)" << std::endl;
 }
 
 }  // namespace

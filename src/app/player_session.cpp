@@ -116,10 +116,7 @@ void PlayerSession::check_file() {
 void PlayerSession::worker_loop() {
     std::unique_lock lock(mutex_);
     while (true) {
-        // A change waiting to settle is looked at again when it has; otherwise every look_every.
-        const auto next_look =
-            settling_ ? settled_at_ : std::chrono::steady_clock::now() + look_every;
-        wake_.wait_until(lock, next_look, [&] { return stopping_ || request_.has_value(); });
+        wake_.wait_for(lock, look_every, [&] { return stopping_ || request_.has_value(); });
         if (stopping_)
             return;
         if (request_) {
@@ -127,7 +124,7 @@ void PlayerSession::worker_loop() {
             request_.reset();
             lock.unlock();
             if (request.text)
-                load_text(std::move(*request.text), std::nullopt);
+                hand_over(perform(std::move(*request.text)));
             else
                 load_from_disk(request.only_if_changed, std::nullopt);
         } else {
@@ -143,34 +140,16 @@ void PlayerSession::worker_loop() {
 }
 
 void PlayerSession::look_at_file() {
-    const FileStamp stamp = file_stamp(options_.script_path);
     const auto now = std::chrono::steady_clock::now();
-    auto load = [&](std::chrono::steady_clock::time_point seen) {
-        {
-            std::lock_guard lock(mutex_);
-            pending_ = true;  // loading() while the worker loads on its own
-        }
-        load_from_disk(true, seen);
-    };
-    if (stamp == read_stamp_) {
-        settling_.reset();  // changed and changed back (or deleted and put back) while settling
-        if (recheck_at_ && now >= *recheck_at_) {
-            recheck_at_.reset();
-            load(now);
-        }
+    const bool recheck = recheck_at_ && now >= *recheck_at_;
+    if (file_stamp(options_.script_path) == read_stamp_ && !recheck)
         return;
+    recheck_at_.reset();
+    {
+        std::lock_guard lock(mutex_);
+        pending_ = true;  // loading() while the worker loads on its own
     }
-    if (!settling_)
-        change_seen_ = now;
-    if (settling_ != stamp) {
-        settling_ = stamp;
-        settled_at_ = now + settle;
-        return;
-    }
-    if (now < settled_at_)
-        return;
-    settling_.reset();
-    load(change_seen_);
+    load_from_disk(true, now);
 }
 
 bool PlayerSession::load_from_disk(bool only_if_changed,
@@ -193,12 +172,9 @@ bool PlayerSession::load_from_disk(bool only_if_changed,
             read_stamp_ = stamp;
             return false;
         }
-        // Written while it was read: the text may be half of it. Let the new stamp settle.
-        if (const FileStamp after = file_stamp(options_.script_path); after != stamp) {
-            settling_ = after;
-            settled_at_ = std::chrono::steady_clock::now() + settle;
+        // Written while it was read: the text may be half of it. The next look reads it again.
+        if (file_stamp(options_.script_path) != stamp)
             return false;
-        }
     }
     read_stamp_ = stamp;
     if (!readable) {
@@ -210,14 +186,15 @@ bool PlayerSession::load_from_disk(bool only_if_changed,
         result_ = Result{std::move(file), {}, std::nullopt};
         return true;
     }
-    if (std::chrono::system_clock::now() - stamp.changed_at() < settle)
-        recheck_at_ = std::chrono::steady_clock::now() + settle;
+    if (std::chrono::system_clock::now() - stamp.changed_at() < options_.settle)
+        recheck_at_ = std::chrono::steady_clock::now() + options_.settle;
     else
         recheck_at_.reset();
     const bool same = text == read_text_ || text == performed_text_;
     read_text_ = text;
     if (only_if_changed && same)
         return false;
+
     std::optional<ReloadTiming> timing;
     if (seen) {
         // The change time is on the system clock; carry it over to the steady one through now.
@@ -227,21 +204,47 @@ bool PlayerSession::load_from_disk(bool only_if_changed,
                              std::chrono::duration_cast<std::chrono::steady_clock::duration>(ago),
                          *seen,
                          started,
+                         {},
                          {}};
     }
-    load_text(std::move(text), timing);
+    Result result = perform(std::move(text));
+    if (only_if_changed) {
+        // The load ran while the change settled; it counts only if the stamp held for `settle`
+        // from the first look (an in-place write is truncation, then writing: the read may have
+        // caught it half done). Else the next look loads the newer file.
+        const auto finished = std::chrono::steady_clock::now();
+        {
+            std::unique_lock lock(mutex_);
+            wake_.wait_until(lock, seen.value_or(started) + options_.settle,
+                             [&] { return stopping_; });
+            if (stopping_)
+                return false;
+        }
+        if (file_stamp(options_.script_path) != stamp) {
+            read_text_ = performed_text_;  // what is on disk now is not known yet
+            return false;
+        }
+        if (timing) {
+            timing->finished = finished;
+            timing->settled = std::chrono::steady_clock::now();
+        }
+        result.timing = timing;
+    }
+    hand_over(std::move(result));
     return true;
 }
 
-void PlayerSession::load_text(std::string text, std::optional<ReloadTiming> timing) {
+PlayerSession::Result PlayerSession::perform(std::string text) {
     auto file = std::make_shared<PerformanceFile>(
         load_performance_source(make_source(options_.script_path, text), options_.performance));
     ++loads_made_;
-    performed_text_ = text;
-    if (timing)
-        timing->finished = std::chrono::steady_clock::now();
+    return Result{std::move(file), std::move(text), std::nullopt};
+}
+
+void PlayerSession::hand_over(Result result) {
+    performed_text_ = result.text;
     std::lock_guard lock(mutex_);
-    result_ = Result{std::move(file), std::move(text), timing};
+    result_ = std::move(result);
 }
 
 bool PlayerSession::take_result() {

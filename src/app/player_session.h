@@ -26,19 +26,18 @@ namespace mien {
 //
 // The worker also watches the script on disk. It loads the file once at the start, and again
 // only when the file really changed: every look_every it compares the file's stamp (FileStamp:
-// inode, size, modification and change times) with the stamp taken just before the last read;
-// a new stamp must then hold for `settle` (an in-place write is truncation, then writing), and
-// the file is read and loaded only when its text differs from the last text read from it and
-// from the text performed (a `touch`, or a save of what the editor already performs, costs no
-// reload). A read made within `settle` of the file's change time is compared by content again
-// once `settle` has passed, for a write in the same clock tick leaves the stamp as it was.
+// inode, size, modification and change times) with the stamp taken just before the last read,
+// and on a new stamp reads the file and loads it if its text differs from the last text read
+// from it and from the text performed (a `touch`, or a save of what the editor already
+// performs, costs no reload). The load is kept only if the stamp then held for `settle` from
+// the first look (an in-place write is truncation, then writing); it runs while the change
+// settles, so the wait costs nothing when the load takes longer. A read made within `settle` of
+// the file's change time is compared by content again once `settle` has passed, for a write in
+// the same clock tick leaves the stamp as it was.
 class PlayerSession {
   public:
-    // How often the worker looks at the file (a stat), and how long a changed stamp must hold
-    // before the file is read: long enough for an editor to finish an in-place write, short
-    // enough not to be felt (it comes before the load, in the edit -> face time).
+    // How often the worker looks at the file (a stat).
     static constexpr std::chrono::milliseconds look_every{10};
-    static constexpr std::chrono::milliseconds settle{50};
 
     struct Options {
         std::string script_path;
@@ -47,6 +46,10 @@ class PlayerSession {
         // landmarks and is shown at rest). Null `face` means mien's default head.
         std::shared_ptr<const FaceModel> face = nullptr;
         std::shared_ptr<const FaceRig> face_rig = nullptr;
+        // How long a changed stamp must hold for its load to count (`settle` above): long
+        // enough for an editor to finish an in-place write, short enough not to be felt (a load
+        // takes about as long, and runs meanwhile).
+        std::chrono::milliseconds settle{50};
     };
 
     explicit PlayerSession(Options options);
@@ -78,16 +81,17 @@ class PlayerSession {
     // Loads installed by take_result (with or without errors).
     int load_count() const { return load_count_; }
     // Loads the worker made (each one parses, checks, speaks and schedules the script), counted
-    // when they finish; a load replaced before take_result took it counts here and not above.
+    // when they finish; a load replaced before take_result took it, or dropped because the file
+    // changed again while it settled, counts here and not above.
     int loads_made() const { return loads_made_.load(); }
 
     // How the installed load went when a change on disk caused it (for `mien play --stats`): the
-    // times, on the steady clock, the file was written (its change time, moved from the system
-    // clock when the change was seen), the worker saw the new stamp, the stamp had settled and
-    // reading began, and the performance was ready. Null for the first load, the editor's loads
-    // and explicit reloads.
+    // times, on the steady clock, the file was written (its change time, carried over from the
+    // system clock), the worker saw the new stamp, reading began, the performance was ready, and
+    // the stamp had held for Options::settle so that it was handed over. Null for the first load,
+    // the editor's loads, explicit reloads and check_file().
     struct ReloadTiming {
-        std::chrono::steady_clock::time_point written, seen, started, finished;
+        std::chrono::steady_clock::time_point written, seen, started, finished, settled;
     };
     const std::optional<ReloadTiming>& reload_timing() const { return reload_timing_; }
     // Changes whenever sample() may give other frames than before (a load, a mixer edit), so
@@ -141,18 +145,21 @@ class PlayerSession {
 
   private:
     void worker_loop();
-    // Worker side, called without the lock. One look at the file (look_every): a new stamp is
-    // remembered and must settle; a settled one (or a racy read's content check) is read.
+    // Worker side, called without the lock. One look at the file (look_every): a new stamp, or
+    // a racy read's content check that is due, reads it.
     void look_at_file();
     // Reads the file (stamp first, so that a write after it changes the stamp again) and loads
     // it; with `only_if_changed`, only when the text differs from the last read and from what is
-    // performed. `seen`: when the change was first seen, for its ReloadTiming (none for loads
-    // asked for). False when nothing was loaded.
+    // performed, and the load is handed over only once the stamp held for `settle` from `seen`
+    // (when the change was first seen; its ReloadTiming, none for loads asked for). False when
+    // nothing was handed over.
     bool load_from_disk(bool only_if_changed,
                         std::optional<std::chrono::steady_clock::time_point> seen);
-    // Parses, checks, speaks and schedules `text` read as options_.script_path, and hands the
-    // result over to take_result.
-    void load_text(std::string text, std::optional<ReloadTiming> timing);
+    // Parses, checks, speaks and schedules `text` read as options_.script_path.
+    struct Result;
+    Result perform(std::string text);
+    // Makes `result` the one take_result installs next.
+    void hand_over(Result result);
     // Samples current_ with its rules in mixer_order_ (when edited) and its speech.
     void install_sampler();
 
@@ -180,13 +187,10 @@ class PlayerSession {
     int sampler_generation_ = 0;
 
     // The worker's own state (touched on its thread only): what it last read from disk and
-    // what it last performed, and a change it has seen and waits to settle.
+    // what it last performed.
     FileStamp read_stamp_;
     std::string read_text_;
     std::string performed_text_;
-    std::optional<FileStamp> settling_;                 // the newest stamp seen since the last read
-    std::chrono::steady_clock::time_point settled_at_;  // when settling_ has held for `settle`
-    std::chrono::steady_clock::time_point change_seen_;  // the first look at this change
     // The last read came within `settle` of the file's change: look at its content again then.
     std::optional<std::chrono::steady_clock::time_point> recheck_at_;
     std::atomic<int> loads_made_{0};

@@ -210,8 +210,9 @@ TEST(PlayerSession, SeesAnAtomicReplaceThatKeepsTheModificationTime) {
     ASSERT_TRUE(session.reload_timing());
     const PlayerSession::ReloadTiming& timing = *session.reload_timing();
     EXPECT_LE(timing.seen, timing.started);
-    EXPECT_GE(timing.started - timing.seen, PlayerSession::settle) << "it did not settle";
     EXPECT_LE(timing.started, timing.finished);
+    EXPECT_LE(timing.finished, timing.settled);
+    EXPECT_GE(timing.settled - timing.seen, PlayerSession::Options{}.settle) << "it did not settle";
     // The change time comes from the kernel's coarse clock, up to a tick behind.
     EXPECT_LE(timing.written, timing.seen + std::chrono::milliseconds(20));
 }
@@ -232,6 +233,36 @@ TEST(PlayerSession, SeesAnInPlaceRewriteOfTheSameSizeAndModificationTime) {
     ASSERT_TRUE(reloads_within(session, std::chrono::seconds(10)));
     EXPECT_NE(session.script_text().find("frown"), std::string::npos);
     EXPECT_EQ(session.loads_made(), 2);
+}
+
+// An editor's save caught half done: the worker loads the first half (itself a valid script),
+// but the stamp does not hold for the settle time, so that load is dropped and the whole file is
+// what plays. (A long settle time here, so that a loaded machine cannot stretch the writes'
+// interval past it.)
+TEST(PlayerSession, AFileWrittenAgainWithinTheSettleTimeIsNotShownHalfDone) {
+    TempDir dir("session_half");
+    const fs::path script = dir.path / "half.mien";
+    write(script, "@idle off\nHello.\n");
+    PlayerSession::Options options{script.string(), {}};
+    options.settle = std::chrono::seconds(2);
+    PlayerSession session(options);
+    settle(session);
+    ASSERT_NE(session.performance(), nullptr) << format_diagnostics(session.diagnostics());
+    EXPECT_FALSE(reloads_within(session, std::chrono::milliseconds(2500)));  // the racy check
+
+    const auto first = std::chrono::steady_clock::now();
+    write(script, "@idle off\nHello there, my\n");
+    // Many looks at the first half: the worker reads and loads it.
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    write(script, "@idle off\nHello there, my friend. How are you today?\n");
+    // Every stamp before the last one lasted less than this.
+    ASSERT_LT(std::chrono::steady_clock::now() - first, options.settle)
+        << "the machine stretched the writes' interval past the settle time";
+    ASSERT_TRUE(reloads_within(session, std::chrono::seconds(20)));
+    EXPECT_NE(session.script_text().find("How are you today?"), std::string::npos)
+        << "the half-written file was shown: " << session.script_text();
+    EXPECT_GE(session.loads_made(), 2);
+    EXPECT_FALSE(reloads_within(session, std::chrono::milliseconds(2500)));
 }
 
 TEST(PlayerSession, AnErrorKeepsTheLastGoodPerformance) {
