@@ -10,12 +10,6 @@
 namespace mien {
 namespace {
 
-std::filesystem::file_time_type modification_time(const std::string& path) {
-    std::error_code error;
-    const auto time = std::filesystem::last_write_time(path, error);
-    return error ? std::filesystem::file_time_type{} : time;
-}
-
 bool is_permutation_of(const std::vector<std::size_t>& order, std::size_t size) {
     if (order.size() != size)
         return false;
@@ -84,8 +78,11 @@ PlayerSession::PlayerSession(Options options) : options_(std::move(options)) {
         motion_pose_ = make_pose(*motion_rig_);
     }
     pose_ = rig_ ? make_pose(*rig_) : rest_pose(*model_);
+    // The first load is asked for before the worker starts, so that it is the worker's first
+    // read of the file: its stamp and text are what every later look compares with.
+    request_ = Request{};
+    pending_ = true;
     worker_ = std::thread([this] { worker_loop(); });
-    reload();
 }
 
 PlayerSession::~PlayerSession() {
@@ -106,56 +103,152 @@ void PlayerSession::reload(std::optional<std::string> text) {
     wake_.notify_one();
 }
 
-void PlayerSession::watch_file() {
-    if (pending_)
-        return;
-    const auto time = modification_time(options_.script_path);
-    if (time != std::filesystem::file_time_type{} && time != loaded_time_) {
-        loaded_time_ = time;  // ask once per change
-        reload();
+void PlayerSession::check_file() {
+    {
+        std::lock_guard lock(mutex_);
+        if (!request_)
+            request_ = Request{std::nullopt, true};
+        pending_ = true;
     }
+    wake_.notify_one();
 }
 
 void PlayerSession::worker_loop() {
     std::unique_lock lock(mutex_);
     while (true) {
-        wake_.wait(lock, [&] { return stopping_ || request_.has_value(); });
+        wake_.wait_for(lock, look_every, [&] { return stopping_ || request_.has_value(); });
         if (stopping_)
             return;
-        Request request = std::move(*request_);
-        request_.reset();
-        lock.unlock();
-
-        Result result;
-        result.time = modification_time(options_.script_path);
-        bool unreadable = false;
-        if (request.text) {
-            result.text = *request.text;
+        if (request_) {
+            Request request = std::move(*request_);
+            request_.reset();
+            lock.unlock();
+            if (request.text)
+                hand_over(perform(std::move(*request.text)));
+            else
+                load_from_disk(request.only_if_changed, std::nullopt);
         } else {
-            const std::string& path = options_.script_path;
-            std::string reason;
-            std::optional<std::string> text = read_input_file(
-                path, is_animation_path(path) ? input_limits::kAnimation : input_limits::kScript,
-                reason);
-            unreadable = !text;
-            result.text = text ? std::move(*text) : std::string();
+            lock.unlock();
+            look_at_file();
         }
-        // load_performance_file reads it again to report why it cannot be read.
-        if (unreadable) {
-            result.file = std::make_shared<PerformanceFile>(
-                load_performance_file(options_.script_path, options_.performance));
-        } else {
-            result.file = std::make_shared<PerformanceFile>(load_performance_source(
-                make_source(options_.script_path, result.text), options_.performance));
-        }
-
         lock.lock();
-        result_ = std::move(result);
-        if (!request_) {
+        if (!request_ && pending_) {
             pending_ = false;
             idle_.notify_all();
         }
     }
+}
+
+void PlayerSession::look_at_file() {
+    const auto now = std::chrono::steady_clock::now();
+    const bool recheck = recheck_at_ && now >= *recheck_at_;
+    if (file_stamp(options_.script_path) == read_stamp_ && !recheck)
+        return;
+    recheck_at_.reset();
+    {
+        std::lock_guard lock(mutex_);
+        pending_ = true;  // loading() while the worker loads on its own
+    }
+    load_from_disk(true, now);
+}
+
+bool PlayerSession::load_from_disk(bool only_if_changed,
+                                   std::optional<std::chrono::steady_clock::time_point> seen) {
+    const auto started = std::chrono::steady_clock::now();
+    const FileStamp stamp = file_stamp(options_.script_path);
+    std::string text;
+    bool readable = stamp.exists;
+    if (readable) {
+        // The one reader of inputs: a FIFO, a device or an oversized file is refused, not read.
+        const std::string& path = options_.script_path;
+        std::string reason;
+        std::optional<std::string> read = read_input_file(
+            path, is_animation_path(path) ? input_limits::kAnimation : input_limits::kScript,
+            reason);
+        readable = read.has_value();
+        if (read)
+            text = std::move(*read);
+    }
+    if (only_if_changed) {
+        // A file gone or unreadable keeps the last performance playing; it is loaded when it
+        // comes back (another stamp).
+        if (!readable) {
+            read_stamp_ = stamp;
+            return false;
+        }
+        // Written while it was read: the text may be half of it. The next look reads it again.
+        if (file_stamp(options_.script_path) != stamp)
+            return false;
+    }
+    read_stamp_ = stamp;
+    if (!readable) {
+        // Asked for, but not there or not readable: the loader says so, with the file's name.
+        auto file = std::make_shared<PerformanceFile>(
+            load_performance_file(options_.script_path, options_.performance));
+        ++loads_made_;
+        std::lock_guard lock(mutex_);
+        result_ = Result{std::move(file), {}, std::nullopt};
+        return true;
+    }
+    if (std::chrono::system_clock::now() - stamp.changed_at() < options_.settle)
+        recheck_at_ = std::chrono::steady_clock::now() + options_.settle;
+    else
+        recheck_at_.reset();
+    const bool same = text == read_text_ || text == performed_text_;
+    read_text_ = text;
+    if (only_if_changed && same)
+        return false;
+
+    std::optional<ReloadTiming> timing;
+    if (seen) {
+        // The change time is on the system clock; carry it over to the steady one through now.
+        const auto ago = std::chrono::system_clock::now() - stamp.changed_at();
+        timing =
+            ReloadTiming{std::chrono::steady_clock::now() -
+                             std::chrono::duration_cast<std::chrono::steady_clock::duration>(ago),
+                         *seen,
+                         started,
+                         {},
+                         {}};
+    }
+    Result result = perform(std::move(text));
+    if (only_if_changed) {
+        // The load ran while the change settled; it counts only if the stamp held for `settle`
+        // from the first look (an in-place write is truncation, then writing: the read may have
+        // caught it half done). Else the next look loads the newer file.
+        const auto finished = std::chrono::steady_clock::now();
+        {
+            std::unique_lock lock(mutex_);
+            wake_.wait_until(lock, seen.value_or(started) + options_.settle,
+                             [&] { return stopping_; });
+            if (stopping_)
+                return false;
+        }
+        if (file_stamp(options_.script_path) != stamp) {
+            read_text_ = performed_text_;  // what is on disk now is not known yet
+            return false;
+        }
+        if (timing) {
+            timing->finished = finished;
+            timing->settled = std::chrono::steady_clock::now();
+        }
+        result.timing = timing;
+    }
+    hand_over(std::move(result));
+    return true;
+}
+
+PlayerSession::Result PlayerSession::perform(std::string text) {
+    auto file = std::make_shared<PerformanceFile>(
+        load_performance_source(make_source(options_.script_path, text), options_.performance));
+    ++loads_made_;
+    return Result{std::move(file), std::move(text), std::nullopt};
+}
+
+void PlayerSession::hand_over(Result result) {
+    performed_text_ = result.text;
+    std::lock_guard lock(mutex_);
+    result_ = std::move(result);
 }
 
 bool PlayerSession::take_result() {
@@ -169,7 +262,7 @@ bool PlayerSession::take_result() {
     ++load_count_;
     script_text_ = std::move(result->text);
     diagnostics_ = result->file->diagnostics;
-    loaded_time_ = result->time;
+    reload_timing_ = result->timing;
     if (!result->file->ok())
         return false;
     current_ = std::move(result->file);
