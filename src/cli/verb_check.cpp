@@ -112,8 +112,13 @@ class CheckRun {
         }
         const Lexicon* dictionary = lexicon(directory);
         if (!dictionary) {
-            unreadable("'" + path + "' was not checked: its dictionary '" + directory +
-                       "' cannot be read");
+            // lexicon() has said why on stderr; the JSON still gets a diagnostic.
+            ++unreadable_files_;
+            if (args_.has("--json")) {
+                all_.push_back(make_error(nullptr, {},
+                                          "'" + path + "' was not checked: its dictionary '" +
+                                              directory + "' cannot be read"));
+            }
             return;
         }
         CheckOptions options;
