@@ -6,6 +6,12 @@ project(mien VERSION 0.1.0 LANGUAGES CXX C)
 option(MIEN_BUILD_PLAYER "Build the live player (GLFW, OpenGL, Dear ImGui)" ON)
 option(MIEN_BUILD_TESTS "Build the test suite" ON)
 option(MIEN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# The sanitizer build that CI runs the whole test suite in (scripts/dev test, build-asan): every
+# memory error and undefined behaviour stops the test that met it.
+option(MIEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The libFuzzer targets (tests/fuzz, docs/fuzzing.md); clang only. Implies the sanitizers, with
+# libFuzzer's coverage instrumentation on every part.
+option(MIEN_FUZZ "Build the libFuzzer targets (clang)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -22,11 +28,27 @@ target_compile_options(mien_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
 
 set(MIEN_SOURCE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}")
 
+if(MIEN_SANITIZE OR MIEN_FUZZ)
+  set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+  add_compile_options(${sanitizers} -fno-omit-frame-pointer)
+  add_link_options(${sanitizers})
+endif()
+if(MIEN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MIEN_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 add_subdirectory(src)
 
 if(MIEN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(MIEN_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()
 if(MIEN_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -15,6 +15,8 @@ packages=(
   # run time: offscreen GL, video, a display for the player tests, real models for the tests
   libegl-mesa0 libgl1-mesa-dri ffmpeg xvfb xauth assimp-testmodels
   xdotool x11-utils  # the player driven by real clicks and keys in its tests (xdpyinfo)
+  # the fuzz targets (tests/fuzz): clang with libFuzzer and the sanitizer runtimes
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()
