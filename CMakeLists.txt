@@ -30,6 +30,10 @@ set(MIEN_SOURCE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}")
 
 if(MIEN_SANITIZE OR MIEN_FUZZ)
   set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # Part of clang's "undefined", not of gcc's: a double too large for the int it is cast to.
+    list(APPEND sanitizers -fsanitize=float-cast-overflow)
+  endif()
   add_compile_options(${sanitizers} -fno-omit-frame-pointer)
   add_link_options(${sanitizers})
 endif()

@@ -217,8 +217,10 @@ class BlendRulesReader {
                                       "', found '" + std::string(token.text) + "'");
                 return false;
             }
-            const int au = static_cast<int>(number);
-            if (!find_au(au)) {
+            // A number beyond int's range names no AU (and converting it would be undefined).
+            const bool fits_int = std::fabs(number) <= 1e9;
+            const int au = fits_int ? static_cast<int>(number) : 0;
+            if (!fits_int || !find_au(au)) {
                 error(token.span, "unknown action unit " + std::string(token.text),
                       "`mien aus` lists the action units mien knows");
                 return false;

@@ -99,6 +99,17 @@ TEST(BlendRules, ErrorsAreLocatedWithSuggestions) {
               "test.rules:1:1: note: the first one is here\n");
 }
 
+// Found by tests/fuzz (blend_rules): an AU number too large for an int was converted to one,
+// which is undefined behaviour; it names no AU.
+TEST(BlendRules, AuNumbersBeyondAnyIntAreUnknown) {
+    EXPECT_EQ(first_error("cap 61111111111111111111111111111 at 50%\n"),
+              "test.rules:1:5: error: unknown action unit 61111111111111111111111111111\n"
+              "  hint: `mien aus` lists the action units mien knows\n");
+    EXPECT_EQ(first_error("exclusive 26 vs AU-4294967308\n"),
+              "test.rules:1:17: error: unknown action unit AU-4294967308\n"
+              "  hint: `mien aus` lists the action units mien knows\n");
+}
+
 TEST(BlendRules, BadStatementsAreLeftOutAndTheRestKept) {
     const BlendRulesLoad load = parse("cap 12 at 50%\ncap 99 at 50%\nopposite 51 vs 52\nfoo\n");
     EXPECT_EQ(load.diagnostics.size(), 2u);
