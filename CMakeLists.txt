@@ -36,6 +36,12 @@ if(MIEN_SANITIZE OR MIEN_FUZZ)
   endif()
   add_compile_options(${sanitizers} -fno-omit-frame-pointer)
   add_link_options(${sanitizers})
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12 with -fsanitize=address warns of "maybe uninitialized" members inside libstdc++'s
+    # std::function (through std::regex): false positives in its headers, not mien's code. The
+    # plain build keeps the warning.
+    target_compile_options(mien_warnings INTERFACE -Wno-maybe-uninitialized)
+  endif()
 endif()
 if(MIEN_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
