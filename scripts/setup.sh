@@ -10,6 +10,7 @@ packages=(
   libglfw3-dev libglm-dev libimgui-dev libasound2-dev libeigen3-dev libceres-dev tao-pegtl-dev libassimp-dev
   libespeak-ng-dev espeak-ng-data libegl-dev libgl-dev libgles-dev
   libstb-dev  # PNG writing and reading for the renderer (stb_image_write, stb_image)
+  libtinygltf-dev  # glTF binaries for `mien export` (src/export/glb_file.cpp)
   # tests and benchmarks
   googletest libgtest-dev libbenchmark-dev
   # run time: offscreen GL, video, a display for the player tests, real models for the tests
@@ -18,6 +19,10 @@ packages=(
   # the fuzz targets (tests/fuzz): clang with libFuzzer and the sanitizer runtimes
   clang-14 libclang-rt-14-dev
 )
+
+# Node.js checks the exported GLBs (tests/export: glTF-Validator, three.js); Debian's, unless the
+# machine already has a node and npm of its own.
+command -v node >/dev/null && command -v npm >/dev/null || packages+=(nodejs npm)
 
 missing=()
 for p in "${packages[@]}"; do
