@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-
 namespace mien {
 
 SourceFile::SourceFile(std::string path, std::string text)

@@ -11,7 +11,6 @@
 
 #include "source/input_file.h"
 
-
 namespace mien {
 namespace {
 
