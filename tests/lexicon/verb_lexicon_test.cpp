@@ -55,7 +55,8 @@ TEST(VerbLexicon, ListIsATableOfEveryEntry) {
         found_fear = true;
         EXPECT_NE(line.find("D: 😨"), std::string::npos);
         // Aligned: the FACS code starts under its heading (the emoji's bytes shift the meaning).
-        EXPECT_EQ(line.find("1+2+4+5+7+20+26"), facs_column + 2);  // "😨": 4 bytes, 2 columns
+        EXPECT_EQ(line.find("1D+2+4@25+5+20+25+26@40"),
+                  facs_column + 2);  // "😨": 4 bytes, 2 columns
         EXPECT_NE(line.find("threat: danger is near, 'watch out'"), std::string::npos);
     }
     EXPECT_TRUE(found_fear);
@@ -82,14 +83,17 @@ TEST(VerbLexicon, MarkdownIsTheDictionaryPage) {
     EXPECT_NE(r.out.find(" | `fear`<br>scared, afraid, fearful | `D:` `😨` | threat: danger is "
                          "near, 'watch out'"),
               std::string::npos);
-    EXPECT_NE(r.out.find("**1+2+4+5+7+20+26**<br>1 inner brow raiser<br>2 outer brow raiser<br>"),
-              std::string::npos);
+    EXPECT_NE(
+        r.out.find("**1D+2+4@25+5+20+25+26@40**<br>1 inner brow raiser<br>2 outer brow raiser<br>"),
+        std::string::npos);
     EXPECT_NE(r.out.find("`:-\\|`"), std::string::npos);  // '|' escaped inside the table
     // A picture that exists is shown; one still to be rendered says so.
     const bool rendered = fs::exists(fs::path(MIEN_SOURCE_DIR) / "docs/images/lexicon/smile.png");
     EXPECT_NE(
         r.out.find(rendered
-                       ? "| <img src=\"images/lexicon/smile.png\" width=\"160\" alt=\"smile\"> |"
+                       ? "| <img src=\"images/lexicon/smile.png\" width=\"160\" alt=\"smile\"><img "
+                         "src=\"images/lexicon/smile-3q.png\" width=\"160\" alt=\"smile from "
+                         "three-quarters\"> |"
                        : "| `images/lexicon/smile.png` (not rendered yet) |"),
         std::string::npos);
 
@@ -134,7 +138,8 @@ TEST(VerbLexicon, RenderWritesOnePicturePerEntry) {
     EXPECT_TRUE(fs::exists(out / "smile.png"));
     EXPECT_TRUE(fs::exists(out / "fear.png"));
     EXPECT_NE(r.err.find("[1/2] smile -> "), std::string::npos) << r.err;
-    EXPECT_NE(r.out.find("wrote 2 pictures (64x64, front, "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("wrote 4 pictures (64x64, front and 3q-left, "), std::string::npos)
+        << r.out;
     fs::remove_all(out);
 }
 
@@ -218,9 +223,9 @@ TEST(VerbLexicon, ShowPrintsEverything) {
     const VerbRun r = run({"lexicon", "show", "Scared", "--lexicon", kLexicon});
     ASSERT_EQ(r.code, kExitOk) << r.err;
     for (const char* part :
-         {"name      fear\n", "aliases   scared, afraid, fearful\n", "FACS      1+2+4+5+7+20+26\n",
-          "duration  2000 ms\n", "onset     apex reached at 15% (300 ms)\n",
-          "offset    apex left at 75% (1500 ms)\n",
+         {"name      fear\n", "aliases   scared, afraid, fearful\n",
+          "FACS      1D+2+4@25+5+20+25+26@40\n", "duration  2000 ms\n",
+          "onset     apex reached at 15% (300 ms)\n", "offset    apex left at 75% (1500 ms)\n",
           "  AU20   lip stretcher           both   100%   E\n"}) {
         EXPECT_NE(r.out.find(part), std::string::npos) << part << "\nin\n" << r.out;
     }
