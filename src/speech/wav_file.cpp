@@ -127,7 +127,9 @@ bool read_wav(const std::string& path, PcmAudio& audio, std::string& error) {
             if (floating) {
                 float x;
                 std::memcpy(&x, s, 4);
-                v = x * 32767.0;
+                // A NaN passes std::clamp and casting it to int16 is undefined; an infinity
+                // would make NaN of a stereo sum. Neither is a sound: read it as silence.
+                v = std::isfinite(x) ? x * 32767.0 : 0.0;
             } else if (bits == 8) {
                 v = (s[0] - 128) * 256.0;
             } else if (bits == 16) {

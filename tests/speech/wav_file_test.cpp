@@ -100,6 +100,26 @@ TEST(WavFile, ARateOutsideWhatRecordersUseIsRefused) {
     EXPECT_EQ(audio.samples.size(), 8000u);
 }
 
+// Found by fuzz_wav (tests/fuzz/regressions/wav/float_nan_sample.wav): a 32-bit float sample
+// that is NaN was cast to int16 (undefined behaviour; std::clamp lets NaN through). A sample
+// that is not a number, or infinite, is read as silence.
+TEST(WavFile, ANonFiniteFloatSampleIsSilence) {
+    const unsigned char nan_wave[48] = {0x52, 0x49, 0x46, 0x46, 0x28, 0x00, 0x00, 0x00, 0x57, 0x41,
+                                        0x56, 0x45, 0x66, 0x6d, 0x74, 0x20, 0x10, 0x00, 0x00, 0x00,
+                                        0x03, 0x00, 0x01, 0x00, 0x22, 0x56, 0x00, 0x00, 0x88, 0x58,
+                                        0x01, 0x00, 0x04, 0x00, 0x20, 0x00, 0x64, 0x61, 0x74, 0x61,
+                                        0x04, 0x00, 0x00, 0x00, 0x00, 0x00, 0xc0, 0x7f};
+    const std::string path = testing::TempDir() + "/nan.wav";
+    std::ofstream(path, std::ios::binary)
+        .write(reinterpret_cast<const char*>(nan_wave), sizeof nan_wave);
+    PcmAudio audio;
+    std::string error;
+    ASSERT_TRUE(read_wav(path, audio, error)) << error;
+    EXPECT_EQ(audio.sample_rate, 22050);
+    ASSERT_EQ(audio.samples.size(), 1u);
+    EXPECT_EQ(audio.samples[0], 0);
+}
+
 TEST(WavFile, AFolderIsNotAWaveFile) {
     PcmAudio audio;
     std::string error;
