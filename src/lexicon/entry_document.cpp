@@ -487,7 +487,13 @@ const std::vector<std::string>& entry_key_names() {
 }
 
 std::string_view EntryDocument::newline() const {
-    return text().find("\r\n") != std::string_view::npos ? "\r\n" : "\n";
+    const std::string_view all = text();
+    if (all.find("\r\n") != std::string_view::npos)
+        return "\r\n";
+    // Old Mac files end their lines with a lone "\r" (SourceFile counts those lines too).
+    if (all.find('\r') != std::string_view::npos && all.find('\n') == std::string_view::npos)
+        return "\r";
+    return "\n";
 }
 
 EntryDocumentParse parse_entry_document(SourceFilePtr source) {

@@ -196,23 +196,35 @@ class DocumentUpdate {
     }
 
     // Removes a field with its line when nothing else is on it, else with the blanks before it.
+    // The line holding byte `offset`, as SourceFile counts lines ("\n", "\r\n" or a lone "\r").
+    struct Line {
+        std::size_t begin = 0;
+        std::size_t end = 0;   // where its terminator begins (or the text ends)
+        std::size_t next = 0;  // after its terminator: where the next line begins
+    };
+    Line line_at(std::size_t offset) const {
+        if (!doc_.source)
+            return {0, text_.size(), text_.size()};
+        const SourceFile& source = *doc_.source;
+        const int number = source.line_column(offset).line;
+        const std::size_t begin = source.line_start(number);
+        return {begin, begin + source.line(number).size(), source.line_start(number + 1)};
+    }
+
     void remove(const EntryField& field) {
         const std::size_t end = std::max(field.value_span.end, field.key_span.end);
-        std::size_t line_begin = field.key_span.begin;
-        while (line_begin > 0 && text_[line_begin - 1] != '\n')
-            --line_begin;
-        std::size_t line_end = end;
-        while (line_end < text_.size() && text_[line_end] != '\n')
-            ++line_end;
+        const std::size_t line_begin = line_at(field.key_span.begin).begin;
+        const Line last = line_at(end);
+        const std::size_t line_end = last.end;
         auto blank = [&](std::size_t from, std::size_t to) {
             for (std::size_t i = from; i < to; ++i) {
-                if (!is_blank(text_[i]) && text_[i] != '\r')
+                if (!is_blank(text_[i]))
                     return false;
             }
             return true;
         };
         if (blank(line_begin, field.key_span.begin) && blank(end, line_end)) {
-            edits_.push_back({{line_begin, std::min(line_end + 1, text_.size())}, {}});
+            edits_.push_back({{line_begin, last.next}, {}});
             return;
         }
         std::size_t begin = field.key_span.begin;
@@ -243,10 +255,11 @@ class DocumentUpdate {
         for (const KeyLine& line : added)
             lines += key_text(line) + " " + line.value + newline;
 
-        const std::size_t line_end = text_.find('\n', anchor);
-        if (line_end != std::string_view::npos && line_end + 1 <= limit) {
-            edits_.push_back({{line_end + 1, line_end + 1}, lines});
-        } else if (limit == 0 || text_[limit - 1] == '\n') {
+        const Line anchor_line = line_at(anchor);
+        const bool ends_a_line = limit == 0 || text_[limit - 1] == '\n' || text_[limit - 1] == '\r';
+        if (anchor_line.next > anchor_line.end && anchor_line.next <= limit) {
+            edits_.push_back({{anchor_line.next, anchor_line.next}, lines});
+        } else if (ends_a_line) {
             edits_.push_back({{limit, limit}, lines});
         } else if (doc_.close_brace) {
             edits_.push_back({{limit, limit}, newline + lines});

@@ -161,6 +161,16 @@ TEST(UpdateEntry, KeepsAMissingFinalLineBreakAndCrLf) {
     EXPECT_EQ(entry_text(crlf), "FEM Expression File\r\nNAME x\r\nAU1 30\r\nMEANING m\r\n");
 }
 
+// A lone "\r" ends a line as SourceFile counts them: the writer found lines by "\n" only, so
+// a removed key left its line behind and an added one came after "\n" at the file's end.
+TEST(UpdateEntry, KeepsCrOnlyLineEndings) {
+    LexiconEntry e = read_ok("FEM Expression File\rNAME x\rMEANING old\rAU1 60\r");
+    e.meaning.clear();
+    e.aus.push_back(parse_facs_code("2").activations[0]);
+    EXPECT_EQ(entry_text(e), "FEM Expression File\rNAME x\rAU1 60\rAU2 100\r");
+    EXPECT_TRUE(read_entry(make_source("cr.exp", entry_text(e))).ok());
+}
+
 TEST(UpdateEntry, RemovedKeysTakeTheirLineOrTheirSpace) {
     LexiconEntry e = read_ok(kSmile);
     e.aus.erase(e.aus.begin());  // AU6, with its comment: the comment stays
