@@ -1,12 +1,9 @@
 #include "face/model_import.h"
 
 #include "face/isolated_import.h"
+#include "source/input_file.h"
 #include "source/path_policy.h"
 #include "source/utf16.h"
-
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <assimp/commonMetaData.h>
 #include <assimp/config.h>
@@ -192,54 +189,9 @@ bool is_damage(const std::string& message) {
 // Files
 
 // What a model may make mien read (docs/limits.md): the model file and each file it refers to
-// (an .mtl, a glTF buffer) up to kMaxModelFileBytes, all of them together up to
-// kMaxModelTotalBytes. The largest face the tests read (ICT's head) is a 2.5 MB OBJ.
-constexpr std::size_t kMaxModelFileBytes = std::size_t(256) << 20;
-constexpr std::size_t kMaxModelTotalBytes = std::size_t(512) << 20;
-
-std::string mebibytes(std::size_t bytes) {
-    return std::to_string(bytes >> 20) + " MiB";
-}
-
-struct FileRead {
-    std::optional<std::string> bytes;
-    std::string problem;  // why there are no bytes
-};
-
-// Reads a regular file of at most `limit` bytes. The open does not block (a FIFO named by a
-// model would otherwise wait for a writer for ever), and what is opened is checked before it is
-// read: a device or a FIFO is refused, whatever its name says.
-FileRead read_regular_file(const std::string& path, std::size_t limit) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
-    if (fd < 0)
-        return {std::nullopt, describe_path_error(errno)};
-    struct Closer {
-        int fd;
-        ~Closer() { ::close(fd); }
-    } closer{fd};
-    struct stat info {};
-    if (::fstat(fd, &info) != 0)
-        return {std::nullopt, describe_path_error(errno)};
-    if (!S_ISREG(info.st_mode))
-        return {std::nullopt, "not a regular file (a FIFO, a device or a socket)"};
-    if (static_cast<std::uint64_t>(info.st_size) > limit)
-        return {std::nullopt, "larger than the " + mebibytes(limit) + " mien reads"};
-    std::string bytes;
-    char buffer[1 << 16];
-    for (;;) {
-        const ssize_t n = ::read(fd, buffer, sizeof buffer);
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n < 0)
-            return {std::nullopt, std::strerror(errno)};
-        if (n == 0)
-            break;
-        bytes.append(buffer, static_cast<std::size_t>(n));
-        if (bytes.size() > limit)  // it grew while being read
-            return {std::nullopt, "larger than the " + mebibytes(limit) + " mien reads"};
-    }
-    return {std::move(bytes), {}};
-}
+// (an .mtl, a glTF buffer) up to input_limits::kModel, all of them together up to
+// input_limits::kModelTotalBytes, each read by read_input_file (regular files only, opened
+// without blocking, remembered as an input of the run).
 
 // ---------------------------------------------------------------------------------------------
 // The files a model refers to
@@ -328,16 +280,24 @@ class ConfinedIOSystem : public Assimp::IOSystem {
             return nullptr;
         if (resolved == model_resolved_)
             return new BytesStream(model_bytes_);
-        const std::size_t room = std::min(
-            kMaxModelFileBytes, kMaxModelTotalBytes - std::min(total_, kMaxModelTotalBytes));
-        FileRead read = read_regular_file(resolved, room);
-        if (!read.bytes) {
+        using input_limits::kModel;
+        using input_limits::kModelTotalBytes;
+        static_assert(kModelTotalBytes == 512 * input_limits::kMiB, "the message below says so");
+        const std::size_t left = kModelTotalBytes - std::min(total_, kModelTotalBytes);
+        const InputLimit room = left >= kModel.bytes
+                                    ? kModel
+                                    : InputLimit{left,
+                                                 "what is left of the 512 MiB mien reads "
+                                                 "for all the files of one model"};
+        std::string problem;
+        std::optional<std::string> bytes = read_input_file(resolved, room, problem);
+        if (!bytes) {
             if (path_status(resolved).kind != PathKind::missing)
-                refuse(file, read.problem);
+                refuse(file, problem);
             return nullptr;
         }
-        total_ += read.bytes->size();
-        return new BytesStream(std::move(*read.bytes));
+        total_ += bytes->size();
+        return new BytesStream(std::move(*bytes));
     }
 
     void Close(Assimp::IOStream* stream) override { delete stream; }
@@ -1316,16 +1276,14 @@ ModelImport import_face_model(const std::string& path, const ImportOptions& opti
         case PathKind::file:
             break;
     }
-    FileRead read;
-    if (unreadable.empty()) {
-        read = read_regular_file(path, kMaxModelFileBytes);
-        unreadable = read.problem;
-    }
-    if (!unreadable.empty() || !read.bytes) {
+    std::optional<std::string> read;
+    if (unreadable.empty())
+        read = read_input_file(path, input_limits::kModel, unreadable);
+    if (!read) {
         result.diagnostics.push_back(file_error(path, "cannot read the face model: " + unreadable));
         return result;
     }
-    const std::string& bytes = *read.bytes;
+    const std::string& bytes = *read;
     const std::string extension = extension_of(path);
 
     if (const auto damage = impossible_count(bytes, extension)) {

@@ -369,8 +369,7 @@ WrinkleDataResult parse_wrinkle_data(const SourceFilePtr& source) {
 
 WrinkleDataResult load_wrinkle_data(const std::string& path) {
     std::string error;
-    // A wrinkle file is rig data: the rig's limit.
-    SourceFilePtr source = read_source_file(path, input_limits::kRig, error);
+    SourceFilePtr source = read_source_file(path, input_limits::kWrinkles, error);
     if (!source) {
         WrinkleDataResult result;
         Diagnostic d;

@@ -40,7 +40,14 @@ inline constexpr InputLimit kWave{2048 * kMiB, "a WAVE file"};
 inline constexpr InputLimit kRig{16 * kMiB, "a rig"};
 inline constexpr InputLimit kLandmarks{1 * kMiB, "a landmark file"};
 inline constexpr InputLimit kImage{256 * kMiB, "an image"};
-inline constexpr InputLimit kModel{512 * kMiB, "a model file"};
+// A wrinkle file (assets/face/wrinkles.txt: 5 KiB) places a few dozen wrinkles by landmarks.
+inline constexpr InputLimit kWrinkles{1 * kMiB, "a wrinkle file"};
+// A model file: the model named by --face or @face, each file it refers to (an .mtl, a glTF
+// buffer), a neutral mesh. The ICT FaceKit head is 2.5 MiB; photogrammetry heads of millions of
+// triangles are a few hundred MiB.
+inline constexpr InputLimit kModel{256 * kMiB, "a model file"};
+// All the files one model import reads together (the model and every file it refers to).
+inline constexpr std::size_t kModelTotalBytes = 512 * kMiB;
 }  // namespace input_limits
 
 }  // namespace mien
