@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 
 namespace mien {
 namespace {
@@ -118,6 +119,19 @@ TEST(WavFile, ANonFiniteFloatSampleIsSilence) {
     EXPECT_EQ(audio.sample_rate, 22050);
     ASSERT_EQ(audio.samples.size(), 1u);
     EXPECT_EQ(audio.samples[0], 0);
+
+    // An infinity beside a real sample: the real one alone is heard (a NaN cast happens to give
+    // 0 on x86, an infinity would have given full scale).
+    std::string stereo(reinterpret_cast<const char*>(nan_wave), 36);
+    stereo[22] = 2;  // channels
+    stereo[32] = 8;  // block align
+    stereo += std::string("data\x08\0\0\0", 8);
+    const float frame[2] = {std::numeric_limits<float>::infinity(), 0.5f};
+    stereo.append(reinterpret_cast<const char*>(frame), sizeof frame);
+    std::ofstream(path, std::ios::binary) << stereo;
+    ASSERT_TRUE(read_wav(path, audio, error)) << error;
+    ASSERT_EQ(audio.samples.size(), 1u);
+    EXPECT_EQ(audio.samples[0], 8192);
 }
 
 TEST(WavFile, AFolderIsNotAWaveFile) {
