@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -552,7 +553,9 @@ int run_render(const Arguments& args, const std::string& directory, VerbContext&
                 context.err << "mien lexicon render: " << write_error << '\n';
                 return kExitIo;
             }
-            bytes += fs::file_size(path, error);
+            // file_size gives (uintmax_t)-1 on an error: a picture that cannot be sized adds 0.
+            const std::uintmax_t size = fs::file_size(path, error);
+            bytes += error ? 0 : size;
             ++written;
         }
     }
