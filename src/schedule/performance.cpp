@@ -49,24 +49,22 @@ std::optional<Diagnostic> performance_length_error(const PerformanceDraft& draft
         }
     }
     Seconds earliest{std::numeric_limits<double>::infinity()};
-    for (const ExpressionInstance& instance : draft.instances) {
-        if (found)
-            break;
-        if (instance.file && !(instance.envelope.end <= kLongestPerformance) &&
-            instance.envelope.start < earliest) {
-            earliest = instance.envelope.start;
-            file = instance.file;
-            span = instance.source;
+    if (!found) {
+        for (const ExpressionInstance& instance : draft.instances) {
+            if (instance.file && !(instance.envelope.end <= kLongestPerformance) &&
+                instance.envelope.start < earliest) {
+                earliest = instance.envelope.start;
+                file = instance.file;
+                span = instance.source;
+            }
         }
-    }
-    for (const AuCurve& curve : draft.curves) {
-        if (found)
-            break;
-        if (curve.file && !(curve.release_end <= kLongestPerformance) &&
-            curve.release_end < earliest) {
-            earliest = curve.release_end;
-            file = curve.file;
-            span = curve.source;
+        for (const AuCurve& curve : draft.curves) {
+            if (curve.file && !(curve.release_end <= kLongestPerformance) &&
+                curve.release_end < earliest) {
+                earliest = curve.release_end;
+                file = curve.file;
+                span = curve.source;
+            }
         }
     }
     if (!file)
