@@ -13,6 +13,7 @@ configure_file(default_wrinkle_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${MIEN_DEFAULT_WRINKLES})
 
 add_library(mien_face STATIC
+  data_file.cpp
   default_head.cpp
   displacement_target.cpp
   face_model.cpp

@@ -1,7 +1,6 @@
 #include "face/landmark_fit.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -15,6 +14,7 @@
 #include <ceres/rotation.h>
 #include <glm/geometric.hpp>
 
+#include "face/data_file.h"
 #include "face/default_head.h"
 #include "face/point_grid.h"
 #include "source/closest_names.h"
@@ -586,20 +586,6 @@ namespace {
 
 using Word = LineWord;
 
-// The whole word as a finite float. from_chars, unlike std::stof, ignores the locale: under a
-// locale with a decimal comma, stof reads "0.031" as 0 and stops.
-std::optional<float> parse_number(std::string_view text) {
-    const char* first = text.data();
-    const char* last = first + text.size();
-    if (first != last && *first == '+')
-        ++first;
-    float value = 0;
-    const auto [end, error] = std::from_chars(first, last, value);
-    if (error != std::errc() || end != last || !std::isfinite(value))
-        return std::nullopt;
-    return value;
-}
-
 std::vector<std::string> landmark_names() {
     std::vector<std::string> names;
     for (std::size_t l = 0; l < kLandmarkCount; ++l)
@@ -650,15 +636,15 @@ LandmarkFile parse_landmark_file(const SourceFilePtr& source, float metres_per_u
         vec3 p;
         bool good = true;
         for (int k = 0; k < 3; ++k) {
-            const auto v = parse_number(words[static_cast<std::size_t>(k) + 1].text);
-            if (!v) {
+            float v = 0.0f;
+            if (!finite_float(words[static_cast<std::size_t>(k) + 1].text, v)) {
                 error(words[static_cast<std::size_t>(k) + 1],
                       "'" + std::string(words[static_cast<std::size_t>(k) + 1].text) +
                           "' is not a number");
                 good = false;
                 break;
             }
-            p[k] = *v * metres_per_unit;
+            p[k] = v * metres_per_unit;
         }
         if (!good)
             continue;

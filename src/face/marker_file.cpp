@@ -1,9 +1,9 @@
 #include "face/marker_file.h"
 
-#include <charconv>
 #include <cmath>
 #include <iomanip>
 
+#include "face/data_file.h"
 #include "facs/action_unit.h"
 #include "source/closest_names.h"
 #include "source/limits.h"
@@ -14,15 +14,6 @@ namespace {
 
 // docs/limits.md says why.
 constexpr InputLimit kMarkers{16 * input_limits::kMiB, "a marker file"};
-
-bool parse_float(std::string_view text, float& value) {
-    const char* first = text.data();
-    const char* last = first + text.size();
-    if (first != last && *first == '+')
-        ++first;
-    const auto [ptr, ec] = std::from_chars(first, last, value);
-    return ec == std::errc() && ptr == last && std::isfinite(value);
-}
 
 }  // namespace
 
@@ -51,7 +42,7 @@ MarkerFileResult parse_marker_file(const SourceFilePtr& source) {
                 }
             } else if (w[0].text == "au") {
                 float v = 0.0f;
-                if (w.size() < 2 || !parse_float(w[1].text, v) || v != std::floor(v) ||
+                if (w.size() < 2 || !finite_float(w[1].text, v) || v != std::floor(v) ||
                     !find_au(static_cast<int>(v))) {
                     error(w.size() < 2 ? w[0] : w[1], "'au' takes an action unit mien knows",
                           "'au 12 both': the AU shown and its side");
@@ -88,7 +79,7 @@ MarkerFileResult parse_marker_file(const SourceFilePtr& source) {
                     float v[6];
                     bool ok = true;
                     for (int k = 0; k < 6 && ok; ++k) {
-                        ok = parse_float(w[static_cast<std::size_t>(k) + 1].text, v[k]);
+                        ok = finite_float(w[static_cast<std::size_t>(k) + 1].text, v[k]);
                         if (!ok)
                             error(w[static_cast<std::size_t>(k) + 1],
                                   "'" + std::string(w[static_cast<std::size_t>(k) + 1].text) +
@@ -126,16 +117,7 @@ MarkerFileResult parse_marker_file(const SourceFilePtr& source) {
 }
 
 MarkerFileResult load_marker_file(const std::string& path) {
-    std::string error;
-    SourceFilePtr source = read_source_file(path, kMarkers, error);
-    if (!source) {
-        MarkerFileResult result;
-        Diagnostic d;
-        d.message = "cannot read marker file '" + path + "': " + error;
-        result.diagnostics.push_back(d);
-        return result;
-    }
-    return parse_marker_file(source);
+    return load_data_file<MarkerFileResult>(path, kMarkers, "marker file", parse_marker_file);
 }
 
 void write_marker_file(std::ostream& out, const MarkerFile& m, const std::string& comment) {

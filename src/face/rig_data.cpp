@@ -1,11 +1,11 @@
 #include "face/rig_data.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <numbers>
 #include <string_view>
 
+#include "face/data_file.h"
 #include "facs/action_unit.h"
 #include "source/closest_names.h"
 #include "source/line_words.h"
@@ -70,12 +70,7 @@ class Parser {
             return false;
         }
         const Word& w = words_[index];
-        const char* first = w.text.data();
-        const char* last = first + w.text.size();
-        if (!w.text.empty() && *first == '+')
-            ++first;
-        const auto [ptr, ec] = std::from_chars(first, last, value);
-        if (ec != std::errc() || ptr != last || !std::isfinite(value)) {
+        if (!finite_float(w.text, value)) {
             error(w, "'" + std::string(w.text) + "' is not a number");
             return false;
         }
@@ -109,17 +104,13 @@ class Parser {
 
     bool au_number(const Word& w, int& au) {
         float v = 0.0f;
-        if (!number_word(w, v) || v != std::floor(v) || !find_au(static_cast<int>(v))) {
+        if (!finite_float(w.text, v) || v != std::floor(v) || !find_au(static_cast<int>(v))) {
             error(w, "'" + std::string(w.text) + "' is not an action unit mien knows",
                   "see `mien aus` for the catalogue");
             return false;
         }
         au = static_cast<int>(v);
         return true;
-    }
-    bool number_word(const Word& w, float& v) {
-        const auto [ptr, ec] = std::from_chars(w.text.data(), w.text.data() + w.text.size(), v);
-        return ec == std::errc() && ptr == w.text.data() + w.text.size() && std::isfinite(v);
     }
 
     void unknown_key(const Word& w, const std::vector<std::string>& keys) {
@@ -405,16 +396,7 @@ RigDataResult parse_rig_data(const SourceFilePtr& source) {
 }
 
 RigDataResult load_rig_data(const std::string& path) {
-    std::string error;
-    SourceFilePtr source = read_source_file(path, input_limits::kRig, error);
-    if (!source) {
-        RigDataResult result;
-        Diagnostic d;
-        d.message = "cannot read rig file '" + path + "': " + error;
-        result.diagnostics.push_back(d);
-        return result;
-    }
-    return parse_rig_data(source);
+    return load_data_file<RigDataResult>(path, input_limits::kRig, "rig file", parse_rig_data);
 }
 
 const RigDataResult& default_rig_data() {

@@ -4,12 +4,11 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
-#include "source/input_file.h"
+#include "face/data_file.h"
 #include "source/limits.h"
 #include "source/line_words.h"
+#include "source/source_file.h"
 
 namespace mien {
 namespace {
@@ -17,26 +16,12 @@ namespace {
 // docs/limits.md says why.
 constexpr InputLimit kSculptedShape{64 * input_limits::kMiB, "a sculpted shape"};
 
-bool parse_float(std::string_view text, float& value) {
-    const char* first = text.data();
-    const char* last = first + text.size();
-    if (first != last && *first == '+')
-        ++first;
-    const auto [ptr, ec] = std::from_chars(first, last, value);
-    return ec == std::errc() && ptr == last && std::isfinite(value);
-}
-
 // One shape file; problems are located at the bad word.
 bool read_shape(const std::string& path, std::size_t vertex_count, float metres_per_unit,
                 std::vector<SculptedShapes::Delta>& out, std::vector<Diagnostic>& diagnostics) {
-    std::string error;
-    const SourceFilePtr source = read_source_file(path, kSculptedShape, error);
-    if (!source) {
-        Diagnostic d;
-        d.message = "cannot read shape '" + path + "': " + error;
-        diagnostics.push_back(d);
+    const SourceFilePtr source = read_data_file(path, kSculptedShape, "shape", diagnostics);
+    if (!source)
         return false;
-    }
     const std::string_view text = source->text();
     std::size_t offset = 0;
     std::size_t errors = 0;
@@ -66,11 +51,11 @@ bool read_shape(const std::string& path, std::size_t vertex_count, float metres_
                 fail(words[0], "vertex " + std::to_string(index) +
                                    " is beyond the neutral mesh's " + std::to_string(vertex_count) +
                                    " vertices");
-            } else if (!parse_float(words[1].text, d.x)) {
+            } else if (!finite_float(words[1].text, d.x)) {
                 fail(words[1], "'" + std::string(words[1].text) + "' is not a number");
-            } else if (!parse_float(words[2].text, d.y)) {
+            } else if (!finite_float(words[2].text, d.y)) {
                 fail(words[2], "'" + std::string(words[2].text) + "' is not a number");
-            } else if (!parse_float(words[3].text, d.z)) {
+            } else if (!finite_float(words[3].text, d.z)) {
                 fail(words[3], "'" + std::string(words[3].text) + "' is not a number");
             } else {
                 out.push_back({index, d * metres_per_unit});
@@ -99,23 +84,31 @@ SculptedShapesLoad load_sculpted_shapes(const std::string& neutral_obj,
         load.diagnostics.push_back(d);
         return load;
     };
-    std::string read_error;
-    const std::optional<std::string> obj =
-        read_input_file(neutral_obj, input_limits::kModel, read_error);
+    const SourceFilePtr obj =
+        read_data_file(neutral_obj, input_limits::kModel, "the neutral mesh", load.diagnostics);
     if (!obj)
-        return fail("cannot read the neutral mesh '" + neutral_obj + "': " + read_error);
-    std::istringstream in(*obj);
+        return load;
     SculptedShapes shapes;
     shapes.neutral_path = neutral_obj;
     shapes.directory = directory;
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.size() > 2 && line[0] == 'v' && (line[1] == ' ' || line[1] == '\t')) {
-            std::istringstream s(line.substr(2));
-            glm::vec3 p(0.0f);
-            s >> p.x >> p.y >> p.z;
-            shapes.neutral.push_back(p * metres_per_unit);
+    // Only the `v x y z [w]` lines, read as the shapes are (from_chars: no locale, finite only).
+    for (int line = 1; line <= obj->line_count(); ++line) {
+        const std::size_t start = obj->line_start(line);
+        const std::vector<LineWord> words = split_line_words(obj->line(line), start);
+        if (words.empty() || words[0].text != "v")
+            continue;
+        glm::vec3 p(0.0f);
+        for (int k = 0; k < 3; ++k) {
+            const auto w = static_cast<std::size_t>(k) + 1;
+            if (w >= words.size() || !finite_float(words[w].text, p[k])) {
+                const LineWord& at = w < words.size() ? words[w] : words[0];
+                load.diagnostics.push_back(
+                    make_error(obj, Span{at.offset, at.offset + at.text.size()},
+                               "a vertex line is 'v x y z' with three numbers"));
+                return load;
+            }
         }
+        shapes.neutral.push_back(p * metres_per_unit);
     }
     if (shapes.neutral.empty())
         return fail("'" + neutral_obj + "' has no vertices (an OBJ file's 'v' lines)");
@@ -123,7 +116,8 @@ SculptedShapesLoad load_sculpted_shapes(const std::string& neutral_obj,
     std::vector<std::filesystem::path> files;
     for (const auto& entry : std::filesystem::directory_iterator(directory, ec)) {
         const std::string ext = entry.path().extension().string();
-        if (entry.is_regular_file() && (ext == ".delta" || ext == ".target"))
+        std::error_code entry_error;  // the overload without one throws
+        if (entry.is_regular_file(entry_error) && (ext == ".delta" || ext == ".target"))
             files.push_back(entry.path());
     }
     if (ec)

@@ -1,10 +1,10 @@
 #include "face/shape_mapping.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <set>
 
+#include "face/data_file.h"
 #include "facs/action_unit.h"
 #include "source/closest_names.h"
 #include "source/limits.h"
@@ -15,15 +15,6 @@ namespace {
 
 // docs/limits.md says why.
 constexpr InputLimit kShapeMapping{1 * input_limits::kMiB, "a shape mapping"};
-
-bool parse_number(std::string_view text, float& value) {
-    const char* first = text.data();
-    const char* last = first + text.size();
-    if (first != last && *first == '+')
-        ++first;
-    const auto [ptr, ec] = std::from_chars(first, last, value);
-    return ec == std::errc() && ptr == last && std::isfinite(value);
-}
 
 bool looks_numeric(std::string_view t) {
     return !t.empty() && (std::isdigit(static_cast<unsigned char>(t[0])) || t[0] == '-' ||
@@ -131,7 +122,7 @@ class Parser {
             side_offset = head[1].offset;
         }
         float au_value = 0.0f;
-        if (!parse_number(au_word.text, au_value) || au_value != std::floor(au_value) ||
+        if (!finite_float(au_word.text, au_value) || au_value != std::floor(au_value) ||
             !find_au(static_cast<int>(au_value))) {
             error(au_word, "'" + std::string(au_word.text) + "' is not an action unit mien knows",
                   "see `mien aus` for the catalogue");
@@ -178,7 +169,7 @@ class Parser {
             link.line = line;
             ++i;
             if (i < tail.size() && looks_numeric(tail[i].text)) {
-                if (!parse_number(tail[i].text, link.weight)) {
+                if (!finite_float(tail[i].text, link.weight)) {
                     error(tail[i], "'" + std::string(tail[i].text) + "' is not a number");
                     return;
                 }
@@ -223,16 +214,8 @@ ShapeMappingResult parse_shape_mapping(const SourceFilePtr& source) {
 }
 
 ShapeMappingResult load_shape_mapping(const std::string& path) {
-    std::string error;
-    SourceFilePtr source = read_source_file(path, kShapeMapping, error);
-    if (!source) {
-        ShapeMappingResult result;
-        Diagnostic d;
-        d.message = "cannot read shape mapping '" + path + "': " + error;
-        result.diagnostics.push_back(d);
-        return result;
-    }
-    return parse_shape_mapping(source);
+    return load_data_file<ShapeMappingResult>(path, kShapeMapping, "shape mapping",
+                                              parse_shape_mapping);
 }
 
 std::vector<Diagnostic> check_shape_names(const ShapeMapping& mapping,

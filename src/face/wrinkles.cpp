@@ -1,7 +1,6 @@
 #include "face/wrinkles.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -9,6 +8,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "face/data_file.h"
 #include "facs/action_unit.h"
 #include "source/closest_names.h"
 #include "source/line_words.h"
@@ -121,12 +121,7 @@ class Parser {
             return false;
         }
         const Word& w = words_[i + 1];
-        const char* first = w.text.data();
-        const char* last = first + w.text.size();
-        if (first != last && *first == '+')
-            ++first;
-        const auto [ptr, ec] = std::from_chars(first, last, value);
-        if (ec != std::errc() || ptr != last || !std::isfinite(value)) {
+        if (!finite_float(w.text, value)) {
             error(w, "'" + std::string(name) + "' takes a number; '" + std::string(w.text) +
                          "' is not one");
             return false;
@@ -139,6 +134,14 @@ class Parser {
             return false;
         if (!(value > 0.0f)) {
             error(words_[i + 1], "'" + std::string(words_[i].text) + "' must be positive", what);
+            return false;
+        }
+        // The patch's axes are divided by these: a length too small to be one (or a subnormal
+        // float) would make them infinite.
+        if (value < 1e-3f || value > 10.0f) {
+            error(words_[i + 1],
+                  "'" + std::string(words_[i].text) + "' must be from 0.001 to 10 face units",
+                  what);
             return false;
         }
         return true;
@@ -368,17 +371,9 @@ WrinkleDataResult parse_wrinkle_data(const SourceFilePtr& source) {
 }
 
 WrinkleDataResult load_wrinkle_data(const std::string& path) {
-    std::string error;
     // A wrinkle file is rig data: the rig's limit.
-    SourceFilePtr source = read_source_file(path, input_limits::kRig, error);
-    if (!source) {
-        WrinkleDataResult result;
-        Diagnostic d;
-        d.message = "cannot read wrinkle file '" + path + "': " + error;
-        result.diagnostics.push_back(d);
-        return result;
-    }
-    return parse_wrinkle_data(source);
+    return load_data_file<WrinkleDataResult>(path, input_limits::kRig, "wrinkle file",
+                                             parse_wrinkle_data);
 }
 
 const WrinkleDataResult& default_wrinkle_data() {

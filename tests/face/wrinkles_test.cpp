@@ -91,6 +91,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "test.wrinkles:2:24: error: unknown key 'lenght'"},
         BadCase{"mien-wrinkles 1\nwrinkle a both at chin length -1 width 1 depth 1 au 17 1\n",
                 "test.wrinkles:2:31: error: 'length' must be positive"},
+        BadCase{"mien-wrinkles 1\nwrinkle a both at chin length 1 width 1e-40 depth 1 au 17 1\n",
+                "test.wrinkles:2:39: error: 'width' must be from 0.001 to 10 face units"},
         BadCase{"mien-wrinkles 1\nwrinkle a both at chin length 1 width 1 au 17 1\n",
                 "test.wrinkles:2:9: error: wrinkle 'a' lacks depth"},
         BadCase{"mien-wrinkles 1\nwrinkle a both at chin length 1 width 1 depth 1\n",
