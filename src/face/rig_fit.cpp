@@ -594,6 +594,14 @@ AuFit fit_au(const FaceRig& rig, const DisplacementTarget& target, const RigFitO
         report.note = "the target does not move this head (fewer than 3 moving points matched)";
         return fit;
     }
+    // An eye turn is fitted on the eyeballs alone: a target that moves none of their points (ICT's
+    // eyeLook shapes move the lids only, its eyes are turned by a transform) leaves it free.
+    const bool eyes_only = au.eye >= 0 && au.n_terms == 0 && au.jaw < 0 && au.lid < 0;
+    if (eyes_only && std::none_of(all.begin(), all.end(),
+                                  [](const Sample& s) { return s.moving && s.eye >= 0; })) {
+        report.note = "the target moves no point of the eyeballs: their turn is not fitted";
+        return fit;
+    }
     // The points the fit uses: everything that moves or that the rig moves now by a tenth of the
     // target's largest motion, and every fifth other point (weighted up to stand for the
     // others), so a term cannot spread unpunished.

@@ -146,7 +146,12 @@ DisplacementTarget shapes_target(const ShapeMapping& mapping, const SculptedShap
     target.left = target.right = false;
     target.rest = shapes.neutral;
     target.displacement.assign(shapes.neutral.size(), glm::vec3(0.0f));
+    // AU30's side is its direction (face_rig.cpp, frame_motions): jawLeft and jawRight together
+    // cancel, so its target is the left one alone, as rig_target's is.
+    const bool side_is_direction = au == 30;
     for (const ShapeLink* link : mapping.links_of(au)) {
+        if (side_is_direction && link->side == MappingSide::right)
+            continue;
         target.left = target.left || link->side != MappingSide::right;
         target.right = target.right || link->side != MappingSide::left;
         const auto it = shapes.shapes.find(link->shape);

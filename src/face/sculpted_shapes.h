@@ -42,7 +42,7 @@ SculptedShapesLoad load_sculpted_shapes(const std::string& neutral_obj,
 
 // AU `au` as the weighted sum of the shapes the mapping gives it (the mapping's names must have
 // been checked with check_shape_names). Its sides: L links apply it on the left, R on the right,
-// side-less links on both.
+// side-less links on both; AU30, whose side is its direction, takes its L links only.
 DisplacementTarget shapes_target(const ShapeMapping& mapping, const SculptedShapes& shapes, int au);
 
 }  // namespace mien

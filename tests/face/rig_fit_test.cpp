@@ -17,6 +17,8 @@
 #include "face/rig_writer.h"
 #include "face/sculpted_shapes.h"
 #include "face/shape_mapping.h"
+#include "support/default_rig.h"
+#include "support/skin_markers.h"
 
 namespace mien {
 namespace {
@@ -24,9 +26,7 @@ namespace {
 constexpr float kDegree = std::numbers::pi_v<float> / 180.0f;
 
 const FaceRig& rig() {
-    static const FaceRig r =
-        FaceRig::build(default_head().model, default_head().landmarks, default_rig_data().data);
-    return r;
+    return test::default_head_rig();
 }
 
 const LinearTerm& first_term(const RigData& data, int au) {
@@ -115,14 +115,7 @@ TEST(RigFit, MarkersRecoverTheJawsTurn) {
             j.rotation = 15.0f * kDegree;
     const FaceRig known_rig = FaceRig::build(default_head().model, default_head().landmarks, known);
     const DisplacementTarget field = rig_target(rig(), known_rig, 26);
-    MarkerFile markers;
-    markers.au = 26;
-    for (std::size_t i = 0; i < field.rest.size(); i += 7) {
-        if (field.kinds[i] != PartKind::skin)
-            continue;
-        markers.rest.push_back(field.rest[i]);
-        markers.moved.push_back(field.rest[i] + field.displacement[i]);
-    }
+    const MarkerFile markers = test::skin_markers(field, 7);
     const AuFit fit = fit_au(rig(), marker_target(markers, "jaw"));
     ASSERT_TRUE(fit.report.fitted_anything) << fit.report.note;
     for (const JawMotion& j : fit.data.jaw) {
@@ -188,6 +181,18 @@ TEST(RigWriter, FittedNumbersSurviveTheRigFile) {
     EXPECT_NE(text.find("# "), std::string::npos);
 }
 
+// An eye turn fitted to a target that moves only the lids (as ICT's eyeLook shapes do) would be
+// left free: the fit says so and keeps the rig's numbers.
+TEST(RigFit, AnEyeTargetWithoutEyeballsIsNotFitted) {
+    DisplacementTarget lids = rig_target(rig(), rig(), 43);
+    lids.au = 61;
+    const AuFit fit = fit_au(rig(), lids);
+    EXPECT_FALSE(fit.report.fitted_anything);
+    EXPECT_NE(fit.report.note.find("no point of the eyeballs"), std::string::npos)
+        << fit.report.note;
+    EXPECT_EQ(fit.data.eyes[0].yaw, rig().data.eyes[0].yaw);
+}
+
 // ---------------------------------------------------------------------------------------------
 // The AU↔shape mapping file.
 
@@ -250,6 +255,24 @@ TEST(ShapeMapping, UnknownShapesAreLocatedWithASuggestion) {
     ASSERT_EQ(d.size(), 1u);
     EXPECT_EQ(located(d[0]), "2:7");
     EXPECT_NE(d[0].hint.find("mouthSmile_L"), std::string::npos);
+}
+
+// AU30's side is its direction: a mapping's jawLeft (L) and jawRight (R) together would cancel,
+// so its target is the left shape alone.
+TEST(ShapeMapping, Au30TargetIsTheLeftShapeAlone) {
+    const ShapeMappingResult r = parse_shape_mapping(
+        make_source("m.txt", "mien-shape-mapping 1\n30 L: jawLeft\n30 R: jawRight\n"));
+    ASSERT_TRUE(r.ok()) << format_diagnostics(r.diagnostics, {});
+    SculptedShapes shapes;
+    shapes.neutral = {glm::vec3(0.0f)};
+    shapes.shapes["jawLeft"] = {{0, glm::vec3(0.01f, 0.0f, 0.0f)}};
+    shapes.shapes["jawRight"] = {{0, glm::vec3(-0.01f, 0.0f, 0.0f)}};
+    const DisplacementTarget t = shapes_target(r.mapping, shapes, 30);
+    EXPECT_TRUE(t.left);
+    EXPECT_FALSE(t.right);
+    ASSERT_EQ(t.displacement.size(), 1u);
+    EXPECT_EQ(t.displacement[0], glm::vec3(0.01f, 0.0f, 0.0f));
+    EXPECT_EQ(t.source, "jawLeft");
 }
 
 // The presets shipped with mien read without a problem.
