@@ -9,6 +9,7 @@
 #include "face/face_rig.h"
 #include "face/marker_file.h"
 #include "face/rig_data.h"
+#include "support/skin_markers.h"
 #include "support/verb_run.h"
 
 namespace mien::cli {
@@ -48,14 +49,7 @@ TEST(VerbRig, FitsMarkersAndWritesTheRig) {
         FaceRig::build(default_head().model, default_head().landmarks, default_rig_data().data);
     const FaceRig other = FaceRig::build(default_head().model, default_head().landmarks, known);
     const DisplacementTarget field = rig_target(start, other, 26);
-    MarkerFile markers;
-    markers.au = 26;
-    for (std::size_t i = 0; i < field.rest.size(); i += 11) {
-        if (field.kinds[i] != PartKind::skin)
-            continue;
-        markers.rest.push_back(field.rest[i]);
-        markers.moved.push_back(field.rest[i] + field.displacement[i]);
-    }
+    const MarkerFile markers = test::skin_markers(field, 11);
     const auto path = scratch("jaw.markers");
     {
         std::ofstream out(path);

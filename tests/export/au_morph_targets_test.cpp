@@ -10,17 +10,13 @@
 #include "face/default_head.h"
 #include "face/face_rig.h"
 #include "facs/action_unit.h"
+#include "support/default_rig.h"
 
 namespace mien {
 namespace {
 
 const FaceRig& rig() {
-    static const FaceRig r = [] {
-        EXPECT_TRUE(default_rig_data().ok());
-        return FaceRig::build(default_head().model, default_head().landmarks,
-                              default_rig_data().data);
-    }();
-    return r;
+    return test::default_head_rig();
 }
 
 const AuMorphTargets& targets() {

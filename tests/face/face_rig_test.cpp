@@ -11,6 +11,7 @@
 #include "face/lip_gap.h"
 #include "face/skin_cover.h"
 #include "facs/action_unit.h"
+#include "support/default_rig.h"
 
 namespace mien {
 namespace {
@@ -18,12 +19,7 @@ namespace {
 using L = Landmark;
 
 const FaceRig& rig() {
-    static const FaceRig r = [] {
-        EXPECT_TRUE(default_rig_data().ok());
-        return FaceRig::build(default_head().model, default_head().landmarks,
-                              default_rig_data().data);
-    }();
-    return r;
+    return test::default_head_rig();
 }
 
 int part_index(PartKind kind) {
