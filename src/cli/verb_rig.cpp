@@ -10,6 +10,7 @@
 #include "cli/face_choice.h"
 #include "cli/output_option.h"
 #include "cli/verb_list.h"
+#include "face/data_file.h"
 #include "face/displacement_target.h"
 #include "face/face_rig.h"
 #include "face/landmark_fit.h"
@@ -178,10 +179,13 @@ int run_fit(VerbContext& context, const Arguments& args) {
     RigDataResult start = default_rig_data();
     std::string start_text(default_rig_text());
     if (const auto path = args.value("--rig")) {
-        start = load_rig_data(*path);
-        std::string error;
-        if (const SourceFilePtr source = read_source_file(*path, input_limits::kRig, error))
+        // Read once: the parse and the text the output keeps come from the same bytes.
+        start = {};
+        if (const SourceFilePtr source =
+                read_data_file(*path, input_limits::kRig, "rig file", start.diagnostics)) {
+            start = parse_rig_data(source);
             start_text = std::string(source->text());
+        }
     }
     context.err << format_diagnostics(start.diagnostics, {context.colour, true});
     if (!start.ok())
@@ -269,18 +273,14 @@ int run_fit(VerbContext& context, const Arguments& args) {
     RigFitOptions fit_options;
     fit_options.fit_gradient = !args.has("--no-gradient");
     if (const auto k = args.value("--robust")) {
-        try {
-            fit_options.robust_scale = std::stof(*k);
-        } catch (...) {
-            fit_options.robust_scale = -1.0f;
-        }
-        if (!(fit_options.robust_scale >= 0.0f)) {
+        if (!finite_float(*k, fit_options.robust_scale) || !(fit_options.robust_scale >= 0.0f)) {
             context.err << prefix << "--robust wants a number, 0 or more, not '" << *k << "'\n";
             return kExitUsage;
         }
     }
     RigData fitted = start.data;
     std::vector<FitReportRow> rows;
+    std::vector<const DisplacementTarget*> row_targets;  // rows[k]'s target (some are skipped)
     std::vector<int> fitted_aus;
     for (const DisplacementTarget& target : targets.list) {
         const auto a = std::chrono::steady_clock::now();
@@ -305,6 +305,7 @@ int run_fit(VerbContext& context, const Arguments& args) {
             context.out << "not fitted: " << r.note << "\n";
         }
         rows.push_back({r, {}});
+        row_targets.push_back(&target);
     }
     const auto t2 = std::chrono::steady_clock::now();
     context.out << std::fixed << std::setprecision(1) << "fitted " << fitted_aus.size()
@@ -334,8 +335,11 @@ int run_fit(VerbContext& context, const Arguments& args) {
                 context.err << prefix
                             << "no offscreen OpenGL context: the report has no "
                                "pictures\n";
+            } else if (std::error_code made;
+                       !std::filesystem::create_directories(pictures_dir, made) && made) {
+                context.err << prefix << "cannot make '" << pictures_dir << "': " << made.message()
+                            << "; the report has no pictures\n";
             } else {
-                std::filesystem::create_directories(pictures_dir);
                 renderer->set_model(face->model);
                 const FaceRig fitted_rig =
                     FaceRig::build(face->model, face->rig->landmarks, fitted);
@@ -353,7 +357,7 @@ int run_fit(VerbContext& context, const Arguments& args) {
                 StillOptions still;
                 still.width = still.height = 400;
                 for (std::size_t k = 0; k < rows.size(); ++k) {
-                    const DisplacementTarget& target = targets.list[k];
+                    const DisplacementTarget& target = *row_targets[k];
                     if (!rows[k].fit.fitted_anything || !target.dense)
                         continue;
                     renderer->set_pose(target_pose(rig, target));
