@@ -219,6 +219,13 @@ void report_reload(std::ostream& out, const std::string& path,
 }  // namespace
 
 int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& err) {
+    if (options.screenshot_path) {
+        // Refused now rather than after the script was spoken and played to the shot's time.
+        if (auto refusal = check_output_path(*options.screenshot_path, options.screenshot_output)) {
+            err << "mien play: " << *refusal << '\n';
+            return 3;
+        }
+    }
     glfwSetErrorCallback(nullptr);
     if (!glfwInit()) {
         err << "mien play: no display (is DISPLAY set? under CI run it with xvfb-run); use "

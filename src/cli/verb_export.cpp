@@ -2,6 +2,7 @@
 #include <charconv>
 #include <filesystem>
 #include <iomanip>
+#include <memory>
 #include <ostream>
 #include <sstream>
 #include <string>
@@ -16,6 +17,7 @@
 #include "export/au_morph_targets.h"
 #include "export/glb_file.h"
 #include "export/weight_track.h"
+#include "files/output_file.h"
 #include "mien_version.h"
 #include "speech/wav_file.h"
 
@@ -179,10 +181,29 @@ int run_export(VerbContext& context) {
         return kExitInputErrors;
     }
     const std::string bytes = std::move(glb).str();
+    // Both files are opened before either is committed, so that a refusal of the second (with
+    // --no-clobber, an existing OUT.wav) leaves no new model without its sound.
     const OutputOptions output_options = read_output_options(*args);
-    if (const auto problem = write_file_atomically(output, bytes, output_options)) {
-        context.err << "mien export: cannot write '" << output << "': " << *problem << '\n';
+    std::unique_ptr<OutputFile> model = OutputFile::create(output, output_options, error);
+    std::unique_ptr<OutputFile> sound;
+    if (model && with_audio)
+        sound = OutputFile::create(audio_path, output_options, error);
+    if (!model || (with_audio && !sound)) {
+        context.err << "mien export: " << error << '\n';
         return kExitIo;
+    }
+    model->write(bytes);
+    if (sound) {
+        const SynthesizedSpeech& speech = file.speech->speech;
+        sound->write(wav_file_bytes({speech.sample_rate, speech.samples}));
+    }
+    for (OutputFile* written : {model.get(), sound.get()}) {
+        if (!written)
+            continue;
+        if (const auto problem = written->commit()) {
+            context.err << "mien export: " << *problem << '\n';
+            return kExitIo;
+        }
     }
     context.out << "wrote " << output << " (" << megabytes(bytes.size()) << ", " << face->name
                 << ", " << targets.targets.size() << " morph targets, " << track.key_count()
@@ -193,15 +214,10 @@ int run_export(VerbContext& context) {
         context.err << "mien export: note: without a rig the head is written at rest, with no "
                        "morph targets and no animation\n";
     }
-    if (with_audio) {
-        const SynthesizedSpeech& speech = file.speech->speech;
-        if (!write_wav(audio_path, {speech.sample_rate, speech.samples}, error, output_options)) {
-            context.err << "mien export: cannot write '" << audio_path << "': " << error << '\n';
-            return kExitIo;
-        }
+    if (sound) {
         context.out << "wrote " << audio_path << " (the speech, " << std::fixed
-                    << std::setprecision(2) << speech.length().count() << " s; play it from "
-                    << "time 0 with the animation)\n"
+                    << std::setprecision(2) << file.speech->speech.length().count()
+                    << " s; play it from time 0 with the animation)\n"
                     << std::defaultfloat;
     }
     return kExitOk;

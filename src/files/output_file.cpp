@@ -155,6 +155,14 @@ class OutputFile::Buffer : public std::streambuf {
     std::vector<char> space_;
 };
 
+std::optional<std::string> check_output_path(const std::string& path,
+                                             const OutputOptions& options) {
+    if (path.empty())
+        return "an output needs a file name";
+    Target target;
+    return resolve(path, options, target);
+}
+
 std::unique_ptr<OutputFile> OutputFile::create(const std::string& path,
                                                const OutputOptions& options, std::string& error) {
     if (path.empty()) {

@@ -76,6 +76,11 @@ class OutputFile {
     std::unique_ptr<std::ostream> stream_;
 };
 
+// Whether `path` may be written as an output under `options`, as OutputFile::create checks it,
+// without creating anything: for a command that writes its output only at the end of long work
+// (the player's screenshot), so that a refusal comes before the work. nullopt, or why not.
+std::optional<std::string> check_output_path(const std::string& path, const OutputOptions& options);
+
 // The whole of `content` into `path`, as OutputFile does. nullopt on success, else why; on
 // failure `path` is untouched and no temporary file is left.
 std::optional<std::string> write_file_atomically(const std::string& path, std::string_view content,

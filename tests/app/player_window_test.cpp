@@ -5,8 +5,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <thread>
+
+#include <sys/wait.h>
 
 #include "app/player_session.h"
 #include "render/camera.h"
@@ -112,6 +115,29 @@ TEST(PlayerWindow, ReportsAScriptWithErrorsInsteadOfShowingNothing) {
     const int status = run(screenshot(script, 0.0, testing::TempDir() + "/broken.png"));
     EXPECT_NE(status, 0);
     EXPECT_FALSE(fs::exists(testing::TempDir() + "/broken.png"));
+}
+
+// --no-clobber keeps an existing screenshot, and says so before the window opens and the script
+// is spoken, not after the performance has played to the shot's time.
+TEST(PlayerWindow, NoClobberKeepsAnExistingScreenshot) {
+    if (!have_xvfb())
+        GTEST_SKIP() << "xvfb-run not installed (scripts/setup.sh installs it)";
+    const std::string shot = testing::TempDir() + "/kept.png";
+    const std::string said = testing::TempDir() + "/kept.txt";
+    std::ofstream(shot) << "the old screenshot";
+    const int status =
+        std::system((screenshot(MIEN_SOURCE_DIR "/scripts/greeting.mien", 1.0, shot) +
+                     " --no-clobber >/dev/null 2>" + said)
+                        .c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 3);
+    std::ifstream kept(shot);
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(kept), {}), "the old screenshot");
+    std::ifstream message(said);
+    const std::string text(std::istreambuf_iterator<char>(message), {});
+    EXPECT_NE(text.find("exists, and with --no-clobber mien does not replace an existing file"),
+              std::string::npos)
+        << text;
 }
 
 // The part of a window screenshot where the face is.
