@@ -1,10 +1,13 @@
 #include "speech/viseme_table.h"
 
+#include <algorithm>
+#include <array>
 #include <cctype>
 #include <charconv>
 #include <cmath>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include "facs/facs_diagnostics.h"
 #include "source/closest_names.h"
@@ -227,14 +230,42 @@ bool VisemeTable::map(std::string_view label, PhonemeAlphabet alphabet,
 }
 
 PhonemeAlphabet guess_alphabet(const std::vector<std::string>& labels) {
+    static const std::array<std::string_view, 8> kNotPhones = {"sil", "sp",  "spn", "nsn",
+                                                               "pau", "lau", "eps", "noise"};
+    std::size_t arpabet = 0, ipa = 0;
     for (const std::string& label : labels) {
+        std::string lower;
+        for (char c : label)
+            lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        if (std::find(kNotPhones.begin(), kNotPhones.end(), lower) != kNotPhones.end())
+            continue;
+        bool non_ascii = false, lower_case = false, upper_case = false, other = false;
+        std::size_t letters = 0, digits = 0;
         for (char c : label) {
             const auto u = static_cast<unsigned char>(c);
-            if (u >= 0x80 || std::islower(u))
-                return PhonemeAlphabet::ipa;
+            if (u >= 0x80) {
+                non_ascii = true;
+            } else if (std::islower(u)) {
+                lower_case = true;
+                ++letters;
+            } else if (std::isupper(u)) {
+                upper_case = true;
+                ++letters;
+            } else if (std::isdigit(u)) {
+                ++digits;
+            } else {
+                other = true;
+            }
+        }
+        if (non_ascii || (lower_case && !other)) {
+            ++ipa;
+        } else if (upper_case && !other && letters <= 3 &&
+                   (digits == 0 ||
+                    (digits == 1 && std::isdigit(static_cast<unsigned char>(label.back())) != 0))) {
+            ++arpabet;
         }
     }
-    return PhonemeAlphabet::arpabet;
+    return ipa > arpabet ? PhonemeAlphabet::ipa : PhonemeAlphabet::arpabet;
 }
 
 VisemeTableLoad parse_viseme_table(const SourceFilePtr& file) {

@@ -58,7 +58,11 @@ VisemeTableLoad load_viseme_table(const std::string& path);
 // labels also lose their stress digits and are upper-cased ("ah0" -> "AH").
 std::string normalise_phoneme(std::string_view label, PhonemeAlphabet alphabet);
 
-// IPA when the label has any non-ASCII character or lower-case letter, else ARPAbet.
+// The alphabet of one tier's phone labels, by majority: a label written as ARPAbet is one to
+// three upper-case letters and a stress digit at most ("AH0", "NG"); one with a non-ASCII
+// character or a lower-case letter is IPA ("ɹ", "tʲ", "a"). Labels that are neither (an
+// aligner's "spn", "sil", "<unk>", a bracketed noise, digits) take no part, so one `spn` among
+// ARPAbet phones leaves the tier ARPAbet. ARPAbet when no label decides.
 PhonemeAlphabet guess_alphabet(const std::vector<std::string>& labels);
 
 }  // namespace mien

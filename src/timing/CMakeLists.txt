@@ -2,6 +2,7 @@
 # producing the same Timeline.
 add_library(mien_timing STATIC
   rate_model.cpp
+  number_words.cpp
   recorded_speech.cpp
   speech_timing.cpp
   speech_text.cpp

@@ -12,6 +12,7 @@
 #include "speech/subtitles.h"
 #include "speech/viseme_table.h"
 #include "speech/wav_file.h"
+#include "timing/number_words.h"
 #include "timing/syllables.h"
 
 namespace mien {
@@ -60,6 +61,22 @@ bool is_unknown_word(std::string_view text) {
     return t == "<unk>" || t == "<oov>";
 }
 
+// An aligner's label for a stretch of sound that is not a word of the text: MFA's `spn` (spoken
+// noise) and `sil`, Kaldi-style bracketed tokens ("[laughter]", "[bracketed]", "<noise>",
+// "{LG}"). Not silence for the mouth, but no word of the script either. "<unk>" is a word the
+// aligner did not know, and stands for the script's word there.
+bool is_noise_label(std::string_view text) {
+    const std::string t = lower_ascii(text);
+    if (t == "spn" || t == "nsn" || t == "noise" || t == "laughter" || t == "lau")
+        return true;
+    if (t.size() >= 2 && !is_unknown_word(t)) {
+        const char open = t.front(), close = t.back();
+        return (open == '[' && close == ']') || (open == '<' && close == '>') ||
+               (open == '{' && close == '}');
+    }
+    return false;
+}
+
 std::string seconds_text(Seconds t) {
     char text[32];
     std::snprintf(text, sizeof text, "%.2f s", t.count());
@@ -75,13 +92,30 @@ struct ScriptWord {
     std::string key;
 };
 
+// A word's key and, for a number written in digits, the keys of the ways it is said.
+struct MatchKeys {
+    std::string key;
+    std::vector<std::string> spoken;  // number_words.h; empty for a word that is not a number
+
+    explicit MatchKeys(std::string word_key)
+        : key(std::move(word_key)), spoken(spoken_number_forms(key)) {}
+    bool says(const std::string& other) const {
+        return other == key || std::find(spoken.begin(), spoken.end(), other) != spoken.end();
+    }
+    // How many words may say it: a number takes up to kMaxNumberWords, any other word three
+    // (an aligner's "gonna" for the script's "going to").
+    std::size_t most_words() const { return spoken.empty() ? 3 : kMaxNumberWords; }
+};
+
 class Matcher {
   public:
     Matcher(std::vector<ScriptWord> script, const std::vector<AlignedWord>& aligned,
             const AlignmentSource& source)
         : script_(std::move(script)), aligned_(aligned), source_(source) {
         for (const AlignedWord& a : aligned_)
-            keys_.push_back(word_match_key(a.text));
+            keys_.emplace_back(word_match_key(a.text));
+        for (const ScriptWord& w : script_)
+            script_keys_.emplace_back(w.key);
         times_.resize(script_.size());
     }
 
@@ -95,7 +129,7 @@ class Matcher {
             }
             if (match_here(i, j))
                 continue;
-            if (is_filler(keys_[j])) {
+            if (is_filler(keys_[j].key)) {
                 ++j;
                 continue;
             }
@@ -132,7 +166,8 @@ class Matcher {
     static constexpr int kMaxErrors = 10;
 
     bool same(std::size_t i, std::size_t j) const {
-        return script_[i].key == keys_[j] || is_unknown_word(aligned_[j].text);
+        return script_keys_[i].says(keys_[j].key) || keys_[j].says(script_keys_[i].key) ||
+               is_unknown_word(aligned_[j].text);
     }
 
     // One script word to one, two or three aligned words, or two or three script words to one
@@ -144,20 +179,20 @@ class Matcher {
             ++j;
             return true;
         }
-        for (std::size_t n = 2; n <= 3; ++n) {
+        for (std::size_t n = 2; n <= script_keys_[i].most_words(); ++n) {
             if (j + n > aligned_.size())
                 break;
             std::string joined;
             for (std::size_t k = 0; k < n; ++k)
-                joined += keys_[j + k];
-            if (!joined.empty() && joined == script_[i].key) {
+                joined += keys_[j + k].key;
+            if (!joined.empty() && script_keys_[i].says(joined)) {
                 times_[i] = {aligned_[j].start, aligned_[j + n - 1].end};
                 ++i;
                 j += n;
                 return true;
             }
         }
-        for (std::size_t n = 2; n <= 3; ++n) {
+        for (std::size_t n = 2; n <= keys_[j].most_words(); ++n) {
             if (i + n > script_.size())
                 break;
             std::string joined;
@@ -166,7 +201,7 @@ class Matcher {
                 joined += script_[i + k].key;
                 syllables += std::max(1, count_syllables(script_[i + k].token->text));
             }
-            if (joined == keys_[j]) {
+            if (keys_[j].says(joined)) {
                 // Shared by syllables, as an utterance interval is.
                 const Seconds start = aligned_[j].start;
                 const Seconds length = aligned_[j].end - start;
@@ -263,7 +298,8 @@ class Matcher {
 
     std::vector<ScriptWord> script_;
     const std::vector<AlignedWord>& aligned_;
-    std::vector<std::string> keys_;
+    std::vector<MatchKeys> keys_;         // of the aligned words
+    std::vector<MatchKeys> script_keys_;  // of the script's words
     const AlignmentSource& source_;
     std::vector<std::pair<Seconds, Seconds>> times_;
     std::vector<Diagnostic> diagnostics_;
@@ -341,7 +377,7 @@ std::string word_match_key(std::string_view word) {
 std::vector<AlignedWord> aligned_words(const AlignmentTier& tier) {
     std::vector<AlignedWord> words;
     for (const AlignedInterval& interval : tier.intervals) {
-        if (is_silence_label(interval.text))
+        if (is_silence_label(interval.text) || is_noise_label(interval.text))
             continue;
         if (is_unknown_word(interval.text)) {
             words.push_back({interval.text, interval.start, interval.end, interval.span});
@@ -488,7 +524,9 @@ RecordedTiming time_by_recording(std::span<const SpeechToken> tokens,
                 PhonemeSegment segment;
                 segment.start = p.start;
                 segment.end = p.end;
-                segment.label = is_silence_label(p.text) ? std::string() : p.text;
+                // Spoken noise (MFA's `spn`) moves no lips: the mouth rests, as in a silence.
+                segment.label =
+                    is_silence_label(p.text) || is_noise_label(p.text) ? std::string() : p.text;
                 segment.span = p.span;
                 if (segment.end > segment.start)
                     timing.phonemes.push_back(segment);

@@ -179,6 +179,13 @@ TEST(VisemeTable, EveryPhoneOfMfasEnglishModelsIsMapped) {
 TEST(VisemeTable, GuessesTheAlphabet) {
     EXPECT_EQ(guess_alphabet({"AH0", "B", ""}), PhonemeAlphabet::arpabet);
     EXPECT_EQ(guess_alphabet({"m", "\xC9\x91"}), PhonemeAlphabet::ipa);
+    // An aligner's labels for noise and silence decide nothing: one `spn` (lower case) among
+    // ARPAbet phones used to make the whole tier IPA, and every phone unknown (issue 14).
+    EXPECT_EQ(guess_alphabet({"DH", "IH1", "S", "spn", "sil", "sp", "", "<unk>", "AH0"}),
+              PhonemeAlphabet::arpabet);
+    EXPECT_EQ(guess_alphabet({"spn", "sil"}), PhonemeAlphabet::arpabet);
+    // By majority: a stray upper-case label in an IPA tier does not turn it.
+    EXPECT_EQ(guess_alphabet({"\xC9\xB9", "a", "t", "N", "spn", "\xC9\x99"}), PhonemeAlphabet::ipa);
 }
 
 }  // namespace

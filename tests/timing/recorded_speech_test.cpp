@@ -198,5 +198,73 @@ TEST(RecordedSpeech, SharedTextGridsTimeTheirWords) {
     EXPECT_EQ(check_timeline(b.match.timeline), "");
 }
 
+// Montreal Forced Aligner writes "<unk>" for a word its dictionary lacks, and "spn" (spoken
+// noise) or a bracketed label for a sound that is no word of the text: they are neither words the
+// script must contain, nor unmatched (issue 14).
+TEST(RecordedSpeech, AnAlignersNoiseLabelsAreNotWords) {
+    const std::vector<AlignedWord> words = aligned_words(tier({{0.0, 0.4, "hello"},
+                                                               {0.4, 0.6, "spn"},
+                                                               {0.6, 0.9, "[laughter]"},
+                                                               {0.9, 1.0, "<noise>"},
+                                                               {1.0, 1.1, "{LG}"},
+                                                               {1.1, 1.5, "<unk>"},
+                                                               {1.5, 1.9, "there"}}));
+    ASSERT_EQ(words.size(), 3u);
+    EXPECT_EQ(words[1].text, "<unk>");
+    const Matched m = match("Hello, Zorblat there.", tier({{0.0, 0.4, "hello"},
+                                                           {0.4, 0.6, "spn"},
+                                                           {0.6, 0.9, "[bracketed]"},
+                                                           {1.1, 1.5, "<unk>"},
+                                                           {1.5, 1.9, "there"}}));
+    ASSERT_TRUE(m.match.ok()) << errors(m.match);
+    EXPECT_DOUBLE_EQ(m.match.timeline.words[1].start.count(), 1.1);  // Zorblat is the <unk>
+    EXPECT_DOUBLE_EQ(m.match.timeline.words[2].end.count(), 1.9);
+}
+
+// A number in digits on one side matches the words that say it on the other.
+TEST(RecordedSpeech, NumbersMatchTheirSpokenWords) {
+    // The script says the words, the aligner wrote the digits: the words share its time.
+    const Matched words =
+        match("In nineteen seventy one we left.",
+              tier({{0.0, 0.2, "in"}, {0.2, 1.4, "1971"}, {1.4, 1.6, "we"}, {1.6, 2.0, "left"}}));
+    ASSERT_TRUE(words.match.ok()) << errors(words.match);
+    const Timeline& w = words.match.timeline;
+    ASSERT_EQ(w.words.size(), 6u);
+    EXPECT_DOUBLE_EQ(w.words[1].start.count(), 0.2);  // "nineteen"
+    EXPECT_DOUBLE_EQ(w.words[3].end.count(), 1.4);    // "one"
+    EXPECT_LT(w.words[1].end.count(), w.words[2].start.count() + 1e-12);
+    EXPECT_DOUBLE_EQ(w.words[4].start.count(), 1.4);
+    EXPECT_EQ(check_timeline(w), "");
+
+    // The script writes digits, the aligner the words (a cardinal, six of them).
+    const Matched digits = match("Chapter 1971 ends.", tier({{0.0, 0.4, "chapter"},
+                                                             {0.4, 0.6, "one"},
+                                                             {0.6, 0.8, "thousand"},
+                                                             {0.8, 1.0, "nine"},
+                                                             {1.0, 1.2, "hundred"},
+                                                             {1.2, 1.5, "seventy"},
+                                                             {1.5, 1.6, "one"},
+                                                             {1.6, 2.0, "ends"}}));
+    ASSERT_TRUE(digits.match.ok()) << errors(digits.match);
+    ASSERT_EQ(digits.match.timeline.words.size(), 3u);
+    EXPECT_DOUBLE_EQ(digits.match.timeline.words[1].start.count(), 0.4);
+    EXPECT_DOUBLE_EQ(digits.match.timeline.words[1].end.count(), 1.6);
+
+    // One word for one: "2" and "two".
+    const Matched one =
+        match("Take 2 steps.", tier({{0.0, 0.3, "take"}, {0.3, 0.5, "two"}, {0.5, 0.9, "steps"}}));
+    ASSERT_TRUE(one.match.ok()) << errors(one.match);
+
+    // A different number is still a mismatch, located at the script's word.
+    const Matched wrong = match("In 1972 we left.", tier({{0.0, 0.2, "in"},
+                                                          {0.2, 0.6, "nineteen"},
+                                                          {0.6, 1.0, "seventy"},
+                                                          {1.0, 1.4, "one"},
+                                                          {1.4, 1.6, "we"},
+                                                          {1.6, 2.0, "left"}}));
+    EXPECT_FALSE(wrong.match.ok());
+    EXPECT_NE(errors(wrong.match).find("take.mien:1:4"), std::string::npos) << errors(wrong.match);
+}
+
 }  // namespace
 }  // namespace mien
