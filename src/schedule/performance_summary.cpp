@@ -1,5 +1,6 @@
 #include "schedule/performance_summary.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -7,10 +8,23 @@
 namespace mien {
 namespace {
 
-std::string seconds(Seconds t) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%8.3f", t.count());
+std::string seconds(Seconds t, int width = 0) {
+    char buffer[48];
+    std::snprintf(buffer, sizeof buffer, "%*.3f", width, t.count());
     return buffer;
+}
+
+// The width of a column of times: eight characters ("   9.800", " 120.000") while every time is
+// below 1000 s, else one more than the longest, so that columns never run together.
+int time_width(const Performance& performance) {
+    double latest = performance.duration().count();
+    for (const TimedWord& word : performance.timeline().words)
+        latest = std::max(latest, word.end.count());
+    for (const ExpressionInstance& instance : performance.instances())
+        latest = std::max(latest, instance.envelope.end.count());
+    for (const AuCurve& curve : performance.curves())
+        latest = std::max(latest, curve.release_end.count());
+    return std::max(8, static_cast<int>(seconds(Seconds(latest)).size()) + 1);
 }
 
 int percent(float value) {
@@ -55,6 +69,7 @@ std::string format_instance_aus(const ExpressionInstance& instance) {
 
 std::string summarise_performance(const Performance& performance, const SummaryOptions& options) {
     std::ostringstream out;
+    const int width = time_width(performance);
     std::size_t per_channel[kChannelCount] = {};
     for (const ExpressionInstance& instance : performance.instances()) {
         ++per_channel[channel_index(instance.channel)];
@@ -62,9 +77,8 @@ std::string summarise_performance(const Performance& performance, const SummaryO
     out << "performance";
     if (!performance.name().empty())
         out << " '" << performance.name() << "'";
-    out << ": " << seconds(performance.duration()).substr(2) << " s, "
-        << performance.timeline().words.size() << " words, "
-        << per_channel[channel_index(Channel::expression)] << " expressions, ";
+    out << ": " << seconds(performance.duration()) << " s, " << performance.timeline().words.size()
+        << " words, " << per_channel[channel_index(Channel::expression)] << " expressions, ";
     if (per_channel[channel_index(Channel::speech)] > 0) {
         out << per_channel[channel_index(Channel::speech)] << " viseme instances, ";
     }
@@ -77,18 +91,22 @@ std::string summarise_performance(const Performance& performance, const SummaryO
     if (options.words && !performance.timeline().words.empty()) {
         out << "words:\n";
         for (const TimedWord& word : performance.timeline().words) {
-            out << seconds(word.start) << seconds(word.end) << "  " << word.text << '\n';
+            out << seconds(word.start, width) << seconds(word.end, width) << "  " << word.text
+                << '\n';
         }
     }
     out << "instances:\n";
-    out << "   start   apex>   <apex     end  " << padded("region", 11) << padded("channel", 11)
-        << padded("from", 8) << padded("name", 17) << "AUs at apex\n";
+    const auto heading = [&](const char* name) { return std::string(width - 8, ' ') + name; };
+    out << heading("   start") << heading("   apex>") << heading("   <apex") << heading("     end")
+        << "  " << padded("region", 11) << padded("channel", 11) << padded("from", 8)
+        << padded("name", 17) << "AUs at apex\n";
     for (const ExpressionInstance& instance : performance.instances()) {
         if (instance.channel == Channel::idle && !options.idle_instances)
             continue;
         const Envelope& e = instance.envelope;
-        out << seconds(e.start) << seconds(e.apex_start) << seconds(e.apex_end) << seconds(e.end)
-            << "  " << padded(std::string(region_name(instance.region)), 11)
+        out << seconds(e.start, width) << seconds(e.apex_start, width) << seconds(e.apex_end, width)
+            << seconds(e.end, width) << "  "
+            << padded(std::string(region_name(instance.region)), 11)
             << padded(std::string(channel_name(instance.channel)), 11)
             << padded(location(instance), 8) << padded(instance.name, 16) << ' '
             << format_instance_aus(instance);
@@ -103,7 +121,8 @@ std::string summarise_performance(const Performance& performance, const SummaryO
                                             : "")
             << ": " << curve.curve.times().size() << " keys, "
             << interpolation_name(curve.curve.method()) << ", release"
-            << seconds(curve.release_start) << " to" << seconds(curve.release_end) << '\n';
+            << seconds(curve.release_start, width) << " to" << seconds(curve.release_end, width)
+            << '\n';
     }
     return out.str();
 }
