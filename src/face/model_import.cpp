@@ -620,13 +620,17 @@ void collect_parts(const aiScene& scene, const aiNode& node, const glm::mat4& pa
             continue;
         RawPart raw;
         std::string material_name;
+        // A PBR material's base colour (glTF's baseColorFactor) multiplies the vertex colours
+        // (COLOR_0); a diffuse colour beside vertex colours (PLY, OBJ) is only a fallback.
+        bool base_colour_factor = false;
         if (mesh.mMaterialIndex < scene.mNumMaterials) {
             const aiMaterial& material = *scene.mMaterials[mesh.mMaterialIndex];
             aiString name;
             if (material.Get(AI_MATKEY_NAME, name) == AI_SUCCESS)
                 material_name = name.C_Str();
             aiColor4D diffuse;
-            if (material.Get(AI_MATKEY_BASE_COLOR, diffuse) == AI_SUCCESS ||
+            base_colour_factor = material.Get(AI_MATKEY_BASE_COLOR, diffuse) == AI_SUCCESS;
+            if (base_colour_factor ||
                 material.Get(AI_MATKEY_COLOR_DIFFUSE, diffuse) == AI_SUCCESS) {
                 const glm::vec3 c(diffuse.r, diffuse.g, diffuse.b);
                 raw.file_colour = linear_colours ? glm::clamp(c, 0.0f, 1.0f) : srgb_to_linear(c);
@@ -647,8 +651,11 @@ void collect_parts(const aiScene& scene, const aiNode& node, const glm::mat4& pa
             for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
                 const aiColor4D& c = mesh.mColors[0][v];
                 const glm::vec3 rgb(c.r, c.g, c.b);
-                raw.part.colours.push_back(linear_colours ? glm::clamp(rgb, 0.0f, 1.0f)
-                                                          : srgb_to_linear(rgb));
+                glm::vec3 colour =
+                    linear_colours ? glm::clamp(rgb, 0.0f, 1.0f) : srgb_to_linear(rgb);
+                if (base_colour_factor)
+                    colour *= raw.file_colour;
+                raw.part.colours.push_back(colour);
             }
         }
         raw.part.indices.reserve(static_cast<std::size_t>(mesh.mNumFaces) * 3);

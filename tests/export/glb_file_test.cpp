@@ -237,6 +237,21 @@ TEST(GlbFile, AssimpReadsTheExportedHeadBack) {
         EXPECT_EQ(distinct(back.parts[p].positions), distinct(head.model.parts[p].positions))
             << head.model.parts[p].name;
     }
+    // And its colours: the material's base colour times COLOR_0, as glTF means them (the
+    // importer once took COLOR_0 alone, and a head read back looked pale). Compared by each
+    // part's mean colour, as Assimp may reorder and join vertices.
+    auto mean = [](const MeshPart& part) {
+        glm::dvec3 sum(0.0);
+        for (const glm::vec3& c : part.colours)
+            sum += glm::dvec3(c);
+        return part.colours.empty() ? glm::dvec3(part.material.base_colour)
+                                    : sum / static_cast<double>(part.colours.size());
+    };
+    for (std::size_t p = 0; p < back.parts.size(); ++p) {
+        const glm::dvec3 original = mean(head.model.parts[p]), read = mean(back.parts[p]);
+        for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(read[c], original[c], 0.01) << head.model.parts[p].name << " channel " << c;
+    }
 }
 
 }  // namespace
