@@ -1,7 +1,7 @@
 #pragma once
 
 // What every fuzz target shares: the fuzzer's bytes as the SourceFile a reader takes, and the
-// folders of mien's own data (the dictionary, the blend rules) that some readers resolve against.
+// diagnostics formatted as mien prints them (fuzz_own_data.h has mien's dictionary and rules).
 
 #include <cstddef>
 #include <cstdint>
@@ -26,13 +26,6 @@ inline void format_all(const std::vector<Diagnostic>& diagnostics) {
     // Keeps the formatting from being optimised away.
     if (text.size() + json.size() == 1)
         __builtin_trap();
-}
-
-inline std::string lexicon_directory() {
-    return MIEN_SOURCE_DIR "/lexicon";
-}
-inline std::string blend_rules_path() {
-    return MIEN_SOURCE_DIR "/lexicon/rules/blend.rules";
 }
 
 }  // namespace mien::fuzz

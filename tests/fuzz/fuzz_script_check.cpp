@@ -3,20 +3,12 @@
 // files are checked for form only (check_files off): the fuzzer's bytes must not make it touch
 // arbitrary paths.
 
-#include <cstdlib>
-
 #include "fuzz_input.h"
-#include "lexicon/lexicon.h"
+#include "fuzz_own_data.h"
 #include "script/check_script.h"
 
-namespace {
-const mien::LexiconLoad* lexicon = nullptr;
-}
-
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-    lexicon = new mien::LexiconLoad(mien::load_lexicon_directory(mien::fuzz::lexicon_directory()));
-    if (lexicon->lexicon.entries().empty())
-        std::abort();  // the dictionary was not found: every name would be unknown
+    (void)mien::fuzz::own_lexicon();  // read before the first input, or stop
     return 0;
 }
 
@@ -25,7 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         mien::parse_script(mien::fuzz::source_of(data, size, "fuzz.mien"));
     mien::CheckOptions options;
     options.directives.check_files = false;
-    const mien::CheckedScript checked = mien::check_script(parse.script, lexicon->lexicon, options);
+    const mien::CheckedScript checked =
+        mien::check_script(parse.script, mien::fuzz::own_lexicon(), options);
     mien::fuzz::format_all(mien::script_diagnostics(parse, checked));
     return 0;
 }
