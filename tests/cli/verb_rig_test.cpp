@@ -9,6 +9,7 @@
 #include "face/face_rig.h"
 #include "face/marker_file.h"
 #include "face/rig_data.h"
+#include "support/file_text.h"
 #include "support/verb_run.h"
 
 namespace mien::cli {
@@ -75,8 +76,7 @@ TEST(VerbRig, FitsMarkersAndWritesTheRig) {
         }
     }
     EXPECT_EQ(fitted.data.terms.size(), default_rig_data().data.terms.size());
-    std::ifstream in(report);
-    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    const std::string text = file_text(report);
     EXPECT_NE(text.find("| 26 jaw drop |"), std::string::npos) << text;
 }
 

@@ -11,6 +11,7 @@
 
 #include "lexicon/entry_reader.h"
 #include "lexicon/entry_writer.h"
+#include "support/file_text.h"
 
 namespace mien {
 namespace {
@@ -151,10 +152,7 @@ TEST(RoundTrip, SavedFileIsByteIdentical) {
     ASSERT_TRUE(read.ok());
     const auto failure = save_entry(read.entry, path.string());
     ASSERT_FALSE(failure) << failure->message;
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream saved;
-    saved << in.rdbuf();
-    EXPECT_EQ(saved.str(), text);
+    EXPECT_EQ(file_text(path), text);
     fs::remove_all(folder);
 }
 

@@ -100,10 +100,7 @@ TEST(VerbLexicon, MarkdownIsTheDictionaryPage) {
     const fs::path page = fs::path(MIEN_SOURCE_DIR) / "docs" / "lexicon.md";
     if (std::getenv("MIEN_UPDATE_GOLDEN"))
         std::ofstream(page, std::ios::binary) << r.out;
-    std::ifstream in(page, std::ios::binary);
-    std::stringstream committed;
-    committed << in.rdbuf();
-    EXPECT_EQ(committed.str(), r.out)
+    EXPECT_EQ(file_text(page), r.out)
         << "docs/lexicon.md is out of date: run the test with MIEN_UPDATE_GOLDEN=1";
 }
 
@@ -181,8 +178,7 @@ TEST(VerbLexicon, RenderRefusesAPictureOutsideTheDictionary) {
         EXPECT_NE(r.err.find(entry + ":3:9: error: PICTURE"), std::string::npos) << r.err;
         EXPECT_NE(r.err.find("mien lexicon render: refused"), std::string::npos) << r.err;
     }
-    std::ifstream in(victim);
-    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "precious");
+    EXPECT_EQ(file_text(victim), "precious");
 }
 
 TEST(VerbLexicon, RenderShowsAnotherFaceWhereAsked) {

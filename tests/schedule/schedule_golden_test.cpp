@@ -6,12 +6,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "schedule/performance_summary.h"
 #include "schedule/script_performance.h"
 #include "script/check_script.h"
 #include "script/parse_script.h"
+#include "support/file_text.h"
 
 namespace mien {
 namespace {
@@ -22,13 +22,6 @@ const Lexicon& dictionary() {
     static const LexiconLoad load =
         load_lexicon_directory(std::string(MIEN_SOURCE_DIR) + "/lexicon");
     return load.lexicon;
-}
-
-std::string read_text(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
 }
 
 struct Scheduled {
@@ -76,7 +69,7 @@ void check_golden(const fs::path& script, const fs::path& golden) {
     }
     ASSERT_TRUE(fs::exists(golden))
         << golden << " is missing; run the tests with MIEN_UPDATE_GOLDEN=1";
-    EXPECT_EQ(actual, read_text(golden)) << script;
+    EXPECT_EQ(actual, file_text(golden)) << script;
 }
 
 TEST(ScheduleGolden, TestScripts) {

@@ -4,22 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "script/check_script.h"
+#include "support/file_text.h"
 
 namespace mien {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
 
 struct Block {
     int line;  // of the opening fence
@@ -50,7 +43,7 @@ std::vector<Block> mien_blocks(const std::string& markdown) {
 
 TEST(LanguageReference, EveryMienExampleChecksClean) {
     const fs::path root(MIEN_SOURCE_DIR);
-    const std::vector<Block> blocks = mien_blocks(read(root / "docs" / "language.md"));
+    const std::vector<Block> blocks = mien_blocks(file_text(root / "docs" / "language.md"));
     ASSERT_GE(blocks.size(), 10u);
     const LexiconLoad load = load_lexicon_directory((root / "lexicon").string());
     ASSERT_FALSE(has_errors(load.diagnostics));
@@ -71,7 +64,7 @@ TEST(LanguageReference, EveryMienExampleChecksClean) {
             const std::size_t end = block.text.find('\n');
             const std::string script = block.text.substr(from.size(), end - from.size());
             const std::string body = block.text.substr(end + 1);
-            EXPECT_NE(read(root / "scripts" / script).find(body), std::string::npos)
+            EXPECT_NE(file_text(root / "scripts" / script).find(body), std::string::npos)
                 << "the example is not a verbatim part of scripts/" << script;
         }
     }

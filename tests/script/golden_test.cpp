@@ -16,12 +16,12 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "golden.h"
 #include "script/ast_dump.h"
 #include "script/check_script.h"
+#include "support/file_text.h"
 #include "test_lexicon.h"
 
 namespace mien {
@@ -39,13 +39,6 @@ std::vector<fs::path> files_in(const fs::path& folder, const std::string& extens
     }
     std::sort(files.begin(), files.end());
     return files;
-}
-
-std::string read(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
 }
 
 std::vector<std::string> expectations(std::string text) {
@@ -85,7 +78,7 @@ struct GoldenRun {
 };
 
 GoldenRun run(const fs::path& path, const std::string& shown_path, const Lexicon& lexicon) {
-    const ScriptParse parse = parse_script(make_source(shown_path, read(path)));
+    const ScriptParse parse = parse_script(make_source(shown_path, file_text(path)));
     CheckOptions options;
     options.directives.base_directory = path.parent_path().string();
     const CheckedScript checked = check_script(parse.script, lexicon, options);
@@ -101,7 +94,7 @@ const fs::path kCases = fs::path(MIEN_TEST_DIR) / "cases";
 TEST(GoldenCases, ThereAreAtLeastFortyBadInputs) {
     int bad = 0;
     for (const fs::path& path : files_in(kCases, ".mien")) {
-        if (!expectations(read(path)).empty())
+        if (!expectations(file_text(path)).empty())
             ++bad;
     }
     EXPECT_GE(bad, 40);
@@ -114,7 +107,7 @@ TEST(GoldenCases, EachGivesExactlyItsExpectedDiagnostics) {
         SCOPED_TRACE(path.filename().string());
         const std::string name = path.stem().string();
         const GoldenRun r = run(path, "cases/" + path.filename().string(), test::test_lexicon());
-        EXPECT_EQ(located(r.diagnostics), expectations(read(path)));
+        EXPECT_EQ(located(r.diagnostics), expectations(file_text(path)));
         // Every error has a hint: that is a promise of the language.
         for (const Diagnostic& d : r.diagnostics)
             EXPECT_FALSE(d.hint.empty()) << d.message;

@@ -1,10 +1,10 @@
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <regex>
 #include <sstream>
 
 #include "script/parse_script.h"
+#include "support/file_text.h"
 
 namespace mien {
 namespace {
@@ -15,18 +15,11 @@ TEST(ScriptGrammar, AnalysisFindsNoProblems) {
     EXPECT_EQ(analyze_script_grammar(true), 0u);
 }
 
-std::string read(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
 // Every rule of the header is preceded by its EBNF line (continued on lines that start with
 // "//" and more blanks); grammar/README.md must show each of them as it is.
 TEST(ScriptGrammar, EveryRuleHasItsEbnfLineAndTheReadmeHasThemAll) {
-    const std::string header = read(MIEN_SOURCE_DIR "/grammar/mien_grammar.hpp");
-    const std::string readme = read(MIEN_SOURCE_DIR "/grammar/README.md");
+    const std::string header = file_text(MIEN_SOURCE_DIR "/grammar/mien_grammar.hpp");
+    const std::string readme = file_text(MIEN_SOURCE_DIR "/grammar/README.md");
     ASSERT_FALSE(header.empty());
     std::istringstream lines(header);
     std::string line, ebnf, previous;

@@ -3,12 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <random>
-#include <sstream>
 
 #include "script/ast_dump.h"
 #include "script/check_script.h"
+#include "support/file_text.h"
 #include "test_lexicon.h"
 
 namespace mien {
@@ -74,10 +73,7 @@ TEST(Robustness, EveryPrefixOfTheExampleScripts) {
     for (const auto& item : std::filesystem::directory_iterator(scripts)) {
         if (item.path().extension() != ".mien")
             continue;
-        std::ifstream in(item.path(), std::ios::binary);
-        std::ostringstream text;
-        text << in.rdbuf();
-        const std::string all = text.str();
+        const std::string all = file_text(item.path());
         for (std::size_t n = 0; n <= all.size(); ++n)
             expect_sound(all.substr(0, n));
         ++checked;
