@@ -1,14 +1,11 @@
 #include "lexicon/entry_writer.h"
 
 #include <gtest/gtest.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "lexicon/entry_reader.h"
+#include "support/scratch_folder.h"
 
 namespace mien {
 namespace {
@@ -20,31 +17,6 @@ LexiconEntry read_ok(const std::string& text) {
     EXPECT_TRUE(read.ok()) << format_diagnostics(read.diagnostics);
     return read.entry;
 }
-
-std::string slurp(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    return buffer.str();
-}
-
-class TempFolder {
-  public:
-    TempFolder() {
-        static int counter = 0;
-        path_ = fs::temp_directory_path() /
-                ("mien-writer-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-        fs::create_directories(path_);
-    }
-    ~TempFolder() { fs::remove_all(path_); }
-    const fs::path& path() const { return path_; }
-    std::size_t file_count() const {
-        return static_cast<std::size_t>(std::distance(fs::directory_iterator(path_), {}));
-    }
-
-  private:
-    fs::path path_;
-};
 
 constexpr const char* kSmile =
     "FEM Expression File\n"
@@ -196,7 +168,7 @@ TEST(UpdateEntry, ListsSpreadOverLinesAreMergedWhenChanged) {
 }
 
 TEST(SaveEntry, WritesAndReadsBack) {
-    TempFolder folder;
+    const test::ScratchFolder folder;
     const fs::path path = folder.path() / "wink.exp";
     LexiconEntry e;
     e.name = "wink";
@@ -204,23 +176,23 @@ TEST(SaveEntry, WritesAndReadsBack) {
     e.duration = std::chrono::milliseconds(500);
     e.aus = parse_facs_code("R46").activations;
     ASSERT_FALSE(save_entry(e, path.string()));
-    EXPECT_EQ(slurp(path), format_entry(e));
+    EXPECT_EQ(file_text(path), format_entry(e));
     const EntryRead back = read_entry_file(path.string());
     ASSERT_TRUE(back.ok());
     EXPECT_EQ(format_facs_code(back.entry.aus), "R46");
-    EXPECT_EQ(folder.file_count(), 1u);  // no temporary file left behind
+    EXPECT_EQ(folder.names().size(), 1u);  // no temporary file left behind
 
     // Saving the loaded entry after a change patches the file it came from.
     LexiconEntry changed = back.entry;
     changed.meaning = "complicity";
     ASSERT_FALSE(save_entry(changed, path.string()));
-    EXPECT_EQ(slurp(path), format_entry(e) + "MEANING complicity\n");
+    EXPECT_EQ(file_text(path), format_entry(e) + "MEANING complicity\n");
 }
 
 TEST(SaveEntry, RefusesAnEntryThatWouldNotReadBack) {
-    TempFolder folder;
+    const test::ScratchFolder folder;
     const fs::path path = folder.path() / "bad.exp";
-    std::ofstream(path) << "old content";
+    put_file(path, "old content");
     LexiconEntry e;
     e.name = "two words";
     const auto failure = save_entry(e, path.string());
@@ -235,8 +207,8 @@ TEST(SaveEntry, RefusesAnEntryThatWouldNotReadBack) {
     ASSERT_TRUE(alias_failure);
     EXPECT_EQ(alias_failure->message,
               "entry 'fine' not saved: its text would not read back as the same entry");
-    EXPECT_EQ(slurp(path), "old content");  // untouched
-    EXPECT_EQ(folder.file_count(), 1u);
+    EXPECT_EQ(file_text(path), "old content");  // untouched
+    EXPECT_EQ(folder.names().size(), 1u);
 }
 
 }  // namespace

@@ -2,10 +2,9 @@
 #include <sys/stat.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "cli/verb.h"
+#include "support/scratch_folder.h"
 #include "support/verb_run.h"
 
 namespace mien::cli {
@@ -16,24 +15,12 @@ namespace fs = std::filesystem;
 // A scratch folder with script files, removed afterwards.
 class CheckVerb : public ::testing::Test {
   protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("mien-check-test-" +
-                std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
     std::string write(const std::string& name, const std::string& text) {
-        const fs::path path = dir_ / name;
-        fs::create_directories(path.parent_path());
-        std::ofstream(path, std::ios::binary) << text;
-        return path.string();
+        return scratch_.write(name, text);
     }
     std::string lexicon() const { return (fs::path(MIEN_SOURCE_DIR) / "lexicon").string(); }
 
-    fs::path dir_;
+    test::ScratchFolder scratch_;
 };
 
 TEST_F(CheckVerb, CleanScriptExitsZeroWithASummary) {
@@ -76,9 +63,9 @@ TEST_F(CheckVerb, JsonGoesToStdout) {
 
 TEST_F(CheckVerb, SeveralFilesAndAnUnreadableOne) {
     const VerbRun r = run({"check", "--lexicon", lexicon(), write("a.mien", "ok\n"),
-                           (dir_ / "missing.mien").string()});
+                           (scratch_.path() / "missing.mien").string()});
     EXPECT_EQ(r.code, kExitIo);
-    EXPECT_NE(r.err.find("cannot read '" + (dir_ / "missing.mien").string() + "'"),
+    EXPECT_NE(r.err.find("cannot read '" + (scratch_.path() / "missing.mien").string() + "'"),
               std::string::npos);
     // The unreadable script is counted: "0 errors" would say it is fine.
     EXPECT_EQ(r.out, "checked 2 scripts: 1 error, 0 warnings (1 could not be read)\n");
@@ -87,15 +74,15 @@ TEST_F(CheckVerb, SeveralFilesAndAnUnreadableOne) {
 // Only regular files are read: a folder, a FIFO with no writer (which would block a plain
 // open) and a device that never ends are refused with the reason, counted as errors.
 TEST_F(CheckVerb, AFolderAsTheScriptIsRefused) {
-    fs::create_directories(dir_ / "checks");
-    const VerbRun r = run({"check", "--lexicon", lexicon(), (dir_ / "checks").string()});
+    fs::create_directories(scratch_.path() / "checks");
+    const VerbRun r = run({"check", "--lexicon", lexicon(), (scratch_.path() / "checks").string()});
     EXPECT_EQ(r.code, kExitIo);
     EXPECT_NE(r.err.find("checks': is a folder, not a file"), std::string::npos) << r.err;
     EXPECT_EQ(r.out, "checked 1 script: 1 error, 0 warnings (1 could not be read)\n");
 }
 
 TEST_F(CheckVerb, AFifoAsTheScriptIsRefusedWithoutWaiting) {
-    const std::string fifo = (dir_ / "pipe.mien").string();
+    const std::string fifo = (scratch_.path() / "pipe.mien").string();
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
     const VerbRun r = run({"check", "--lexicon", lexicon(), fifo});
     EXPECT_EQ(r.code, kExitIo);
@@ -111,8 +98,8 @@ TEST_F(CheckVerb, DevZeroIsRefused) {
 }
 
 TEST_F(CheckVerb, AnUnreadableScriptIsInTheJson) {
-    const VerbRun r =
-        run({"check", "--json", "--lexicon", lexicon(), (dir_ / "missing.mien").string()});
+    const VerbRun r = run(
+        {"check", "--json", "--lexicon", lexicon(), (scratch_.path() / "missing.mien").string()});
     EXPECT_EQ(r.code, kExitIo);
     EXPECT_NE(r.out.find("\"message\":\"cannot read '"), std::string::npos) << r.out;
 }
@@ -149,8 +136,8 @@ TEST_F(CheckVerb, UsageErrors) {
 }
 
 TEST_F(CheckVerb, MissingDictionaryIsAnIoError) {
-    const VerbRun r =
-        run({"check", "--lexicon", (dir_ / "nowhere").string(), write("a.mien", "ok\n")});
+    const VerbRun r = run(
+        {"check", "--lexicon", (scratch_.path() / "nowhere").string(), write("a.mien", "ok\n")});
     EXPECT_EQ(r.code, kExitIo);
     EXPECT_NE(r.err.find("cannot read the dictionary"), std::string::npos);
 }
@@ -176,8 +163,8 @@ TEST_F(CheckVerb, TheScriptsLexiconDirectiveIsHonoured) {
     }
     if (entry.empty())
         GTEST_SKIP() << "lexicon/ has no entries yet";
-    fs::create_directories(dir_ / "mine");
-    fs::copy_file(entry, dir_ / "mine" / entry.filename());
+    fs::create_directories(scratch_.path() / "mine");
+    fs::copy_file(entry, scratch_.path() / "mine" / entry.filename());
     const VerbRun own = run({"check", write("own.mien", "@lexicon mine\n{blink} Hi {smile}\n")});
     // The single entry resolves (whichever it is); at most one of the two names is known.
     EXPECT_EQ(own.code, kExitInputErrors) << own.err;

@@ -3,34 +3,20 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
-#include <filesystem>
-#include <fstream>
-
 #include "source/source_file.h"
+#include "support/scratch_folder.h"
 
 namespace mien {
 namespace {
 
-namespace fs = std::filesystem;
-
+// A scratch folder of the test's own, removed afterwards.
 class InputFile : public ::testing::Test {
   protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("mien-input-file-test-" +
-                std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
     std::string write(const std::string& name, const std::string& text) {
-        const fs::path path = dir_ / name;
-        std::ofstream(path, std::ios::binary) << text;
-        return path.string();
+        return scratch_.write(name, text);
     }
 
-    fs::path dir_;
+    test::ScratchFolder scratch_;
 };
 
 TEST_F(InputFile, ReadsARegularFileWhole) {
@@ -42,20 +28,21 @@ TEST_F(InputFile, ReadsARegularFileWhole) {
 
 TEST_F(InputFile, AMissingFileGivesTheSystemsReason) {
     std::string error;
-    EXPECT_FALSE(read_input_file((dir_ / "none").string(), input_limits::kScript, error));
+    EXPECT_FALSE(
+        read_input_file((scratch_.path() / "none").string(), input_limits::kScript, error));
     EXPECT_EQ(error, "No such file or directory");
 }
 
 TEST_F(InputFile, AFolderIsNotAFile) {
     std::string error;
-    EXPECT_FALSE(read_input_file(dir_.string(), input_limits::kScript, error));
+    EXPECT_FALSE(read_input_file(scratch_.path().string(), input_limits::kScript, error));
     EXPECT_EQ(error, "is a folder, not a file");
 }
 
 // A FIFO with no writer blocks a plain open for ever; this one is refused on stat, and the
 // open (O_NONBLOCK) could not block either.
 TEST_F(InputFile, AFifoIsRefusedWithoutBlocking) {
-    const std::string fifo = (dir_ / "pipe").string();
+    const std::string fifo = (scratch_.path() / "pipe").string();
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
     std::string error;
     EXPECT_FALSE(read_input_file(fifo, input_limits::kScript, error));
@@ -94,7 +81,7 @@ TEST_F(InputFile, ReadSourceFileKeepsThePath) {
     ASSERT_TRUE(file) << error;
     EXPECT_EQ(file->path(), path);
     EXPECT_EQ(file->text(), "x\n");
-    EXPECT_EQ(read_source_file(dir_.string(), input_limits::kScript, error), nullptr);
+    EXPECT_EQ(read_source_file(scratch_.path().string(), input_limits::kScript, error), nullptr);
 }
 
 TEST(DescribeSize, ReadsAsAPersonWouldWriteIt) {
