@@ -111,7 +111,8 @@ TEST(TextGrid, TruncatedFileIsALocatedError) {
               "  hint: the TextGrid ends early; was it cut off?\n");
 }
 
-// A grid of one interval tier with the given end time, interval count and interval times.
+// A grid of one interval tier with the given start and end time, interval count and end of its
+// one interval.
 std::string grid_text(const std::string& xmin, const std::string& xmax, const std::string& count,
                       const std::string& interval_end) {
     return "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\nxmin = " + xmin +
@@ -129,7 +130,8 @@ std::string first_diagnostic(const std::string& text) {
     return format_diagnostic(read.diagnostics[0], {false, false});
 }
 
-TEST(TextGrid, ALimitHostileFileIsReadAsGiven) {
+// The grid the tests below damage one value at a time reads without error as it is.
+TEST(TextGrid, TheUndamagedGridReadsWithoutError) {
     EXPECT_EQ(first_diagnostic(grid_text("0", "2", "1", "2")), "(no error)");
 }
 

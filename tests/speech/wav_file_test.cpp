@@ -23,7 +23,10 @@ TEST(WavFile, RoundTrip) {
     EXPECT_EQ(back.samples, audio.samples);
 }
 
-TEST(WavFile, StereoFloatIsMixedToMono) {
+// A WAVE header (RIFF size left unset) whose "data" chunk says `data_bytes`: FORMAT is 1 for
+// PCM, 3 for float.
+std::string wave_header(std::uint16_t format, std::uint16_t channels, std::uint32_t rate,
+                        std::uint16_t bits, std::uint32_t data_bytes) {
     std::string bytes = "RIFF____WAVEfmt ";
     auto u32 = [&](std::uint32_t v) {
         for (int i = 0; i < 4; ++i)
@@ -33,15 +36,21 @@ TEST(WavFile, StereoFloatIsMixedToMono) {
         bytes += static_cast<char>(v & 0xFF);
         bytes += static_cast<char>(v >> 8);
     };
+    const auto frame_bytes = static_cast<std::uint16_t>(channels * bits / 8);
     u32(16);
-    u16(3);
-    u16(2);
-    u32(8000);
-    u32(8000 * 8);
-    u16(8);
-    u16(32);
+    u16(format);
+    u16(channels);
+    u32(rate);
+    u32(rate * frame_bytes);
+    u16(frame_bytes);
+    u16(bits);
     bytes += "data";
-    u32(16);
+    u32(data_bytes);
+    return bytes;
+}
+
+TEST(WavFile, StereoFloatIsMixedToMono) {
+    std::string bytes = wave_header(3, 2, 8000, 32, 16);
     const float frames[4] = {0.5f, -0.5f, 1.0f, 0.0f};
     bytes.append(reinterpret_cast<const char*>(frames), sizeof frames);
     const std::string path = testing::TempDir() + "/float.wav";
@@ -56,26 +65,7 @@ TEST(WavFile, StereoFloatIsMixedToMono) {
 
 // A mono 16-bit WAVE header with the given rate and one second of silence at 8 kHz.
 std::string wave_with_rate(std::uint32_t rate) {
-    std::string bytes = "RIFF____WAVEfmt ";
-    auto u32 = [&](std::uint32_t v) {
-        for (int i = 0; i < 4; ++i)
-            bytes += static_cast<char>((v >> (8 * i)) & 0xFF);
-    };
-    auto u16 = [&](std::uint16_t v) {
-        bytes += static_cast<char>(v & 0xFF);
-        bytes += static_cast<char>(v >> 8);
-    };
-    u32(16);
-    u16(1);
-    u16(1);
-    u32(rate);
-    u32(rate * 2);
-    u16(2);
-    u16(16);
-    bytes += "data";
-    u32(16000);
-    bytes += std::string(16000, '\0');
-    return bytes;
+    return wave_header(1, 1, rate, 16, 16000) + std::string(16000, '\0');
 }
 
 // A rate of 1 Hz made a second of samples last hours (a render of minutes); 2^31 was read as a
