@@ -207,15 +207,20 @@ bool signal_when_writing(pid_t pid, const ScratchFolder& folder, int signal_numb
     return seen;
 }
 
+// `mien tracks` of a five-minute script started over FOLDER's out.csv ("the old rows\n"), its
+// rows written slowly enough (200 fps) to be caught at it.
+pid_t start_long_tracks_over_old_csv(const ScratchFolder& folder) {
+    put_long_script(folder / "long.mien", 400);  // five minutes
+    put_file(folder / "out.csv", "the old rows\n");
+    return start_mien(MienLaunch({"tracks", folder / "long.mien", "--no-speech", "--idle", "off",
+                                  "--fps", "200", "--csv", folder / "out.csv"}));
+}
+
 // A kill while the CSV is written: the old file stays whole; the temporary file the kill left
 // is swept by the next run that writes there.
 TEST(OutputFiles, AKilledTracksLeavesTheOldCsvAndTheNextRunSweeps) {
     ScratchFolder folder("outputs");
-    put_long_script(folder / "long.mien", 400);  // five minutes
-    put_file(folder / "out.csv", "the old rows\n");
-    const pid_t pid =
-        start_mien(MienLaunch({"tracks", folder / "long.mien", "--no-speech", "--idle", "off",
-                               "--fps", "200", "--csv", folder / "out.csv"}));
+    const pid_t pid = start_long_tracks_over_old_csv(folder);
     ASSERT_TRUE(signal_when_writing(pid, folder, SIGKILL));
     const int status = wait_status(pid);
     ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << status;
@@ -231,11 +236,7 @@ TEST(OutputFiles, AKilledTracksLeavesTheOldCsvAndTheNextRunSweeps) {
 TEST(OutputFiles, SigintOrSigtermWhileWritingLeavesNoTemporaryFile) {
     for (int signal_number : {SIGINT, SIGTERM}) {
         ScratchFolder folder("outputs");
-        put_long_script(folder / "long.mien", 400);
-        put_file(folder / "out.csv", "the old rows\n");
-        const pid_t pid =
-            start_mien(MienLaunch({"tracks", folder / "long.mien", "--no-speech", "--idle", "off",
-                                   "--fps", "200", "--csv", folder / "out.csv"}));
+        const pid_t pid = start_long_tracks_over_old_csv(folder);
         ASSERT_TRUE(signal_when_writing(pid, folder, signal_number));
         const int status = wait_status(pid);
         ASSERT_TRUE(WIFSIGNALED(status)) << status;

@@ -69,16 +69,22 @@ bool writing_video(const ScratchFolder& folder) {
     return false;
 }
 
+// `mien render` of a long spoken script started over FOLDER's out.mp4 ("the old video"), with
+// its scratch files in TEMPORARY.
+pid_t start_render_over_old_video(const ScratchFolder& folder, const ScratchFolder& temporary) {
+    put_spoken_script(folder / "long.mien");
+    put_file(folder / "out.mp4", "the old video");
+    MienLaunch launch{render_args(folder / "long.mien", folder / "out.mp4")};
+    launch.environment = {{"TMPDIR", temporary.path().string()}};
+    return start_mien(launch);
+}
+
 TEST(RenderFiles, AKilledRenderLeavesTheOldVideoAndTheNextRunSweeps) {
     if (!have_ffmpeg())
         GTEST_SKIP() << "ffmpeg/ffprobe are not installed";
     ScratchFolder folder("render-files");
     ScratchFolder temporary("render-tmp");
-    put_spoken_script(folder / "long.mien");
-    put_file(folder / "out.mp4", "the old video");
-    MienLaunch launch{render_args(folder / "long.mien", folder / "out.mp4")};
-    launch.environment = {{"TMPDIR", temporary.path().string()}};
-    const pid_t pid = start_mien(launch);
+    const pid_t pid = start_render_over_old_video(folder, temporary);
     ASSERT_TRUE(wait_until([&] { return writing_video(folder); }));
     ::kill(pid, SIGKILL);
     wait_status(pid);
@@ -92,7 +98,7 @@ TEST(RenderFiles, AKilledRenderLeavesTheOldVideoAndTheNextRunSweeps) {
 
     // The next render there sweeps them (ffmpeg, left alone, ends when its input does).
     MienLaunch next{render_args(kShort, folder / "short.mp4")};
-    next.environment = launch.environment;
+    next.environment = {{"TMPDIR", temporary.path().string()}};
     ASSERT_EQ(run_mien_process(next), 0);
     EXPECT_EQ(temporary.names(), Names{});
     EXPECT_EQ(folder.names(), (Names{"long.mien", "out.mp4", "short.mp4"}));
@@ -103,11 +109,7 @@ TEST(RenderFiles, SigtermLeavesTheOldVideoAndNoTemporaryFile) {
         GTEST_SKIP() << "ffmpeg/ffprobe are not installed";
     ScratchFolder folder("render-files");
     ScratchFolder temporary("render-tmp");
-    put_spoken_script(folder / "long.mien");
-    put_file(folder / "out.mp4", "the old video");
-    MienLaunch launch{render_args(folder / "long.mien", folder / "out.mp4")};
-    launch.environment = {{"TMPDIR", temporary.path().string()}};
-    const pid_t pid = start_mien(launch);
+    const pid_t pid = start_render_over_old_video(folder, temporary);
     ASSERT_TRUE(wait_until([&] { return writing_video(folder); }));
     ::kill(pid, SIGTERM);
     const int status = wait_status(pid);

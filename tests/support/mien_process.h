@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdlib>
 #include <functional>
@@ -23,8 +24,8 @@ struct MienLaunch {
                std::string errors = "/dev/null")
         : args(std::move(arguments)), stdout_path(std::move(out)), stderr_path(std::move(errors)) {}
     std::vector<std::string> args;
-    std::string stdout_path = "/dev/null";
-    std::string stderr_path = "/dev/null";
+    std::string stdout_path;
+    std::string stderr_path;
     std::vector<std::pair<std::string, std::string>> environment;  // set in the child
     long file_size_limit = -1;  // bytes; RLIMIT_FSIZE, with SIGXFSZ ignored (a "full disk")
 };
