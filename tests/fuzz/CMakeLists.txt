@@ -3,7 +3,7 @@
 # to everything, so the readers are instrumented; the targets link libFuzzer's main).
 #
 # Each target is also a ctest test, `fuzz_smoke_<name>`: its committed regressions once, then a
-# bounded run (MIEN_FUZZ_SMOKE_SECONDS) from the seed corpus, which `scripts/dev test` runs.
+# bounded run (MIEN_FUZZ_SMOKE_SECONDS) from the seed corpus, which `scripts/dev sanitize` runs.
 #
 # mien_add_fuzzer(NAME LIBS... [SEEDS globs...] [DICT file] [MAX_LEN bytes] [SHARED dir])
 #   SEEDS are globs relative to the repository: the tests' own files and mien's data. Files under
