@@ -13,6 +13,7 @@
 #include "speech/espeak_synthesizer.h"
 #include "speech/text_grid.h"
 #include "speech/wav_file.h"
+#include "support/espeak.h"
 
 namespace mien {
 namespace {
@@ -110,8 +111,7 @@ void regenerate_fixture() {
 TEST(RecordedSpeech, FixtureIsMadeByEspeak) {
     if (!std::getenv("MIEN_UPDATE_GOLDEN"))
         GTEST_SKIP() << "set MIEN_UPDATE_GOLDEN=1 to make tests/blend/recorded/ again";
-    if (!EspeakSynthesizer::available())
-        GTEST_SKIP() << "espeak-ng data not installed";
+    REQUIRE_ESPEAK();
     regenerate_fixture();
 }
 
@@ -345,8 +345,7 @@ TEST(RecordedSpeech, SharedTextGridsLoadAsTimings) {
 TEST(RecordedSpeech, WithoutAPhoneTierSynthesisedPhonemesFitTheRecording) {
     if (!fs::exists(kShared))
         GTEST_SKIP() << "../shared/data/textgrid absent";
-    if (!EspeakSynthesizer::available())
-        GTEST_SKIP() << "espeak-ng data not installed";
+    REQUIRE_ESPEAK();
     const PerformanceFile file = load_beside(
         kShared,
         "@idle off\n@timing mfa_tests_61-70968-0000.TextGrid\nHe began a confused complaint "

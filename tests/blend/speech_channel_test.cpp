@@ -8,15 +8,12 @@
 #include "face/default_head.h"
 #include "face/face_rig.h"
 #include "speech/espeak_synthesizer.h"
+#include "support/espeak.h"
 
 namespace mien {
 namespace {
 
 namespace fs = std::filesystem;
-
-#define REQUIRE_ESPEAK()                 \
-    if (!EspeakSynthesizer::available()) \
-    GTEST_SKIP() << "espeak-ng data not installed"
 
 PerformanceFile load(const std::string& name, const std::string& text) {
     const fs::path path = fs::path(testing::TempDir()) / name;

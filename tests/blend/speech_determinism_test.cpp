@@ -10,6 +10,7 @@
 #include "blend/performance_file.h"
 #include "speech/espeak_synthesizer.h"
 #include "speech/wav_file.h"
+#include "support/espeak.h"
 
 namespace mien {
 namespace {
@@ -32,8 +33,7 @@ std::string word_times(const Timeline& timeline) {
 }
 
 TEST(SpeechDeterminism, TheSameScriptSpeaksTheSameInThisProcessAndAnother) {
-    if (!EspeakSynthesizer::available())
-        GTEST_SKIP() << "espeak-ng data not installed";
+    REQUIRE_ESPEAK();
     const fs::path dir = fs::path(testing::TempDir()) / "determinism";
     fs::create_directories(dir);
     const fs::path script = dir / "same.mien";

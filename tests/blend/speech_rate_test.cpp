@@ -7,6 +7,7 @@
 
 #include "blend/performance_file.h"
 #include "speech/espeak_synthesizer.h"
+#include "support/espeak.h"
 
 namespace mien {
 namespace {
@@ -20,8 +21,7 @@ PerformanceFile load(const std::string& name, const std::string& text) {
 }
 
 TEST(SpeechRate, TwoRatesScaleTheSchedule) {
-    if (!EspeakSynthesizer::available())
-        GTEST_SKIP() << "espeak-ng data not installed";
+    REQUIRE_ESPEAK();
     const std::string body =
         "{smile} We will see you all tomorrow morning, {surprise} then we can talk about "
         "{happy} everything that happened {/happy} at the river. {frown} Not now.\n";

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "speech/espeak_synthesizer.h"
+#include "support/espeak.h"
 #include "support/mien_process.h"
 #include "support/scratch_folder.h"
 #include "support/verb_run.h"
@@ -163,8 +164,7 @@ TEST(OutputFiles, NoClobberKeepsExistingFilesForEveryWritingVerb) {
 
 // speak used to write OUT.part and rename it: a link planted there overwrote its target.
 TEST(OutputFiles, SpeakIgnoresALinkPlantedAtTheOldTemporaryName) {
-    if (!EspeakSynthesizer::available())
-        GTEST_SKIP() << "espeak-ng has no voice data";
+    REQUIRE_ESPEAK();
     ScratchFolder folder("outputs");
     copy_take(folder);
     put_file(folder / "victim.txt", "precious");

@@ -1,4 +1,5 @@
 #include "speech/espeak_synthesizer.h"
+#include "support/espeak.h"
 
 #include <gtest/gtest.h>
 
@@ -6,10 +7,6 @@
 
 namespace mien {
 namespace {
-
-#define REQUIRE_ESPEAK()                 \
-    if (!EspeakSynthesizer::available()) \
-    GTEST_SKIP() << "espeak-ng data not installed"
 
 std::vector<SpeechEvent> of_kind(const SynthesizedSpeech& s, SpeechEventKind kind) {
     std::vector<SpeechEvent> out;

@@ -7,6 +7,7 @@
 #include "speech/espeak_synthesizer.h"
 #include "speech/synthesized_speech.h"
 #include "speech/text_grid.h"
+#include "support/espeak.h"
 
 namespace mien {
 namespace {
@@ -31,8 +32,7 @@ bool is_bilabial(const std::string& label) {
 }
 
 TEST(LipSync, EveryBilabialClosesTheLipsAtItsMidpoint) {
-    if (!EspeakSynthesizer::available())
-        GTEST_SKIP() << "espeak-ng data not installed";
+    REQUIRE_ESPEAK();
     // Bilabials between wide-open vowels: the hardest case for closure.
     const SynthesizedSpeech speech = speak("Mama, papa, a baby bumped a map. Obama ambles by.");
     const auto segments = phoneme_segments(speech);
@@ -50,8 +50,7 @@ TEST(LipSync, EveryBilabialClosesTheLipsAtItsMidpoint) {
 }
 
 TEST(LipSync, VowelsOpenRoundedVowelsPuckerLabiodentalsTuck) {
-    if (!EspeakSynthesizer::available())
-        GTEST_SKIP() << "espeak-ng data not installed";
+    REQUIRE_ESPEAK();
     const SynthesizedSpeech speech = speak("Father, who knew? Five vivid fish.");
     const auto segments = phoneme_segments(speech);
     const LipSync lip = build_lip_sync(segments, PhonemeAlphabet::ipa, table()).lip_sync;
@@ -79,8 +78,7 @@ TEST(LipSync, VowelsOpenRoundedVowelsPuckerLabiodentalsTuck) {
 
 // Sampled every millisecond, no AU and no closure value jumps: the mouth never pops.
 TEST(LipSync, IsSmoothInTime) {
-    if (!EspeakSynthesizer::available())
-        GTEST_SKIP() << "espeak-ng data not installed";
+    REQUIRE_ESPEAK();
     const SynthesizedSpeech speech =
         speak("Peter Piper picked a peck of pickled peppers, quickly!");
     const LipSync lip =

@@ -7,6 +7,7 @@
 #include "speech/espeak_synthesizer.h"
 #include "speech/synthesized_speech.h"
 #include "speech/text_grid.h"
+#include "support/espeak.h"
 
 namespace mien {
 namespace {
@@ -107,8 +108,7 @@ constexpr VoiceText kVoiceTexts[] = {
 };
 
 TEST(VisemeTable, EveryPhonemeOfTheSupportedVoicesIsMapped) {
-    if (!EspeakSynthesizer::available())
-        GTEST_SKIP() << "espeak-ng data not installed";
+    REQUIRE_ESPEAK();
     for (const VoiceText& v : kVoiceTexts) {
         SpeechRequest request;
         request.text = v.text;

@@ -1,13 +1,10 @@
 #include "timing/speech_timing.h"
+#include "support/espeak.h"
 
 #include <gtest/gtest.h>
 
 namespace mien {
 namespace {
-
-#define REQUIRE_ESPEAK()                 \
-    if (!EspeakSynthesizer::available()) \
-    GTEST_SKIP() << "espeak-ng data not installed"
 
 TEST(SpeechTiming, WordsAreTimedByTheSpeechMonotonicallyAndInsideTheAudio) {
     REQUIRE_ESPEAK();
