@@ -9,6 +9,7 @@
 
 #include "cli/verb.h"
 #include "facs/action_unit.h"
+#include "support/golden_file.h"
 #include "support/verb_run.h"
 
 namespace mien::cli {
@@ -26,13 +27,7 @@ TEST(AuGallery, MarkdownIsTheGalleryPage) {
     EXPECT_NE(r.out.find("| L46 | wink | "), std::string::npos);
 
     const fs::path page = fs::path(MIEN_SOURCE_DIR) / "docs" / "au-gallery.md";
-    if (std::getenv("MIEN_UPDATE_GOLDEN"))
-        std::ofstream(page, std::ios::binary) << r.out;
-    std::ifstream in(page, std::ios::binary);
-    std::stringstream committed;
-    committed << in.rdbuf();
-    EXPECT_EQ(committed.str(), r.out)
-        << "docs/au-gallery.md is out of date: run the test with MIEN_UPDATE_GOLDEN=1";
+    EXPECT_EQ(test::compare_golden(page, r.out), "") << "docs/au-gallery.md is out of date";
 }
 
 TEST(AuGallery, EveryPictureIsCommitted) {

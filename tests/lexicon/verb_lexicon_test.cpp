@@ -8,6 +8,7 @@
 
 #include "cli/verb.h"
 #include "lexicon/lexicon.h"
+#include "support/golden_file.h"
 #include "support/scratch_folder.h"
 #include "support/verb_run.h"
 
@@ -98,10 +99,7 @@ TEST(VerbLexicon, MarkdownIsTheDictionaryPage) {
         std::string::npos);
 
     const fs::path page = fs::path(MIEN_SOURCE_DIR) / "docs" / "lexicon.md";
-    if (std::getenv("MIEN_UPDATE_GOLDEN"))
-        std::ofstream(page, std::ios::binary) << r.out;
-    EXPECT_EQ(file_text(page), r.out)
-        << "docs/lexicon.md is out of date: run the test with MIEN_UPDATE_GOLDEN=1";
+    EXPECT_EQ(test::compare_golden(page, r.out), "") << "docs/lexicon.md is out of date";
 }
 
 // Every entry of the repository's dictionary has its picture committed, so the gallery page

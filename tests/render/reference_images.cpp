@@ -2,9 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
+
+#include "support/golden_file.h"
 
 namespace mien::testing {
 
@@ -21,7 +22,7 @@ StillOptions small_still(ViewPreset view) {
 void expect_matches_reference(const std::string& name, const Image& actual) {
     const fs::path reference = fs::path(MIEN_TEST_DIR) / "reference" / (name + ".png");
     std::string error;
-    if (const char* update = std::getenv("MIEN_UPDATE_GOLDEN"); update && *update == '1') {
+    if (test::updating_golden_files()) {
         fs::create_directories(reference.parent_path());
         ASSERT_TRUE(write_png(actual, reference.string(), error)) << error;
         std::cout << "updated " << reference << '\n';

@@ -11,7 +11,7 @@
 #include "schedule/script_performance.h"
 #include "script/check_script.h"
 #include "script/parse_script.h"
-#include "support/file_text.h"
+#include "support/golden_file.h"
 
 namespace mien {
 namespace {
@@ -62,14 +62,7 @@ std::vector<fs::path> scripts_in(const fs::path& folder) {
 
 void check_golden(const fs::path& script, const fs::path& golden) {
     const std::string actual = schedule_file(script).summary;
-    if (std::getenv("MIEN_UPDATE_GOLDEN")) {
-        fs::create_directories(golden.parent_path());
-        std::ofstream(golden, std::ios::binary) << actual;
-        return;
-    }
-    ASSERT_TRUE(fs::exists(golden))
-        << golden << " is missing; run the tests with MIEN_UPDATE_GOLDEN=1";
-    EXPECT_EQ(actual, file_text(golden)) << script;
+    EXPECT_EQ(test::compare_golden(golden, actual), "") << script;
 }
 
 TEST(ScheduleGolden, TestScripts) {

@@ -4,7 +4,6 @@ mien_add_tests(mien_script_tests
     check_verb_test.cpp
     directive_paths_test.cpp
     docs_test.cpp
-    golden.cpp
     golden_test.cpp
     grammar_test.cpp
     parse_script_test.cpp

@@ -18,10 +18,10 @@
 #include <filesystem>
 #include <sstream>
 
-#include "golden.h"
 #include "script/ast_dump.h"
 #include "script/check_script.h"
 #include "support/file_text.h"
+#include "support/golden_file.h"
 #include "test_lexicon.h"
 
 namespace mien {
