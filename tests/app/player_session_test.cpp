@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "cli/verb.h"
+#include "support/file_text.h"
 
 namespace mien {
 namespace {
@@ -108,10 +109,7 @@ TEST(PlayerSession, FollowsEditsOnDiskAndInTheEditor) {
     session.reload(std::string("@idle off\nHi.\n"));
     settle(session);
     EXPECT_LT(session.duration().count(), short_length + 0.5);
-    std::ifstream in(script);
-    std::stringstream text;
-    text << in.rdbuf();
-    EXPECT_NE(text.str().find("after all this time"), std::string::npos);
+    EXPECT_NE(file_text(script).find("after all this time"), std::string::npos);
 }
 
 // Takes results as the player's frames do until the worker has loaded something, for at most
@@ -372,10 +370,7 @@ TEST(PlayerSession, MixerOrderChangesTheFaceLiveWhereChannelsConflict) {
     EXPECT_LT(edited.find("override idle"), edited.find("override expression"));
     EXPECT_EQ(edited.size(), std::string(kConflictingRules).size());
     EXPECT_EQ(edited.substr(0, edited.find('\n')), "# who owns the gaze");
-    std::ifstream in(rules);
-    std::stringstream on_disk;
-    on_disk << in.rdbuf();
-    EXPECT_EQ(on_disk.str(), kConflictingRules);
+    EXPECT_EQ(file_text(rules), kConflictingRules);
 
     // Not a permutation: refused, and the order stays.
     EXPECT_FALSE(session.set_mixer_order({{1, 1}, {0}}));

@@ -2,10 +2,11 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
+#include <filesystem>
 #include <regex>
 #include <set>
-#include <sstream>
+
+#include "support/file_text.h"
 
 namespace mien {
 namespace {
@@ -40,12 +41,10 @@ TEST(AuCatalogue, KnownFacts) {
 
 // Every "N name" in the shared FACS fact sheet is in the catalogue with the same name.
 TEST(AuCatalogue, MatchesTheSharedFactSheet) {
-    std::ifstream in(MIEN_SHARED_DIR "/data/FACS.md");
-    if (!in)
+    const std::string path = MIEN_SHARED_DIR "/data/FACS.md";
+    if (!std::filesystem::exists(path))
         GTEST_SKIP() << "../shared/data/FACS.md not present; skipping the cross-check";
-    std::stringstream text;
-    text << in.rdbuf();
-    const std::string all = text.str();
+    const std::string all = file_text(path);
     const std::string listing = all.substr(0, all.find("Unilateral actions"));
     std::regex item(R"((\d+) ([a-z][a-z ]+?)\s*(·|\.|\n))");
     std::set<int> seen;

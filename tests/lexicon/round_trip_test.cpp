@@ -49,12 +49,10 @@ Layouts layouts_of(std::string braced) {
 // The example block of the seed's section 4.2.2, read from the report itself (the report lives
 // outside the repository, in ../shared).
 std::optional<std::string> seed_example() {
-    std::ifstream in(fs::path(MIEN_SHARED_DIR) / "seed" / "facial-animation-report-2004.txt");
-    if (!in)
+    const fs::path path = fs::path(MIEN_SHARED_DIR) / "seed" / "facial-animation-report-2004.txt";
+    if (!fs::exists(path))
         return std::nullopt;
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    const std::string report = buffer.str();
+    const std::string report = file_text(path);
     const std::size_t intro = report.find("Here is an example");
     if (intro == std::string::npos)
         return std::nullopt;
