@@ -1,6 +1,7 @@
 // Recorded voices: `@audio` and `@timing` through performance loading. The fixture in recorded/
 // is mien's own: espeak-ng spoke take.mien's text and its word and phoneme events were written
-// as the TextGrid a forced aligner would make (MIEN_UPDATE_GOLDEN=1 makes them again).
+// as the TextGrid a forced aligner would make; a test checks that it still is
+// (MIEN_UPDATE_GOLDEN=1 makes them again).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -14,6 +15,8 @@
 #include "speech/text_grid.h"
 #include "speech/wav_file.h"
 #include "support/espeak.h"
+#include "support/golden_file.h"
+#include "support/scratch_folder.h"
 
 namespace mien {
 namespace {
@@ -63,21 +66,26 @@ std::string lower(std::string text) {
     return text;
 }
 
-// Speaks the take's text and writes take.wav, take.TextGrid and take.mien.
-void regenerate_fixture() {
-    const fs::path temp = fs::path(testing::TempDir()) / "take_source.mien";
-    std::ofstream(temp) << "@idle off\n" << kTakeText;
-    const PerformanceFile spoken = load_performance_file(temp.string());
+// What recorded/ holds: espeak-ng's speech of the take's text at half its rate (a smaller file,
+// and a rate of its own, as a recording has), the TextGrid an aligner would write for it, and
+// the script that plays them.
+struct Take {
+    PcmAudio audio;
+    std::string text_grid;
+    std::string script;
+};
+
+// The take as espeak-ng speaks it now, into `take`.
+void speak_take(Take& take) {
+    const ScratchFolder folder("take");
+    const PerformanceFile spoken = load_performance_file(
+        folder.write("take_source.mien", std::string("@idle off\n") + kTakeText));
     ASSERT_TRUE(spoken.ok() && spoken.speech) << format_diagnostics(spoken.diagnostics);
     const SpeechTiming& speech = *spoken.speech;
-    fs::create_directories(kFixture);
-    std::string error;
-    // At half espeak-ng's rate: a smaller file, and a rate of its own, as a recording has.
-    PcmAudio take{speech.speech.sample_rate / 2, {}};
+    take.audio = {speech.speech.sample_rate / 2, {}};
     for (std::size_t i = 0; i + 1 < speech.speech.samples.size(); i += 2)
-        take.samples.push_back(static_cast<std::int16_t>(
+        take.audio.samples.push_back(static_cast<std::int16_t>(
             (int(speech.speech.samples[i]) + int(speech.speech.samples[i + 1])) / 2));
-    ASSERT_TRUE(write_wav((kFixture / "take.wav").string(), take, error)) << error;
     const double end = speech.speech.length().count();
     std::vector<GridInterval> words, phones;
     for (const TimedWord& w : speech.timeline.words)
@@ -99,20 +107,41 @@ void regenerate_fixture() {
          << "\ntiers? <exists>\nsize = 2\nitem []:\n";
     add_tier(grid, 1, "words", words, end);
     add_tier(grid, 2, "phones", phones, end);
-    std::ofstream(kFixture / "take.TextGrid", std::ios::binary) << grid.str();
-    std::ofstream(kFixture / "take.mien", std::ios::binary)
-        << "# A recorded take: mien's own test recording (espeak-ng's voice), with the TextGrid a\n"
-           "# forced aligner would write for it (words and phones). Made by\n"
-           "# MIEN_UPDATE_GOLDEN=1 tests/blend/recorded_speech_test.\n"
-           "@audio take.wav\n@timing take.TextGrid\n@idle off\n"
-        << kTakeText;
+    take.text_grid = grid.str();
+    take.script = std::string(
+                      "# A recorded take: mien's own test recording (espeak-ng's voice), with the "
+                      "TextGrid a\n"
+                      "# forced aligner would write for it (words and phones). Made by\n"
+                      "# MIEN_UPDATE_GOLDEN=1 tests/blend/recorded_speech_test.\n"
+                      "@audio take.wav\n@timing take.TextGrid\n@idle off\n") +
+                  kTakeText;
 }
 
-TEST(RecordedSpeech, FixtureIsMadeByEspeak) {
-    if (!std::getenv("MIEN_UPDATE_GOLDEN"))
-        GTEST_SKIP() << "set MIEN_UPDATE_GOLDEN=1 to make tests/blend/recorded/ again";
+// The committed fixture is what espeak-ng makes of the take's text: the same samples, the same
+// TextGrid and script (MIEN_UPDATE_GOLDEN=1 writes them again). The tests below trust it as a
+// recording with its alignment; this one keeps it honest.
+TEST(RecordedSpeech, TheFixtureIsWhatEspeakMakes) {
     REQUIRE_ESPEAK();
-    regenerate_fixture();
+    Take take;
+    speak_take(take);
+    if (HasFatalFailure())
+        return;
+    EXPECT_EQ(test::compare_golden(kFixture / "take.TextGrid", take.text_grid), "");
+    EXPECT_EQ(test::compare_golden(kFixture / "take.mien", take.script), "");
+    std::string error;
+    if (test::updating_golden_files()) {
+        ASSERT_TRUE(write_wav((kFixture / "take.wav").string(), take.audio, error)) << error;
+        return;
+    }
+    PcmAudio committed;
+    ASSERT_TRUE(read_wav((kFixture / "take.wav").string(), committed, error)) << error;
+    EXPECT_EQ(committed.sample_rate, take.audio.sample_rate);
+    ASSERT_EQ(committed.samples.size(), take.audio.samples.size())
+        << "recorded/take.wav is not what espeak-ng speaks (MIEN_UPDATE_GOLDEN=1 makes it again)";
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < committed.samples.size(); ++i)
+        differing += committed.samples[i] != take.audio.samples[i] ? 1 : 0;
+    EXPECT_EQ(differing, 0u) << "samples of recorded/take.wav differ from espeak-ng's";
 }
 
 PerformanceFile load_take() {
