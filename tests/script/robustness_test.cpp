@@ -2,6 +2,8 @@
 // text. Deterministic: the generators are seeded.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <random>
 
@@ -106,15 +108,43 @@ TEST(Robustness, MutatedScripts) {
     }
 }
 
-TEST(Robustness, LongPathologicalInputsStayLinear) {
-    // Many openings that never close, and deep runs of braces, in one paragraph.
+// One paragraph of N openings that never close, N closings of nothing and a run of 2.5 N
+// braces as deep: an error at nearly every emblem, each on the same long line.
+std::string pathological_paragraph(int n) {
     std::string text;
-    for (int i = 0; i < 20000; ++i)
+    for (int i = 0; i < n; ++i)
         text += "{smile} a ";
-    for (int i = 0; i < 20000; ++i)
+    for (int i = 0; i < n; ++i)
         text += "{/smile} ";
-    text += std::string(50000, '{') + std::string(50000, '}');
-    expect_sound(text);
+    const auto depth = static_cast<std::size_t>(n) * 5 / 2;
+    return text + std::string(depth, '{') + std::string(depth, '}');
+}
+
+// The fastest of three parses and checks of TEXT (the least disturbed by the rest of the
+// machine), in seconds; each run also checks that the results are sound.
+double fastest_check_seconds(const std::string& text) {
+    double fastest = 1e300;
+    for (int run = 0; run < 3; ++run) {
+        const auto start = std::chrono::steady_clock::now();
+        expect_sound(text);
+        const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+        fastest = std::min(fastest, took.count());
+    }
+    return fastest;
+}
+
+// Twenty times the input must cost about twenty times the work, not four hundred (a quadratic
+// rescan, such as a line lookup that starts again from the line's beginning for every emblem).
+// Only the ratio is asserted, with room for a loaded machine: 50 lies well above linear (20,
+// about 26 for n log n) and far below quadratic (400); a rescan of the line per emblem passes it.
+TEST(Robustness, LongPathologicalInputsStayLinear) {
+    const std::string small = pathological_paragraph(1000);
+    const std::string large = pathological_paragraph(20000);
+    const double small_seconds = fastest_check_seconds(small);
+    const double large_seconds = fastest_check_seconds(large);
+    EXPECT_LT(large_seconds / small_seconds, 50.0)
+        << "checking " << small.size() << " bytes took " << small_seconds << " s, " << large.size()
+        << " bytes " << large_seconds << " s";
 }
 
 }  // namespace
