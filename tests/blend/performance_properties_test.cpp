@@ -1,12 +1,15 @@
 // Properties every performance mien makes must have, checked over every test script, every
 // script in the repository's scripts/ folder, and the seed's two animations: AU values within
-// 0..1, continuous in time, neutral at the end, and identical on repeated runs.
+// 0..1, continuous in time, neutral at the end, and identical on repeated runs (in this process
+// and in two others).
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
 #include "blend/performance_file.h"
 #include "blend/performance_sampler.h"
+#include "support/mien_process.h"
+#include "support/scratch_folder.h"
 
 namespace mien {
 namespace {
@@ -81,7 +84,29 @@ TEST(PerformanceProperties, ValuesInRangeContinuousAndNeutralAtTheEnd) {
     }
 }
 
+// The tracks of INPUT as `mien tracks --csv` writes them in a process of its own (the rate model,
+// idle life with its default seed, 60 frames a second).
+std::string tracks_in_a_process(const std::string& input, const ScratchFolder& folder,
+                                const std::string& name) {
+    MienLaunch launch({"tracks", input, "--no-speech", "--fps", "60", "--csv", folder / name},
+                      "/dev/null", folder / (name + ".err"));
+    const int code = run_mien_process(launch);
+    EXPECT_EQ(code, 0) << file_text(folder / (name + ".err"));
+    return file_text(folder / name);
+}
+
+// The same input gives the same frames when run again in this process and, byte for byte, in
+// two fresh processes: only the second shows what a repeat in one process hides (an order taken
+// from addresses, memory read before it is written, state a first run leaves behind).
 TEST(PerformanceProperties, RepeatedRunsAreIdentical) {
+    const ScratchFolder folder("determinism");
+    for (const std::string& path : all_inputs()) {
+        SCOPED_TRACE(path);
+        const std::string first = tracks_in_a_process(path, folder, "first.csv");
+        const std::string second = tracks_in_a_process(path, folder, "second.csv");
+        EXPECT_GT(first.size(), 100u) << first;
+        EXPECT_TRUE(first == second) << "two processes wrote different tracks for " << path;
+    }
     for (const std::string& path : all_inputs()) {
         SCOPED_TRACE(path);
         const PerformanceFile a = load(path);
