@@ -12,6 +12,8 @@
 #include "script/check_script.h"
 #include "script/parse_script.h"
 #include "support/golden_file.h"
+#include "support/mien_process.h"
+#include "support/scratch_folder.h"
 
 namespace mien {
 namespace {
@@ -87,9 +89,19 @@ TEST(ScheduleGolden, RepositoryScripts) {
     }
 }
 
+// The same script gives the same schedule when run again in this process and in two fresh
+// processes (`mien tracks` prints the same summary), byte for byte.
 TEST(ScheduleGolden, RepeatedRunsGiveTheSameSchedule) {
     const fs::path script = fs::path(MIEN_TEST_DIR) / "scripts" / "greeting.mien";
-    EXPECT_EQ(schedule_file(script).summary, schedule_file(script).summary);
+    const std::string here = schedule_file(script).summary;
+    EXPECT_EQ(schedule_file(script).summary, here);
+    const ScratchFolder folder("schedule-runs");
+    for (const std::string name : {"first.txt", "second.txt"}) {
+        MienLaunch launch({"tracks", script.string(), "--no-speech", "--words", "--blinks"},
+                          folder / name, folder / "errors.txt");
+        ASSERT_EQ(run_mien_process(launch), 0) << file_text(folder / "errors.txt");
+        EXPECT_EQ(file_text(folder / name), here) << name;
+    }
 }
 
 TEST(ScheduleGolden, TwiceTheRateHalvesTheWordAnchors) {
