@@ -1,8 +1,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 
 #include "blend/performance_file.h"
 #include "face/default_head.h"
@@ -13,12 +11,9 @@
 namespace mien {
 namespace {
 
-namespace fs = std::filesystem;
-
+// TEXT performed as the script NAME, from memory: it names no file of its own.
 PerformanceFile load(const std::string& name, const std::string& text) {
-    const fs::path path = fs::path(testing::TempDir()) / name;
-    std::ofstream(path) << text;
-    return load_performance_file(path.string());
+    return load_performance_source(make_source(name, text));
 }
 
 bool bilabial(const std::string& label) {

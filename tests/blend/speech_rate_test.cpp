@@ -2,9 +2,6 @@
 // words and moves with them (docs/scheduling.md: emblems are anchored to words, not to times).
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-
 #include "blend/performance_file.h"
 #include "speech/espeak_synthesizer.h"
 #include "support/espeak.h"
@@ -12,12 +9,9 @@
 namespace mien {
 namespace {
 
-namespace fs = std::filesystem;
-
+// TEXT performed as the script NAME, from memory: it names no file of its own.
 PerformanceFile load(const std::string& name, const std::string& text) {
-    const fs::path path = fs::path(testing::TempDir()) / name;
-    std::ofstream(path) << text;
-    return load_performance_file(path.string());
+    return load_performance_source(make_source(name, text));
 }
 
 TEST(SpeechRate, TwoRatesScaleTheSchedule) {
