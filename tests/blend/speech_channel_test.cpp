@@ -6,6 +6,7 @@
 #include "face/default_head.h"
 #include "face/face_rig.h"
 #include "speech/espeak_synthesizer.h"
+#include "support/default_rig.h"
 #include "support/espeak.h"
 
 namespace mien {
@@ -43,41 +44,48 @@ struct LipProbe {
     }
 };
 
+// The middle of each of FILE's phonemes on the default head: LOOK(phoneme, its middle, the
+// frame sampled there, how far the lips stand apart beyond their gap at rest, in metres).
+template <typename Look>
+void at_each_phoneme(const PerformanceFile& file, Look look) {
+    const PerformanceSampler sampler = file.sampler();
+    const FaceRig& rig = test::default_head_rig();
+    Pose pose = make_pose(rig);
+    const LipProbe probe(default_head());
+    deform(rig, AuFrame{}, pose);
+    const float rest_gap = probe.gap(pose);
+    for (const PhonemeSegment& p : file.speech->phonemes) {
+        const Seconds mid = (p.start + p.end) / 2.0;
+        const AuFrame frame = sampler.sample(mid);
+        deform(rig, frame, pose);
+        look(p, mid, frame, probe.gap(pose) - rest_gap);
+    }
+}
+
 TEST(SpeechChannel, BilabialsCloseTheLipsEvenInsideAnOpenMouthExpression) {
     REQUIRE_ESPEAK();
     const PerformanceFile file =
         load("bilabial.mien", "@idle off\n{grin} Papa, Bob bought my map, maybe. {/grin}\n");
     ASSERT_TRUE(file.ok()) << format_diagnostics(file.diagnostics);
     ASSERT_NE(file.speech, nullptr);
-    const PerformanceSampler sampler = file.sampler();
-
-    const DefaultHead& head = default_head();
-    const FaceRig rig = FaceRig::build(head.model, head.landmarks, default_rig_data().data);
-    Pose pose = make_pose(rig);
-    const LipProbe probe(head);
-    deform(rig, AuFrame{}, pose);
-    const float rest_gap = probe.gap(pose);
-
     int bilabials = 0;
     float widest_open = 0.0f;
-    for (const PhonemeSegment& p : file.speech->phonemes) {
-        const Seconds mid = (p.start + p.end) / 2.0;
-        const AuFrame frame = sampler.sample(mid);
-        deform(rig, frame, pose);
-        if (bilabial(p.label)) {
-            ++bilabials;
-            EXPECT_LT(frame.get(25, Side::both), 0.05f) << p.label << " at " << mid.count();
-            EXPECT_LT(frame.get(26, Side::both), 0.05f) << p.label << " at " << mid.count();
-            EXPECT_LT(frame.get(27, Side::both), 0.05f) << p.label << " at " << mid.count();
-            EXPECT_LT(probe.gap(pose), rest_gap + 0.001f) << p.label << " at " << mid.count();
-        } else if (!p.label.empty()) {
-            widest_open = std::max(widest_open, probe.gap(pose) - rest_gap);
-        }
-        // The grin still shows at the corners while the mouth talks.
-        if (mid > Seconds(0.4) && mid < file.speech->timeline.words.back().start) {
-            EXPECT_GT(frame.get(12, Side::both), 0.3f) << "at " << mid.count();
-        }
-    }
+    at_each_phoneme(
+        file, [&](const PhonemeSegment& p, Seconds mid, const AuFrame& frame, float opening) {
+            if (bilabial(p.label)) {
+                ++bilabials;
+                EXPECT_LT(frame.get(25, Side::both), 0.05f) << p.label << " at " << mid.count();
+                EXPECT_LT(frame.get(26, Side::both), 0.05f) << p.label << " at " << mid.count();
+                EXPECT_LT(frame.get(27, Side::both), 0.05f) << p.label << " at " << mid.count();
+                EXPECT_LT(opening, 0.001f) << p.label << " at " << mid.count();
+            } else if (!p.label.empty()) {
+                widest_open = std::max(widest_open, opening);
+            }
+            // The grin still shows at the corners while the mouth talks.
+            if (mid > Seconds(0.4) && mid < file.speech->timeline.words.back().start) {
+                EXPECT_GT(frame.get(12, Side::both), 0.3f) << "at " << mid.count();
+            }
+        });
     EXPECT_GE(bilabials, 8);
     EXPECT_GT(widest_open, 0.004f);  // vowels open the mouth by millimetres
 }
@@ -131,25 +139,16 @@ TEST(SpeechChannel, BilabialsOfARecordingCloseTheLipsInThePose) {
     const PerformanceFile file = load_performance_file(MIEN_TEST_DIR "/recorded/take.mien");
     ASSERT_TRUE(file.ok()) << format_diagnostics(file.diagnostics);
     ASSERT_TRUE(file.speech && file.lip_sync);
-    const PerformanceSampler sampler = file.sampler();
-    const DefaultHead& head = default_head();
-    const FaceRig rig = FaceRig::build(head.model, head.landmarks, default_rig_data().data);
-    Pose pose = make_pose(rig);
-    const LipProbe probe(head);
-    deform(rig, AuFrame{}, pose);
-    const float rest_gap = probe.gap(pose);
     int bilabials = 0;
     float widest_open = 0.0f;
-    for (const PhonemeSegment& p : file.speech->phonemes) {
-        const Seconds mid = (p.start + p.end) / 2.0;
-        deform(rig, sampler.sample(mid), pose);
+    at_each_phoneme(file, [&](const PhonemeSegment& p, Seconds mid, const AuFrame&, float opening) {
         if (bilabial(p.label)) {
             ++bilabials;
-            EXPECT_LT(probe.gap(pose), rest_gap + 0.001f) << p.label << " at " << mid.count();
+            EXPECT_LT(opening, 0.001f) << p.label << " at " << mid.count();
         } else if (!p.label.empty()) {
-            widest_open = std::max(widest_open, probe.gap(pose) - rest_gap);
+            widest_open = std::max(widest_open, opening);
         }
-    }
+    });
     EXPECT_GE(bilabials, 6);
     EXPECT_GT(widest_open, 0.004f);
 }
