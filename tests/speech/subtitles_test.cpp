@@ -32,21 +32,24 @@ TEST(Subtitles, WebVttWithHeaderNotesAndSettings) {
     EXPECT_DOUBLE_EQ(read.cues.intervals[1].start.count(), 3600.0);
 }
 
+// The first diagnostic of reading TEXT as the subtitle file NAME, as mien prints it without
+// colour or excerpt; "(no error)" when it reads.
+std::string first_diagnostic(const std::string& name, const std::string& text) {
+    const SubtitleRead read = parse_subtitles(make_source(name, text));
+    if (read.ok())
+        return "(no error)";
+    return format_diagnostic(read.diagnostics[0], {false, false});
+}
+
 TEST(Subtitles, MalformedTimeIsLocated) {
-    const SubtitleRead read =
-        parse_subtitles(make_source("bad.srt", "1\n00:00:01,000 --> 00:00:xx,500\nHi.\n"));
-    ASSERT_FALSE(read.ok());
-    EXPECT_EQ(format_diagnostic(read.diagnostics[0], {false, false}),
+    EXPECT_EQ(first_diagnostic("bad.srt", "1\n00:00:01,000 --> 00:00:xx,500\nHi.\n"),
               "bad.srt:2:1: error: malformed cue time\n"
               "  hint: times are hh:mm:ss,mmm (SRT) or [hh:]mm:ss.mmm (VTT)\n");
 }
 
 // Hour 3600001 is a time of 410 years: beyond the 24 hours of the longest performance.
 TEST(Subtitles, ACueBeyondADayIsALocatedError) {
-    const SubtitleRead read = parse_subtitles(
-        make_source("far.srt", "1\n3600001:00:00,000 --> 3600001:00:01,000\nHi.\n"));
-    ASSERT_FALSE(read.ok());
-    EXPECT_EQ(format_diagnostic(read.diagnostics[0], {false, false}),
+    EXPECT_EQ(first_diagnostic("far.srt", "1\n3600001:00:00,000 --> 3600001:00:01,000\nHi.\n"),
               "far.srt:2:1: error: cue time beyond 24 hours\n"
               "  hint: mien makes performances of at most 24 hours; times are hh:mm:ss,mmm\n");
 }
