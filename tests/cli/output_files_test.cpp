@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "speech/espeak_synthesizer.h"
+#include "support/espeak.h"
 #include "support/mien_process.h"
 #include "support/scratch_folder.h"
 #include "support/verb_run.h"
@@ -163,8 +164,7 @@ TEST(OutputFiles, NoClobberKeepsExistingFilesForEveryWritingVerb) {
 
 // speak used to write OUT.part and rename it: a link planted there overwrote its target.
 TEST(OutputFiles, SpeakIgnoresALinkPlantedAtTheOldTemporaryName) {
-    if (!EspeakSynthesizer::available())
-        GTEST_SKIP() << "espeak-ng has no voice data";
+    REQUIRE_ESPEAK();
     ScratchFolder folder("outputs");
     copy_take(folder);
     put_file(folder / "victim.txt", "precious");
@@ -207,15 +207,20 @@ bool signal_when_writing(pid_t pid, const ScratchFolder& folder, int signal_numb
     return seen;
 }
 
+// `mien tracks` of a five-minute script started over FOLDER's out.csv ("the old rows\n"), its
+// rows written slowly enough (200 fps) to be caught at it.
+pid_t start_long_tracks_over_old_csv(const ScratchFolder& folder) {
+    put_long_script(folder / "long.mien", 400);  // five minutes
+    put_file(folder / "out.csv", "the old rows\n");
+    return start_mien(MienLaunch({"tracks", folder / "long.mien", "--no-speech", "--idle", "off",
+                                  "--fps", "200", "--csv", folder / "out.csv"}));
+}
+
 // A kill while the CSV is written: the old file stays whole; the temporary file the kill left
 // is swept by the next run that writes there.
 TEST(OutputFiles, AKilledTracksLeavesTheOldCsvAndTheNextRunSweeps) {
     ScratchFolder folder("outputs");
-    put_long_script(folder / "long.mien", 400);  // five minutes
-    put_file(folder / "out.csv", "the old rows\n");
-    const pid_t pid =
-        start_mien(MienLaunch({"tracks", folder / "long.mien", "--no-speech", "--idle", "off",
-                               "--fps", "200", "--csv", folder / "out.csv"}));
+    const pid_t pid = start_long_tracks_over_old_csv(folder);
     ASSERT_TRUE(signal_when_writing(pid, folder, SIGKILL));
     const int status = wait_status(pid);
     ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << status;
@@ -231,11 +236,7 @@ TEST(OutputFiles, AKilledTracksLeavesTheOldCsvAndTheNextRunSweeps) {
 TEST(OutputFiles, SigintOrSigtermWhileWritingLeavesNoTemporaryFile) {
     for (int signal_number : {SIGINT, SIGTERM}) {
         ScratchFolder folder("outputs");
-        put_long_script(folder / "long.mien", 400);
-        put_file(folder / "out.csv", "the old rows\n");
-        const pid_t pid =
-            start_mien(MienLaunch({"tracks", folder / "long.mien", "--no-speech", "--idle", "off",
-                                   "--fps", "200", "--csv", folder / "out.csv"}));
+        const pid_t pid = start_long_tracks_over_old_csv(folder);
         ASSERT_TRUE(signal_when_writing(pid, folder, signal_number));
         const int status = wait_status(pid);
         ASSERT_TRUE(WIFSIGNALED(status)) << status;
