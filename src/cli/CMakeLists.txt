@@ -7,6 +7,7 @@ add_library(mien_cli STATIC
   face_choice.cpp
   head_stills.cpp
   output_option.cpp
+  performance_options.cpp
   progress_bar.cpp
   verb_aus.cpp
   verb_check.cpp

@@ -4,6 +4,7 @@
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/output_option.h"
+#include "cli/performance_options.h"
 #include "cli/verb_list.h"
 #include "schedule/animation_file.h"
 #include "schedule/animation_performance.h"
@@ -46,18 +47,8 @@ int run_convert(VerbContext& context) {
         return kExitUsage;
     }
     PerformanceFileOptions options;
-    if (!read_allowed_paths(*args, context.err, "convert", options.allowed_paths))
+    if (!read_performance_options(*args, context.err, "convert", options))
         return kExitUsage;
-    for (std::string_view name : {"lexicon", "rules", "rate"}) {
-        const auto value = args->value("--" + std::string(name));
-        if (!value)
-            continue;
-        const std::string problem = set_performance_option(name, *value, options);
-        if (!problem.empty()) {
-            context.err << "mien convert: --" << name << ": " << problem << '\n';
-            return kExitUsage;
-        }
-    }
 
     AnimationFile animation;
     const std::string& input = args->positional[0];
@@ -75,7 +66,6 @@ int run_convert(VerbContext& context) {
         animation = std::move(*read.animation);
     } else {
         options.idle = false;
-        options.speech = !args->has("--no-speech");
         const PerformanceFile loaded = load_performance_file(input, options);
         context.err << format_diagnostics(loaded.diagnostics, {context.colour, true});
         if (!loaded.readable)

@@ -12,6 +12,7 @@
 #include "cli/arguments.h"
 #include "cli/face_choice.h"
 #include "cli/output_option.h"
+#include "cli/performance_options.h"
 #include "cli/verb_list.h"
 #include "export/au_morph_targets.h"
 #include "export/glb_file.h"
@@ -128,19 +129,8 @@ int run_export(VerbContext& context) {
     const std::string audio_path = std::filesystem::path(output).replace_extension(".wav").string();
 
     PerformanceFileOptions performance;
-    if (!read_allowed_paths(*args, context.err, "export", performance.allowed_paths))
+    if (!read_performance_options(*args, context.err, "export", performance))
         return kExitUsage;
-    for (std::string_view name : {"lexicon", "rules", "idle", "seed", "rate"}) {
-        const auto value = args->value("--" + std::string(name));
-        if (!value)
-            continue;
-        const std::string problem = set_performance_option(name, *value, performance);
-        if (!problem.empty()) {
-            context.err << "mien export: --" << name << ": " << problem << '\n';
-            return kExitUsage;
-        }
-    }
-    performance.speech = !args->has("--no-speech");
 
     HeadsMadeAhead heads(*args, false);  // the head is made while the script is spoken
     const PerformanceFile file = load_performance_file(script, performance);

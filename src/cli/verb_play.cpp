@@ -5,6 +5,7 @@
 #include "cli/arguments.h"
 #include "cli/face_choice.h"
 #include "cli/output_option.h"
+#include "cli/performance_options.h"
 #include "cli/verb_list.h"
 
 #if MIEN_HAVE_PLAYER
@@ -105,17 +106,8 @@ int run_play(VerbContext& context) {
         }
         player.frame_limit = count;
     }
-    if (!read_allowed_paths(*args, context.err, "play", player.performance.allowed_paths))
+    if (!read_performance_options(*args, context.err, "play", player.performance))
         return kExitUsage;
-    for (const char* name : {"lexicon", "idle", "rate"}) {
-        if (auto value = args->value(std::string("--") + name)) {
-            const std::string problem = set_performance_option(name, *value, player.performance);
-            if (!problem.empty()) {
-                context.err << "mien play: --" << name << ": " << problem << '\n';
-                return kExitUsage;
-            }
-        }
-    }
     if (args->has("--face")) {
         int exit_code = kExitOk;
         std::optional<ChosenFace> face = choose_face(*args, context, "play", true, exit_code);

@@ -16,6 +16,7 @@
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/face_choice.h"
+#include "cli/performance_options.h"
 #include "cli/progress_bar.h"
 #include "cli/verb_list.h"
 #include "cli/view_option.h"
@@ -223,19 +224,8 @@ bool read_request(const Arguments& args, RenderRequest& request, std::ostream& e
     request.best = args.has("--best");
     request.output_options.no_clobber = args.has("--no-clobber");
     request.wrinkles = !args.has("--no-wrinkles");
-    if (args.has("--no-speech"))
-        request.performance.speech = false;
-    if (!read_allowed_paths(args, err, "render", request.performance.allowed_paths))
+    if (!read_performance_options(args, err, "render", request.performance))
         return false;
-    for (const char* name : {"lexicon", "idle", "rate"}) {
-        if (auto value = args.value(std::string("--") + name)) {
-            const std::string problem = set_performance_option(name, *value, request.performance);
-            if (!problem.empty()) {
-                err << "mien render: --" << name << ": " << problem << '\n';
-                return false;
-            }
-        }
-    }
     if (!is_image_pattern(request.output)) {
         std::string extension = std::filesystem::path(request.output).extension().string();
         for (char& c : extension)

@@ -6,6 +6,7 @@
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/output_option.h"
+#include "cli/performance_options.h"
 #include "cli/verb_list.h"
 #include "speech/espeak_synthesizer.h"
 #include "speech/wav_file.h"
@@ -60,17 +61,8 @@ int run_speak(VerbContext& context) {
         return kExitUsage;
     }
     PerformanceFileOptions performance;
-    if (!read_allowed_paths(*args, context.err, "speak", performance.allowed_paths))
+    if (!read_performance_options(*args, context.err, "speak", performance))
         return kExitUsage;
-    for (const char* name : {"lexicon", "rate"}) {
-        if (auto value = args->value(std::string("--") + name)) {
-            const std::string problem = set_performance_option(name, *value, performance);
-            if (!problem.empty()) {
-                context.err << "mien speak: --" << name << ": " << problem << '\n';
-                return kExitUsage;
-            }
-        }
-    }
     const PerformanceFile file = load_performance_file(args->positional[0], performance);
     context.err << format_diagnostics(file.diagnostics, {context.colour, true});
     if (!file.readable)

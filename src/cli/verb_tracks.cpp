@@ -8,6 +8,7 @@
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/output_option.h"
+#include "cli/performance_options.h"
 #include "cli/verb_list.h"
 #include "schedule/performance_summary.h"
 
@@ -41,22 +42,6 @@ bool parse_positive(std::string_view text, double& value) {
     return error == std::errc{} && end == text.data() + text.size() && value > 0;
 }
 
-// The options that say how to load a performance.
-bool parse_performance_options(const Arguments& args, std::string_view verb, std::ostream& err,
-                               PerformanceFileOptions& options) {
-    for (std::string_view name : {"lexicon", "rules", "idle", "seed", "rate"}) {
-        const auto value = args.value("--" + std::string(name));
-        if (!value)
-            continue;
-        const std::string problem = set_performance_option(name, *value, options);
-        if (!problem.empty()) {
-            err << "mien " << verb << ": --" << name << ": " << problem << '\n';
-            return false;
-        }
-    }
-    return true;
-}
-
 int run_tracks(VerbContext& context) {
     static const OptionSpec specs[] = {
         {"--fps", true},  {"--csv", true},     {"--plot", true},  {"--words"},
@@ -82,10 +67,8 @@ int run_tracks(VerbContext& context) {
         return kExitUsage;
     }
     PerformanceFileOptions options;
-    if (!parse_performance_options(*args, "tracks", context.err, options) ||
-        !read_allowed_paths(*args, context.err, "tracks", options.allowed_paths))
+    if (!read_performance_options(*args, context.err, "tracks", options))
         return kExitUsage;
-    options.speech = !args->has("--no-speech");
 
     const PerformanceFile loaded = load_performance_file(args->positional[0], options);
     context.err << format_diagnostics(loaded.diagnostics, {context.colour, true});

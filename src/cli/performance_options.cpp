@@ -1,0 +1,29 @@
+#include "cli/performance_options.h"
+
+#include <ostream>
+#include <string>
+
+#include "cli/allow_path_option.h"
+
+namespace mien::cli {
+
+bool read_performance_options(const Arguments& args, std::ostream& err, std::string_view verb,
+                              PerformanceFileOptions& options) {
+    if (!read_allowed_paths(args, err, verb, options.allowed_paths))
+        return false;
+    for (std::string_view name : {"lexicon", "rules", "idle", "seed", "rate"}) {
+        const auto value = args.value("--" + std::string(name));
+        if (!value)
+            continue;
+        const std::string problem = set_performance_option(name, *value, options);
+        if (!problem.empty()) {
+            err << "mien " << verb << ": --" << name << ": " << problem << '\n';
+            return false;
+        }
+    }
+    if (args.has("--no-speech"))
+        options.speech = false;
+    return true;
+}
+
+}  // namespace mien::cli

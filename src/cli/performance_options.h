@@ -1,0 +1,18 @@
+#pragma once
+
+#include <iosfwd>
+#include <string_view>
+
+#include "blend/performance_file.h"
+#include "cli/arguments.h"
+
+namespace mien::cli {
+
+// The options that say how to load a performance, as the verbs that load scripts accept them:
+// --allow-path, --lexicon, --rules, --idle, --seed, --rate and --no-speech. A verb accepts only
+// those in its option table; the others are absent from `args` and leave `options` as it was.
+// False, with "mien VERB: --NAME ..." on `err`, when a value is not accepted.
+bool read_performance_options(const Arguments& args, std::ostream& err, std::string_view verb,
+                              PerformanceFileOptions& options);
+
+}  // namespace mien::cli
