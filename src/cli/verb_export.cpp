@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <ostream>
@@ -85,6 +86,10 @@ std::vector<std::string> entries_used(const PerformanceFile& file) {
     return names;
 }
 
+// The most the animation's keys (times and weights) may take: a GLB's lengths are 32-bit, and
+// many readers take them as signed.
+constexpr double kLargestAnimationBytes = 2048.0 * 1024 * 1024;
+
 std::string megabytes(std::size_t bytes) {
     std::ostringstream text;
     text << std::fixed << std::setprecision(1) << static_cast<double>(bytes) / 1e6 << " MB";
@@ -148,11 +153,32 @@ int run_export(VerbContext& context) {
     AuMorphTargets targets;
     if (face->rig)
         targets = build_au_morph_targets(*face->rig);
-    const PerformanceSampler sampler = file.sampler();
-    const std::vector<AuFrame> frames = sample_frames(sampler, file.performance.duration(), fps);
-    WeightTrack track = au_weight_track(targets, frames, fps);
-    if (tolerance_text)
-        track = drop_redundant_keys(track, static_cast<float>(tolerance));
+    // Without targets there is no animation to write, so nothing to sample.
+    WeightTrack track;
+    if (!targets.targets.empty()) {
+        // Every frame is sampled before the keys are thinned: a long performance at a high rate
+        // is refused before it is held in memory (24 hours at 240 fps: 9 GB of weights, more of
+        // frames).
+        const double seconds = file.performance.duration().count();
+        const double keys = std::floor(seconds * fps) + 1;
+        const double bytes = keys * static_cast<double>(targets.targets.size() + 1) * sizeof(float);
+        if (bytes > kLargestAnimationBytes) {
+            context.err << "mien export: " << std::fixed << std::setprecision(2) << seconds
+                        << " s at " << fps << " fps is " << static_cast<long long>(keys)
+                        << " keys of " << targets.targets.size() << " morph targets ("
+                        << megabytes(static_cast<std::size_t>(bytes))
+                        << "), more than a GLB's animation may hold ("
+                        << megabytes(static_cast<std::size_t>(kLargestAnimationBytes))
+                        << "): give a lower --fps\n";
+            return kExitInputErrors;
+        }
+        const PerformanceSampler sampler = file.sampler();
+        const std::vector<AuFrame> frames =
+            sample_frames(sampler, file.performance.duration(), fps);
+        track = au_weight_track(targets, frames, fps);
+        if (tolerance_text)
+            track = drop_redundant_keys(track, static_cast<float>(tolerance));
+    }
 
     const bool with_audio =
         !args->has("--no-audio") && file.speech && !file.speech->speech.samples.empty();

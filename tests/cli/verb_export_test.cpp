@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "support/scratch_folder.h"
 #include "support/verb_run.h"
 
 namespace mien::cli {
@@ -12,13 +13,6 @@ namespace fs = std::filesystem;
 
 const std::string kGreeting = std::string(MIEN_SOURCE_DIR) + "/scripts/greeting.mien";
 
-fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("mien-export-test-" + name);
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
-
 std::string head_of(const fs::path& file, std::size_t n) {
     std::ifstream in(file, std::ios::binary);
     std::string bytes(n, '\0');
@@ -27,7 +21,8 @@ std::string head_of(const fs::path& file, std::size_t n) {
 }
 
 TEST(ExportVerb, WritesAGlbWithTheRigsTargetsAndTheSpeechBesideIt) {
-    const fs::path dir = scratch("speech");
+    const ScratchFolder scratch;
+    const fs::path& dir = scratch.path();
     const std::string glb = (dir / "greeting.glb").string();
     const VerbRun r = run({"export", kGreeting, "-o", glb, "--fps", "25"});
     ASSERT_EQ(r.code, kExitOk) << r.err;
@@ -38,11 +33,11 @@ TEST(ExportVerb, WritesAGlbWithTheRigsTargetsAndTheSpeechBesideIt) {
     if (r.out.find("greeting.wav") != std::string::npos) {  // espeak-ng spoke it
         EXPECT_EQ(head_of(dir / "greeting.wav", 4), "RIFF");
     }
-    fs::remove_all(dir);
 }
 
 TEST(ExportVerb, WithoutSpeechOrWithNoAudioThereIsNoWav) {
-    const fs::path dir = scratch("silent");
+    const ScratchFolder scratch;
+    const fs::path& dir = scratch.path();
     const std::string glb = (dir / "g.glb").string();
     for (const char* flag : {"--no-speech", "--no-audio"}) {
         const VerbRun r = run({"export", kGreeting, "-o", glb, flag});
@@ -51,11 +46,11 @@ TEST(ExportVerb, WithoutSpeechOrWithNoAudioThereIsNoWav) {
         EXPECT_FALSE(fs::exists(dir / "g.wav")) << flag;
         EXPECT_EQ(r.out.find(".wav"), std::string::npos) << r.out;
     }
-    fs::remove_all(dir);
 }
 
 TEST(ExportVerb, ToleranceKeepsFewerKeys) {
-    const fs::path dir = scratch("keys");
+    const ScratchFolder scratch;
+    const fs::path& dir = scratch.path();
     const std::string glb = (dir / "g.glb").string();
     auto keys = [&](std::vector<std::string> extra) {
         std::vector<std::string> args = {"export",      kGreeting, "-o", glb,
@@ -72,7 +67,22 @@ TEST(ExportVerb, ToleranceKeepsFewerKeys) {
     EXPECT_GT(every_frame, 60);
     EXPECT_LT(keyed, every_frame);
     EXPECT_GE(keyed, 2);
-    fs::remove_all(dir);
+}
+
+// Every frame is sampled before keys are thinned, so a long performance at a high rate is
+// refused before its frames are sampled and held (20 hours at 240 fps: over 4 GB of weights).
+TEST(ExportVerb, AnAnimationTooLargeForAGlbIsRefusedBeforeItIsSampled) {
+    const ScratchFolder scratch;
+    std::string text = "@idle off\nHi.";
+    for (int hour = 0; hour < 20; ++hour)
+        text += " {pause 3600s}";  // a pause lasts at most an hour
+    const std::string script = scratch.write("long.mien", text + "\n");
+    const std::string glb = scratch / "long.glb";
+    const VerbRun r = run({"export", script, "-o", glb, "--no-speech", "--fps", "240"});
+    EXPECT_EQ(r.code, kExitInputErrors);
+    EXPECT_NE(r.err.find("more than a GLB's animation may hold"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("give a lower --fps"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(glb));
 }
 
 TEST(ExportVerb, HelpShowsTheFaceOptions) {
