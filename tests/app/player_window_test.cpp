@@ -114,15 +114,6 @@ TEST(PlayerWindow, ReportsAScriptWithErrorsInsteadOfShowingNothing) {
     EXPECT_FALSE(fs::exists(testing::TempDir() + "/broken.png"));
 }
 
-// The part of a window screenshot where the face is.
-Image viewport_of(const std::string& png) {
-    std::string error;
-    const std::optional<Image> window = read_png(png, error);
-    if (!window || window->width != kWidth || window->height != kHeight)
-        return {};
-    return crop(*window, kLeft, 0, kWidth - kLeft - kRight, kHeight - kBottom);
-}
-
 // The window's panels in a screenshot: where the script's text, the face and the timeline are.
 struct Region {
     const char* name;
@@ -138,6 +129,11 @@ Image region_of(const std::string& png, const Region& region) {
     if (!window || window->width != kWidth || window->height != kHeight)
         return {};
     return crop(*window, region.x, region.y, region.width, region.height);
+}
+
+// The part of a window screenshot where the face is.
+Image viewport_of(const std::string& png) {
+    return region_of(png, kFace);
 }
 
 // How an editor saves: a new file renamed over the old one, or the old one rewritten in place
