@@ -11,17 +11,13 @@
 #include "render/reference_images.h"
 #include "render/renderer.h"
 #include "render/test_scene.h"
+#include "support/default_rig.h"
 
 namespace mien {
 namespace {
 
 const FaceRig& default_rig() {
-    static const FaceRig rig = [] {
-        const RigDataResult& data = default_rig_data();
-        EXPECT_TRUE(data.ok()) << format_diagnostics(data.diagnostics);
-        return FaceRig::build(default_head().model, default_head().landmarks, data.data);
-    }();
-    return rig;
+    return test::default_head_rig();
 }
 
 struct Shot {

@@ -11,14 +11,13 @@
 #include "face/rig_data.h"
 #include "render/renderer.h"
 #include "render/test_scene.h"
+#include "support/default_rig.h"
 
 namespace mien {
 namespace {
 
 const FaceRig& rig() {
-    static const FaceRig r =
-        FaceRig::build(default_head().model, default_head().landmarks, default_rig_data().data);
-    return r;
+    return test::default_head_rig();
 }
 
 struct Picture {
