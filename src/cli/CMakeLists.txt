@@ -6,6 +6,7 @@ add_library(mien_cli STATIC
   arguments.cpp
   face_choice.cpp
   head_stills.cpp
+  option_table.cpp
   output_option.cpp
   performance_options.cpp
   progress_bar.cpp

@@ -27,11 +27,16 @@ struct VerbContext {
     bool terminal = false;  // `err` is a terminal: progress bars may redraw a line
 };
 
+struct VerbOptions;
+
 struct Verb {
     std::string_view name;
     std::string_view summary;  // one line for `mien help`
     std::string_view usage;    // full usage text for `mien help VERB`
     int (*run)(VerbContext& context);
+    // Its options in the option table (cli/option_table.h), for the manual's lists; nullptr for a
+    // verb with sub-commands that writes its own usage.
+    const VerbOptions* options = nullptr;
 };
 
 std::span<const Verb> verbs();

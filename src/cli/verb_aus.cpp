@@ -8,6 +8,7 @@
 
 #include "cli/arguments.h"
 #include "cli/head_stills.h"
+#include "cli/option_table.h"
 #include "cli/output_option.h"
 #include "cli/verb_list.h"
 #include "facs/action_unit.h"
@@ -23,26 +24,32 @@
 namespace mien::cli {
 namespace {
 
-constexpr std::string_view kUsage =
-    "usage: mien aus [CODE]\n"
-    "       mien aus --gallery DIR [--size WxH] [--face FILE [--landmarks FILE]]\n"
-    "       mien aus --markdown\n\n"
-    "Without CODE, lists every FACS action unit mien knows: number, name, region, the seed's\n"
-    "slider group, whether it may be one-sided (L/R) and whether it moves a rigid part.\n"
-    "With CODE (such as 1+2+5B+26 or R12A+R14A), decodes it term by term.\n\n"
-    "  --gallery DIR  renders every action unit at full intensity on mien's default head, each\n"
-    "                 as a close-up of the part of the face it moves, and the same close-ups at\n"
-    "                 rest: DIR/auN.png and DIR/neutral-FRAMING-VIEW.png (default size 180x180;\n"
-    "                 docs/images/au/ is made with it). Progress goes to stderr. --face FILE\n"
-    "                 (and --landmarks, --save-landmarks as for 'mien pose') shows another head.\n"
-    "  --markdown     prints the action-unit gallery page (docs/au-gallery.md is made with it),\n"
-    "                 linking the pictures as images/au/NAME.png.\n"
-    "  --no-clobber   with --gallery: refuse to replace an existing picture\n";
+const VerbOptions& verb_options() {
+    static const VerbOptions verb{
+        "aus",
+        "[CODE]",
+        {"--gallery", "--size", "--face", "--landmarks", "--save-landmarks", "--markdown",
+         "--no-clobber"},
+        "Without CODE, lists every FACS action unit mien knows: number, name, region, the seed's\n"
+        "slider group, whether it may be one-sided (L/R) and whether it moves a rigid part.\n"
+        "With CODE (such as 1+2+5B+26 or R12A+R14A), decodes it term by term.\n",
+        "The face options and --no-clobber go with --gallery.\n",
+        {{"[CODE]", {}},
+         {"--gallery DIR", {"--size", "--face", "--landmarks", "--save-landmarks", "--no-clobber"}},
+         {"--markdown", {}}},
+    };
+    return verb;
+}
 
-constexpr OptionSpec kOptions[] = {
-    {"--gallery", true},        {"--size", true}, {"--face", true}, {"--landmarks", true},
-    {"--save-landmarks", true}, {"--markdown"},   kNoClobberOption,
-};
+std::string_view usage() {
+    static const std::string text = verb_help(verb_options());
+    return text;
+}
+
+const std::vector<OptionSpec>& options() {
+    static const std::vector<OptionSpec> specs = option_specs(verb_options());
+    return specs;
+}
 
 // The part of the face a gallery picture is a close-up of.
 enum class Framing { upper, middle, lower, cheeks, neck, head };
@@ -369,13 +376,13 @@ int render_gallery(const Arguments& args, VerbContext& context) {
 
 int run_aus(VerbContext& context) {
     std::string error;
-    const auto args = parse_arguments(context.args, kOptions, error);
+    const auto args = parse_arguments(context.args, options(), error);
     if (!args) {
         context.err << "mien aus: " << error << '\n';
         return kExitUsage;
     }
     if ((args->has("--gallery") || args->has("--markdown")) && !args->positional.empty()) {
-        context.err << "mien aus: --gallery and --markdown take no CODE\n" << kUsage;
+        context.err << "mien aus: --gallery and --markdown take no CODE\n" << usage();
         return kExitUsage;
     }
     if (args->has("--markdown")) {
@@ -413,8 +420,8 @@ int run_aus(VerbContext& context) {
 }  // namespace
 
 const Verb& aus_verb() {
-    static const Verb verb{"aus", "list the FACS action units, or decode a FACS code", kUsage,
-                           run_aus};
+    static const Verb verb{"aus", "list the FACS action units, or decode a FACS code", usage(),
+                           run_aus, &verb_options()};
     return verb;
 }
 

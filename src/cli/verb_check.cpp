@@ -5,6 +5,7 @@
 
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
+#include "cli/option_table.h"
 #include "cli/verb_list.h"
 #include "lexicon/lexicon.h"
 #include "script/ast_dump.h"
@@ -16,21 +17,29 @@
 namespace mien::cli {
 namespace {
 
-constexpr std::string_view kUsage =
-    "usage: mien check [--json] [--werror] [--dump-ast] [--lexicon DIR] [--allow-path DIR]\n"
-    "                  FILE...\n\n"
-    "Checks mien scripts: syntax, dictionary names and symbols, FACS codes, spans, modifiers\n"
-    "and directives. Prints every problem with its location and a hint, then a summary.\n\n"
-    "  --lexicon DIR  check names against the dictionary in DIR (default: the script's\n"
-    "                 @lexicon, else mien's own dictionary)\n"
-    "  --json         print the diagnostics of all files as one JSON array on stdout\n"
-    "  --werror       treat warnings as errors\n"
-    "  --dump-ast     print each script's syntax tree and checked form on stdout\n"
-    "  --allow-path DIR  let the scripts read under DIR too (repeatable; by default a script\n"
-    "                 reads only under its own folder, its dictionary and mien's data)\n\n"
-    "Exit codes: 0 no errors (warnings allowed), 1 errors (or warnings with --werror),\n"
-    "2 bad command line, 3 a script or the dictionary could not be read.\n"
-    "docs/language.md describes the language.\n";
+const VerbOptions& verb_options() {
+    static const VerbOptions verb{
+        "check",
+        "FILE...",
+        {"--json", "--werror", "--dump-ast", "--lexicon", "--allow-path"},
+        "Checks mien scripts: syntax, dictionary names and symbols, FACS codes, spans, modifiers\n"
+        "and directives. Prints every problem with its location and a hint, then a summary.\n",
+        "Exit codes: 0 no errors (warnings allowed), 1 errors (or warnings with --werror),\n"
+        "2 bad command line, 3 a script or the dictionary could not be read.\n"
+        "docs/language.md describes the language.\n",
+    };
+    return verb;
+}
+
+std::string_view usage() {
+    static const std::string text = verb_help(verb_options());
+    return text;
+}
+
+const std::vector<OptionSpec>& options() {
+    static const std::vector<OptionSpec> specs = option_specs(verb_options());
+    return specs;
+}
 
 std::string plural(int n, const char* word) {
     return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
@@ -160,16 +169,14 @@ class CheckRun {
 };
 
 int run_check(VerbContext& context) {
-    static constexpr OptionSpec kOptions[] = {
-        {"--json"}, {"--werror"}, {"--dump-ast"}, {"--lexicon", true}, kAllowPathOption};
     std::string error;
-    const auto args = parse_arguments(context.args, kOptions, error);
+    const auto args = parse_arguments(context.args, options(), error);
     if (!args) {
         context.err << "mien check: " << error << '\n';
         return kExitUsage;
     }
     if (args->positional.empty()) {
-        context.err << "mien check: no script given\n" << kUsage;
+        context.err << "mien check: no script given\n" << usage();
         return kExitUsage;
     }
     return CheckRun(context, *args).run();
@@ -178,8 +185,8 @@ int run_check(VerbContext& context) {
 }  // namespace
 
 const Verb& check_verb() {
-    static const Verb verb{"check", "check scripts for errors, with located diagnostics", kUsage,
-                           run_check};
+    static const Verb verb{"check", "check scripts for errors, with located diagnostics", usage(),
+                           run_check, &verb_options()};
     return verb;
 }
 

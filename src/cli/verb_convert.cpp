@@ -3,6 +3,7 @@
 #include "blend/performance_file.h"
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
+#include "cli/option_table.h"
 #include "cli/output_option.h"
 #include "cli/performance_options.h"
 #include "cli/verb_list.h"
@@ -13,29 +14,36 @@ namespace mien::cli {
 
 namespace {
 
-constexpr std::string_view kUsage =
-    "usage: mien convert FILE -o OUT.anim [options]\n\n"
-    "Writes the performance of a script (.mien) as the seed's expression-track animation: one\n"
-    "TRACKnn per sequence of expressions that do not overlap, gaps as 'EXP Neutral'. Idle life\n"
-    "is not written (a player adds its own). An .anim FILE is rewritten in the canonical layout.\n"
-    "docs/animation-formats.md says what is kept and what the format cannot hold.\n\n"
-    "  -o, --output FILE  the .anim to write ('-' for standard output)\n"
-    "  --lexicon DIR      the dictionary (default: the script's @lexicon, else mien's own)\n"
-    "  --rules FILE       the blend rules (default: lexicon/rules/blend.rules)\n"
-    "  --rate WPM         speaking rate in words per minute; wins over the script's @rate\n"
-    "  --no-speech        time the script with the rate model instead of espeak-ng's speech\n"
-    "  --allow-path DIR   let the script read under DIR too (repeatable; by default only under\n"
-    "                     its own folder, its dictionary and mien's data)\n"
-    "  --no-clobber       refuse to replace an existing OUT\n\n"
-    "OUT is written beside itself and renamed when complete; it is never one of the files the\n"
-    "command reads (FILE, its @lexicon entries, @audio, @timing, --rules).\n";
+const VerbOptions& verb_options() {
+    static const VerbOptions verb{
+        "convert",
+        "FILE",
+        option_names({"--output"}, {OptionGroup::performance, OptionGroup::output}),
+        "Writes the performance of a script (.mien) as the seed's expression-track animation: one\n"
+        "TRACKnn per sequence of expressions that do not overlap, gaps as 'EXP Neutral'. Idle "
+        "life\n"
+        "is not written (a player adds its own), so --idle and --seed change nothing in it. An\n"
+        ".anim FILE is rewritten in the canonical layout. docs/animation-formats.md says what is\n"
+        "kept and what the format cannot hold.\n",
+        "OUT is written beside itself and renamed when complete; it is never one of the files the\n"
+        "command reads (FILE, its @lexicon entries, @audio, @timing, --rules).\n",
+    };
+    return verb;
+}
+
+std::string_view usage() {
+    static const std::string text = verb_help(verb_options());
+    return text;
+}
+
+const std::vector<OptionSpec>& options() {
+    static const std::vector<OptionSpec> specs = option_specs(verb_options());
+    return specs;
+}
 
 int run_convert(VerbContext& context) {
-    static const OptionSpec specs[] = {
-        {"--output", true, "-o"}, {"--lexicon", true}, {"--rules", true}, {"--rate", true},
-        {"--no-speech"},          kAllowPathOption,    kNoClobberOption};
     std::string error;
-    const auto args = parse_arguments(context.args, specs, error);
+    const auto args = parse_arguments(context.args, options(), error);
     if (!args) {
         context.err << "mien convert: " << error << '\n';
         return kExitUsage;
@@ -83,8 +91,8 @@ int run_convert(VerbContext& context) {
 }  // namespace
 
 const Verb& convert_verb() {
-    static const Verb verb{"convert", "write a script's performance as a seed .anim file", kUsage,
-                           run_convert};
+    static const Verb verb{"convert", "write a script's performance as a seed .anim file", usage(),
+                           run_convert, &verb_options()};
     return verb;
 }
 

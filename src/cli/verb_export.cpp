@@ -12,6 +12,7 @@
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/face_choice.h"
+#include "cli/option_table.h"
 #include "cli/output_option.h"
 #include "cli/performance_options.h"
 #include "cli/verb_list.h"
@@ -24,45 +25,30 @@
 namespace mien::cli {
 namespace {
 
-constexpr std::string_view kUsage =
-    "usage: mien export SCRIPT [-o OUT.glb] [--fps N] [--tolerance W] [--no-audio]\n"
-    "                   [--lexicon DIR] [--rules FILE] [--idle on|off] [--seed N] [--rate WPM]\n"
-    "                   [--no-speech] [--face FILE] [--landmarks FILE] [--save-landmarks FILE]\n"
-    "                   [--allow-path DIR]... [--no-clobber]\n\n"
-    "Writes the performance of SCRIPT (a .mien script or a .anim animation) as a glTF 2.0\n"
-    "binary for Blender, three.js, Unity or Unreal: the head as meshes with materials, one\n"
-    "morph target per action unit and side (AU12_L, AU12_R; AU12 for what the larger side\n"
-    "drives), and an animation of their weights. The speech goes beside it as a WAVE file of the\n"
-    "same name (OUT.wav): glTF has no sound. docs/export.md says what the file holds.\n\n"
-    "  -o, --output FILE   the GLB to write (default: the script's name with .glb)\n"
-    "  --fps N             keys per second of the animation, 1 to 240 (default 30)\n"
-    "  --tolerance W       leave out the keys that linear interpolation between the others\n"
-    "                      gives back within W (a weight, 0 to 0.1; such as 0.001): keys where\n"
-    "                      the face changes, not at every frame\n"
-    "  --no-audio          write no WAVE file\n"
-    "  --lexicon DIR       the dictionary to use (default: the script's @lexicon, else mien's)\n"
-    "  --rules FILE        the blend rules (default: lexicon/rules/blend.rules)\n"
-    "  --idle on|off       idle life (blinks, drift) regardless of the script's @idle\n"
-    "  --seed N            seed of idle life (default 1)\n"
-    "  --rate WPM          speaking rate regardless of the script's @rate\n"
-    "  --no-speech         time by the rate model; no voice, no lip sync\n"
-    "  --allow-path DIR    let the script read under DIR too (repeatable; by default only under\n"
-    "                      its own folder, its dictionary and mien's data)\n"
-    "  --no-clobber        refuse to replace an existing OUT.glb or OUT.wav\n"
-    "%FACE%\n";
+const VerbOptions& verb_options() {
+    static const VerbOptions verb{
+        "export",
+        "SCRIPT",
+        option_names({"--output", "--fps", "--tolerance", "--no-audio"},
+                     {OptionGroup::performance, OptionGroup::face, OptionGroup::output}),
+        "Writes the performance of SCRIPT (a .mien script or a .anim animation) as a glTF 2.0\n"
+        "binary for Blender, three.js, Unity or Unreal: the head as meshes with materials, one\n"
+        "morph target per action unit and side (AU12_L, AU12_R; AU12 for what the larger side\n"
+        "drives), and an animation of their weights. The speech goes beside it as a WAVE file of "
+        "the\n"
+        "same name (OUT.wav): glTF has no sound. docs/export.md says what the file holds.\n",
+        "--no-clobber refuses to replace an existing OUT or OUT.wav.\n",
+    };
+    return verb;
+}
 
 std::string_view usage() {
-    static const std::string text = with_face_options(kUsage);
+    static const std::string text = verb_help(verb_options());
     return text;
 }
 
 const std::vector<OptionSpec>& options() {
-    static const std::vector<OptionSpec> specs = {
-        {"--output", true, "-o"},   {"--fps", true},   {"--tolerance", true}, {"--no-audio"},
-        {"--lexicon", true},        {"--rules", true}, {"--idle", true},      {"--seed", true},
-        {"--rate", true},           {"--no-speech"},   {"--face", true},      {"--landmarks", true},
-        {"--save-landmarks", true}, kAllowPathOption,  kNoClobberOption,
-    };
+    static const std::vector<OptionSpec> specs = option_specs(verb_options());
     return specs;
 }
 
@@ -229,7 +215,7 @@ const Verb& export_verb() {
     static const Verb verb{"export",
                            "write the performance as a glTF binary (head, AU morph targets, "
                            "animation) and its speech as WAV",
-                           usage(), run_export};
+                           usage(), run_export, &verb_options()};
     return verb;
 }
 

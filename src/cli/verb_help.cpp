@@ -1,12 +1,23 @@
 #include <iomanip>
 #include <ostream>
 
+#include "cli/option_table.h"
 #include "cli/verb_list.h"
 
 namespace mien::cli {
 namespace {
 
 int run_help(VerbContext& context) {
+    if (context.args.size() == 1 && context.args[0] == "--markdown") {
+        // The option lists of docs/manual.md, which a test keeps equal to this.
+        std::vector<const VerbOptions*> listed;
+        for (const Verb& verb : verbs()) {
+            if (verb.options)
+                listed.push_back(verb.options);
+        }
+        context.out << options_markdown(listed);
+        return kExitOk;
+    }
     if (!context.args.empty()) {
         const Verb* verb = find_verb(context.args[0]);
         if (!verb) {
@@ -32,7 +43,10 @@ int run_help(VerbContext& context) {
 
 const Verb& help_verb() {
     static const Verb verb{"help", "show the commands, or one command's usage",
-                           "usage: mien help [COMMAND]\n", run_help};
+                           "usage: mien help [COMMAND]\n"
+                           "       mien help --markdown\n\n"
+                           "--markdown prints the option lists of docs/manual.md.\n",
+                           run_help};
     return verb;
 }
 

@@ -4,6 +4,7 @@
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/face_choice.h"
+#include "cli/option_table.h"
 #include "cli/output_option.h"
 #include "cli/performance_options.h"
 #include "cli/verb_list.h"
@@ -15,45 +16,28 @@
 namespace mien::cli {
 namespace {
 
-constexpr std::string_view kUsage =
-    "usage: mien play SCRIPT [--size WxH] [--screenshot OUT.png --at TIME [--after-change]]\n"
-    "                 [--frames N] [--stats] [--lexicon DIR] [--idle on|off] [--rate WPM]\n"
-    "                 [--no-wrinkles]\n"
-    "                 [--face FILE] [--landmarks FILE] [--save-landmarks FILE]\n\n"
-    "Opens a window in which the face performs SCRIPT (a .mien script or a .anim animation).\n"
-    "Edit the script in the window or on disk: the face follows within a fraction of a second.\n"
-    "Press H in the window for the keys.\n\n"
-    "  --size WxH          window size (default 1280x720)\n"
-    "  --screenshot FILE   render the window at --at, save it as PNG and exit\n"
-    "  --at TIME           the time of the screenshot: 2.5, 2.5s or 2500ms (default 0)\n"
-    "  --after-change      with --screenshot: wait until SCRIPT's text changes on disk, then\n"
-    "                      take it of the changed script\n"
-    "  --frames N          play N frames, print frame-time statistics and exit\n"
-    "  --stats             print, for each reload after SCRIPT changed on disk, the time from\n"
-    "                      the file written to the face showing it\n"
-    "  --lexicon DIR       the dictionary to use (default: the script's @lexicon, else mien's)\n"
-    "  --idle on|off       idle life (blinks, drift) regardless of the script's @idle\n"
-    "  --rate WPM          speaking rate regardless of the script's @rate\n"
-    "  --no-wrinkles       draw the skin smooth (to compare the cost of the AUs' wrinkles)\n"
-    "  --allow-path DIR    let the script read under DIR too (repeatable; by default only under\n"
-    "                      its own folder, its dictionary and mien's data)\n"
-    "  --no-clobber        refuse to replace an existing screenshot (or --save-landmarks) file\n"
-    "%FACE%\n";
+const VerbOptions& verb_options() {
+    static const VerbOptions verb{
+        "play",
+        "SCRIPT",
+        option_names({"--size", "--screenshot", "--at", "--after-change", "--frames", "--stats",
+                      "--no-wrinkles"},
+                     {OptionGroup::performance, OptionGroup::face, OptionGroup::output}),
+        "Opens a window in which the face performs SCRIPT (a .mien script or a .anim animation).\n"
+        "Edit the script in the window or on disk: the face follows within a fraction of a "
+        "second.\n"
+        "Press H in the window for the keys.\n",
+    };
+    return verb;
+}
 
-// The usage with the face options every rendering verb shares.
 std::string_view usage() {
-    static const std::string text = with_face_options(kUsage);
+    static const std::string text = verb_help(verb_options());
     return text;
 }
 
 const std::vector<OptionSpec>& options() {
-    static const std::vector<OptionSpec> specs = {
-        {"--size", true},    {"--screenshot", true}, {"--at", true},
-        {"--frames", true},  {"--after-change"},     {"--stats"},
-        {"--lexicon", true}, {"--idle", true},       {"--rate", true},
-        {"--face", true},    {"--landmarks", true},  {"--save-landmarks", true},
-        kAllowPathOption,    kNoClobberOption,       {"--no-wrinkles"},
-    };
+    static const std::vector<OptionSpec> specs = option_specs(verb_options());
     return specs;
 }
 
@@ -127,7 +111,8 @@ int run_play(VerbContext& context) {
 }  // namespace
 
 const Verb& play_verb() {
-    static const Verb verb{"play", "perform a script live in a window", usage(), run_play};
+    static const Verb verb{"play", "perform a script live in a window", usage(), run_play,
+                           &verb_options()};
     return verb;
 }
 

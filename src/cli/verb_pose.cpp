@@ -7,6 +7,7 @@
 
 #include "cli/arguments.h"
 #include "cli/face_choice.h"
+#include "cli/option_table.h"
 #include "cli/output_option.h"
 #include "cli/verb_list.h"
 #include "cli/view_option.h"
@@ -31,36 +32,27 @@
 namespace mien::cli {
 namespace {
 
-constexpr std::string_view kUsage =
-    "usage: mien pose CODE|NAME [-o OUT.png] [--view VIEW] [--size WxH] [--face FILE]\n"
-    "                 [--landmarks FILE] [--save-landmarks FILE] [--samples N]\n"
-    "                 [--supersample N] [--no-wrinkles]\n\n"
-    "Renders a still of the face showing an expression, without a display (offscreen EGL).\n"
-    "CODE is a FACS code (6+12, 1+2+5B+26, R12A); NAME is a dictionary entry (smile) or one of\n"
-    "its symbols. 'neutral' shows the face at rest.\n\n"
-    "  -o, --output FILE   the PNG to write (default pose.png)\n"
-    "  --view VIEW         front (default), 3q (= 3q-left), 3q-left, 3q-right,\n"
-    "                      profile (= profile-left), profile-left, profile-right;\n"
-    "                      named after the side of the face the camera sees\n"
-    "  --size WxH          picture size in pixels (default 800x800)\n"
-    "  --face FILE         render a face model read with Assimp (.ase .obj .gltf .glb .fbx\n"
-    "                      .dae .ply ...) instead of mien's default head; the AU rig is\n"
-    "                      carried to it by landmarks, fitted or read from FILE's sidecar\n"
-    "                      (head.obj: head.landmarks beside it, if there is one)\n"
-    "  --landmarks FILE    the sidecar to read instead (name x y z per line, docs/face.md)\n"
-    "  --save-landmarks FILE  write the landmarks used, in the sidecar format\n"
-    "  --samples N         MSAA samples per pixel (default 4)\n"
-    "  --supersample N     draw N times larger and filter down, 1-4 (default 2)\n"
-    "  --no-clobber        refuse to replace an existing output file\n"
-    "  --no-wrinkles       draw the skin smooth, without the AUs' wrinkles\n";
+const VerbOptions& verb_options() {
+    static const VerbOptions verb{
+        "pose",
+        "CODE|NAME",
+        option_names({"--output", "--size", "--samples", "--supersample"},
+                     {OptionGroup::view, OptionGroup::face, OptionGroup::output}),
+        "Renders a still of the face showing an expression, without a display (offscreen EGL).\n"
+        "CODE is a FACS code (6+12, 1+2+5B+26, R12A); NAME is a dictionary entry (smile) or one "
+        "of\n"
+        "its symbols. 'neutral' shows the face at rest.\n",
+    };
+    return verb;
+}
+
+std::string_view usage() {
+    static const std::string text = verb_help(verb_options());
+    return text;
+}
 
 const std::vector<OptionSpec>& options() {
-    static const std::vector<OptionSpec> specs = {
-        {"--output", true, "-o"}, {"--view", true},           {"--size", true},
-        {"--face", true},         {"--samples", true},        {"--supersample", true},
-        {"--landmarks", true},    {"--save-landmarks", true}, kNoClobberOption,
-        {"--no-wrinkles"},
-    };
+    static const std::vector<OptionSpec> specs = option_specs(verb_options());
     return specs;
 }
 
@@ -109,7 +101,7 @@ int run_pose(VerbContext& context) {
     }
     if (args->positional.empty()) {
         context.err << "mien pose: give a FACS code or a dictionary name (or 'neutral')\n"
-                    << kUsage;
+                    << usage();
         return kExitUsage;
     }
     std::string text;
@@ -194,8 +186,8 @@ int run_pose(VerbContext& context) {
 }  // namespace
 
 const Verb& pose_verb() {
-    static const Verb verb{"pose", "render a still of the face showing an expression", kUsage,
-                           run_pose};
+    static const Verb verb{"pose", "render a still of the face showing an expression", usage(),
+                           run_pose, &verb_options()};
     return verb;
 }
 

@@ -16,6 +16,7 @@
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/face_choice.h"
+#include "cli/option_table.h"
 #include "cli/performance_options.h"
 #include "cli/progress_bar.h"
 #include "cli/verb_list.h"
@@ -36,72 +37,30 @@
 namespace mien::cli {
 namespace {
 
-constexpr std::string_view kUsage =
-    "usage: mien render SCRIPT [-o OUT.mp4] [--fps N] [--size WxH] [--from T] [--to T]\n"
-    "                   [--view VIEW] [--samples N] [--preset P] [--quality CRF] [--no-audio]\n"
-    "                   [--best] [--no-wrinkles] [--lexicon DIR] [--idle on|off]\n"
-    "                   [--rate WPM] [--no-speech]\n"
-    "                   [--face FILE] [--landmarks FILE] [--save-landmarks FILE]\n\n"
-    "Renders the performance of SCRIPT (a .mien script or a .anim animation) without a display\n"
-    "and encodes it with ffmpeg, with the speech as its sound track.\n\n"
-    "  -o, --output FILE   .mp4, .mov, .mkv (H.264 + AAC) or .webm (VP9 + Opus), or a pattern\n"
-    "                      such as frames/%05d.png for one PNG per frame (numbered from 0);\n"
-    "                      default: the script's name with .mp4\n"
-    "  --fps N             frames per second, 1 to 240 (default 30)\n"
-    "  --size WxH          frame size in pixels, even numbers (default 1280x720)\n"
-    "  --from T, --to T    the part to render: 2.5, 2.5s, 2500ms or 1:02.5 (default: all)\n"
-    "  --view VIEW         front (default), 3q-left, 3q-right, profile-left, profile-right\n"
-    "  --samples N         MSAA samples per pixel (default 1; 4 smooths edges at half the speed)\n"
-    "  --preset P          libx264 preset, ultrafast .. veryslow (default ultrafast;\n"
-    "                      veryfast makes files about 4x smaller, 10 % slower)\n"
-    "  --quality CRF       constant rate factor, 0 (lossless) to 51 (default 20)\n"
-    "  --best              the soft shadows of stills (slower; default: the player's)\n"
-    "  --no-wrinkles       draw the skin smooth (to compare the cost of the AUs' wrinkles)\n"
-    "  --no-audio          leave the sound track out\n"
-    "  --lexicon DIR       the dictionary to use (default: the script's @lexicon, else mien's)\n"
-    "  --idle on|off       idle life (blinks, drift) regardless of the script's @idle\n"
-    "  --rate WPM          speaking rate regardless of the script's @rate\n"
-    "  --no-speech         time by the rate model; no voice, no lip sync\n"
-    "  --allow-path DIR    let the script read under DIR too (repeatable; by default only under\n"
-    "                      its own folder, its dictionary and mien's data)\n"
-    "  --stats             print the median time per frame of each stage\n"
-    "  --no-clobber        refuse to replace an existing output file (or frame)\n"
-    "%FACE%\n"
-    "Ctrl-C stops early and keeps what is rendered so far as a complete video, its sound cut\n"
-    "to the same length. The video is written beside OUT and renamed when complete, so a\n"
-    "failed or killed render leaves an old OUT as it was.\n";
+const VerbOptions& verb_options() {
+    static const VerbOptions verb{
+        "render",
+        "SCRIPT",
+        option_names(
+            {"--output", "--fps", "--size", "--from", "--to", "--samples", "--preset", "--quality",
+             "--best", "--no-audio", "--stats"},
+            {OptionGroup::performance, OptionGroup::view, OptionGroup::face, OptionGroup::output}),
+        "Renders the performance of SCRIPT (a .mien script or a .anim animation) without a "
+        "display\nand encodes it with ffmpeg, with the speech as its sound track.\n",
+        "Ctrl-C stops early and keeps what is rendered so far as a complete video, its sound cut\n"
+        "to the same length. The video is written beside OUT and renamed when complete, so a\n"
+        "failed or killed render leaves an old OUT as it was.\n",
+    };
+    return verb;
+}
 
-// The usage with the face options every rendering verb shares.
 std::string_view usage() {
-    static const std::string text = with_face_options(kUsage);
+    static const std::string text = verb_help(verb_options());
     return text;
 }
 
 const std::vector<OptionSpec>& options() {
-    static const std::vector<OptionSpec> specs = {
-        {"--output", true, "-o"},
-        {"--fps", true},
-        {"--size", true},
-        {"--from", true},
-        {"--to", true},
-        {"--view", true},
-        {"--samples", true},
-        {"--preset", true},
-        {"--quality", true},
-        {"--no-audio"},
-        {"--lexicon", true},
-        {"--idle", true},
-        {"--rate", true},
-        {"--no-speech"},
-        {"--stats"},
-        {"--best"},
-        {"--no-clobber"},
-        {"--no-wrinkles"},
-        {"--face", true},
-        {"--landmarks", true},
-        {"--save-landmarks", true},
-        kAllowPathOption,
-    };
+    static const std::vector<OptionSpec> specs = option_specs(verb_options());
     return specs;
 }
 
@@ -563,7 +522,7 @@ int run_render(VerbContext& context) {
 
 const Verb& render_verb() {
     static const Verb verb{"render", "render a performance to a video or images, without a display",
-                           usage(), run_render};
+                           usage(), run_render, &verb_options()};
     return verb;
 }
 

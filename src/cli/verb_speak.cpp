@@ -5,6 +5,7 @@
 #include "blend/performance_file.h"
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
+#include "cli/option_table.h"
 #include "cli/output_option.h"
 #include "cli/performance_options.h"
 #include "cli/verb_list.h"
@@ -14,24 +15,31 @@
 namespace mien::cli {
 namespace {
 
-constexpr std::string_view kUsage =
-    "usage: mien speak SCRIPT [-o speech.wav] [--rate WPM] [--lexicon DIR]\n"
-    "       mien speak --voices\n\n"
-    "Speaks the script's text with espeak-ng (the voice, rate and pitch of its @voice and @rate)\n"
-    "and writes the audio as a WAVE file; prints each word with its time in the speech. A script\n"
-    "with @audio and @timing writes its recording, timed by the alignment.\n\n"
-    "  -o, --output FILE  the WAVE file to write (default speech.wav)\n"
-    "  --rate WPM         words per minute, regardless of the script's @rate\n"
-    "  --lexicon DIR      the dictionary the script's emblems are checked against\n"
-    "  --allow-path DIR   let the script read under DIR too (repeatable; by default only under\n"
-    "                     its own folder, its dictionary and mien's data)\n"
-    "  --voices           list the installed voices and exit\n"
-    "  --no-clobber       refuse to replace an existing output file\n";
+const VerbOptions& verb_options() {
+    static const VerbOptions verb{
+        "speak",
+        "SCRIPT",
+        option_names({"--output", "--voices"}, {OptionGroup::performance, OptionGroup::output}),
+        "Speaks the script's text with espeak-ng (the voice, rate and pitch of its @voice and "
+        "@rate)\n"
+        "and writes the audio as a WAVE file; prints each word with its time in the speech. A "
+        "script\n"
+        "with @audio and @timing writes its recording, timed by the alignment. --no-speech leaves\n"
+        "nothing to speak, so it is refused; --idle and --seed change nothing in the sound.\n",
+        {},
+        {{"SCRIPT", option_names({"--output"}, {OptionGroup::performance, OptionGroup::output})},
+         {"--voices", {}}},
+    };
+    return verb;
+}
+
+std::string_view usage() {
+    static const std::string text = verb_help(verb_options());
+    return text;
+}
 
 const std::vector<OptionSpec>& options() {
-    static const std::vector<OptionSpec> specs = {{"--output", true, "-o"}, {"--rate", true},
-                                                  {"--lexicon", true},      {"--voices", false},
-                                                  kAllowPathOption,         kNoClobberOption};
+    static const std::vector<OptionSpec> specs = option_specs(verb_options());
     return specs;
 }
 
@@ -57,12 +65,16 @@ int run_speak(VerbContext& context) {
         return kExitOk;
     }
     if (args->positional.size() != 1) {
-        context.err << "mien speak: give one script\n" << kUsage;
+        context.err << "mien speak: give one script\n" << usage();
         return kExitUsage;
     }
     PerformanceFileOptions performance;
     if (!read_performance_options(*args, context.err, "speak", performance))
         return kExitUsage;
+    if (!performance.speech) {
+        context.err << "mien speak: --no-speech leaves nothing to speak\n";
+        return kExitUsage;
+    }
     const PerformanceFile file = load_performance_file(args->positional[0], performance);
     context.err << format_diagnostics(file.diagnostics, {context.colour, true});
     if (!file.readable)
@@ -98,8 +110,8 @@ int run_speak(VerbContext& context) {
 }  // namespace
 
 const Verb& speak_verb() {
-    static const Verb verb{"speak", "speak a script with espeak-ng into a WAVE file", kUsage,
-                           run_speak};
+    static const Verb verb{"speak", "speak a script with espeak-ng into a WAVE file", usage(),
+                           run_speak, &verb_options()};
     return verb;
 }
 

@@ -7,6 +7,7 @@
 #include "blend/tracks_svg.h"
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
+#include "cli/option_table.h"
 #include "cli/output_option.h"
 #include "cli/performance_options.h"
 #include "cli/verb_list.h"
@@ -15,27 +16,28 @@
 namespace mien::cli {
 namespace {
 
-constexpr std::string_view kUsage =
-    "usage: mien tracks FILE [--fps N] [--csv OUT.csv] [--plot OUT.svg] [options]\n\n"
-    "Schedules a script (.mien) or an animation (.anim) and shows the action-unit tracks the\n"
-    "face will perform. Without --csv or --plot, prints every expression instance with its\n"
-    "start, apex start, apex end, end and region (seconds).\n\n"
-    "  --fps N        frames per second of --csv and --plot (default 60)\n"
-    "  --csv FILE     one row per frame, OpenFace-compatible columns (docs/csv-columns.md);\n"
-    "                 '-' writes to standard output\n"
-    "  --plot FILE    an SVG picture: expression bars, words, one curve per active AU\n"
-    "  --words        with the summary, also list every word with its times\n"
-    "  --blinks       with the summary, also list every blink\n"
-    "  --lexicon DIR  the dictionary (default: the script's @lexicon, else mien's own)\n"
-    "  --rules FILE   the blend rules (default: lexicon/rules/blend.rules)\n"
-    "  --idle on|off  idle life (blinks, head and gaze drift); wins over the script's @idle\n"
-    "  --seed N       seed of idle life (default 1): the same seed gives the same blinks\n"
-    "  --rate WPM     speaking rate in words per minute; wins over the script's @rate\n"
-    "  --no-speech    time the script with the rate model instead of speaking it with\n"
-    "                 espeak-ng (no visemes then); without espeak-ng data it is always so\n"
-    "  --allow-path DIR  let the script read under DIR too (repeatable; by default only under\n"
-    "                 its own folder, its dictionary and mien's data)\n"
-    "  --no-clobber   refuse to replace an existing --csv or --plot file\n";
+const VerbOptions& verb_options() {
+    static const VerbOptions verb{
+        "tracks",
+        "FILE",
+        option_names({"--fps", "--csv", "--plot", "--words", "--blinks"},
+                     {OptionGroup::performance, OptionGroup::output}),
+        "Schedules a script (.mien) or an animation (.anim) and shows the action-unit tracks the\n"
+        "face will perform. Without --csv or --plot, prints every expression instance with its\n"
+        "start, apex start, apex end, end and region (seconds).\n",
+    };
+    return verb;
+}
+
+std::string_view usage() {
+    static const std::string text = verb_help(verb_options());
+    return text;
+}
+
+const std::vector<OptionSpec>& options() {
+    static const std::vector<OptionSpec> specs = option_specs(verb_options());
+    return specs;
+}
 
 bool parse_positive(std::string_view text, double& value) {
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
@@ -43,14 +45,8 @@ bool parse_positive(std::string_view text, double& value) {
 }
 
 int run_tracks(VerbContext& context) {
-    static const OptionSpec specs[] = {
-        {"--fps", true},  {"--csv", true},     {"--plot", true},  {"--words"},
-        {"--blinks"},     {"--lexicon", true}, {"--rules", true}, {"--idle", true},
-        {"--seed", true}, {"--rate", true},    {"--no-speech"},   kAllowPathOption,
-        kNoClobberOption,
-    };
     std::string error;
-    const auto args = parse_arguments(context.args, specs, error);
+    const auto args = parse_arguments(context.args, options(), error);
     if (!args) {
         context.err << "mien tracks: " << error << '\n';
         return kExitUsage;
@@ -105,8 +101,8 @@ int run_tracks(VerbContext& context) {
 
 const Verb& tracks_verb() {
     static const Verb verb{"tracks",
-                           "show, plot or export the AU tracks of a script or an animation", kUsage,
-                           run_tracks};
+                           "show, plot or export the AU tracks of a script or an animation",
+                           usage(), run_tracks, &verb_options()};
     return verb;
 }
 
