@@ -50,6 +50,14 @@ int run_speak(VerbContext& context) {
         context.err << "mien speak: " << error << '\n';
         return kExitUsage;
     }
+    // A wrong command line is said first, whether or not espeak-ng could speak.
+    PerformanceFileOptions performance;
+    if (!read_performance_options(*args, context.err, "speak", performance))
+        return kExitUsage;
+    if (!performance.speech) {
+        context.err << "mien speak: --no-speech leaves nothing to speak\n";
+        return kExitUsage;
+    }
     if (!EspeakSynthesizer::available()) {
         context.err << "mien speak: espeak-ng has no voice data (install espeak-ng-data)\n";
         return kExitUnavailable;
@@ -66,13 +74,6 @@ int run_speak(VerbContext& context) {
     }
     if (args->positional.size() != 1) {
         context.err << "mien speak: give one script\n" << usage();
-        return kExitUsage;
-    }
-    PerformanceFileOptions performance;
-    if (!read_performance_options(*args, context.err, "speak", performance))
-        return kExitUsage;
-    if (!performance.speech) {
-        context.err << "mien speak: --no-speech leaves nothing to speak\n";
         return kExitUsage;
     }
     const PerformanceFile file = load_performance_file(args->positional[0], performance);
