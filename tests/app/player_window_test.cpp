@@ -440,5 +440,48 @@ TEST_F(DrivenPlayerWindow, TheMixerOrderFollowsArrowsDragsAndReset) {
         << "dragging past the neighbour's middle did not give the arrow's order";
 }
 
+// The player takes the performance options every verb takes, and plays what tracks plots with
+// them: rules that cap AU12 at 0 make a script that shows AU12 look, in the viewport, as the
+// same script without it; another --seed moves idle life. (tests/cli/same_performance_test.cpp
+// holds the same for render and export.)
+TEST(PlayerWindow, PlaysThePerformanceTheRulesAndTheSeedMake) {
+    if (!have_xvfb())
+        GTEST_SKIP() << "xvfb-run not installed (scripts/setup.sh installs it)";
+    const fs::path dir = fs::path(testing::TempDir()) / "player-options";
+    fs::remove_all(dir);
+    fs::create_directories(dir / "a");
+    fs::create_directories(dir / "b");
+    std::ifstream default_rules(MIEN_SOURCE_DIR "/lexicon/rules/blend.rules");
+    std::ofstream(dir / "capped.rules") << default_rules.rdbuf() << "cap 12 at 0%\n";
+    std::ofstream(dir / "a/talk.mien") << "@idle off\n{12} Hello there, how are you today?\n";
+    std::ofstream(dir / "b/talk.mien") << "@idle off\nHello there, how are you today?\n";
+    std::ofstream(dir / "idle.mien") << "Hello there, how are you today? {pause 3s}\n";
+    const auto face_at = [&](const std::string& script, double at, const std::string& options,
+                             const std::string& name) {
+        const std::string shot = (dir / name).string();
+        EXPECT_EQ(run(screenshot((dir / script).string(), at, shot) + " --no-speech " + options), 0)
+            << name;
+        return viewport_of(shot);
+    };
+    const Image capped =
+        face_at("a/talk.mien", 0.4, "--rules " + (dir / "capped.rules").string(), "capped.png");
+    const Image smiling = face_at("a/talk.mien", 0.4, "", "smiling.png");
+    const Image plain = face_at("b/talk.mien", 0.4, "", "plain.png");
+    ASSERT_FALSE(capped.empty());
+    ASSERT_FALSE(smiling.empty());
+    ASSERT_FALSE(plain.empty());
+    EXPECT_EQ(compare_images(plain, capped, 0).fraction_over, 0.0)
+        << "--rules did not reach the player's performance";
+    EXPECT_GT(compare_images(plain, smiling, 8).fraction_over, 0.0) << "AU12 does not show";
+
+    const Image seed_1 = face_at("idle.mien", 2.5, "", "seed-1.png");
+    const Image seed_2 = face_at("idle.mien", 2.5, "--seed 2", "seed-2.png");
+    ASSERT_FALSE(seed_1.empty());
+    ASSERT_FALSE(seed_2.empty());
+    EXPECT_GT(compare_images(seed_1, seed_2, 8).fraction_over, 0.0)
+        << "--seed did not reach the player's idle life";
+    fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace mien

@@ -9,7 +9,7 @@ add_dependencies(mien_cli_tests mien)
 # `mien render` needs the renderer, which only exists with the player.
 if(MIEN_BUILD_PLAYER)
   mien_add_tests(mien_render_verb_tests
-    SOURCES render_files_test.cpp verb_render_test.cpp
+    SOURCES render_files_test.cpp same_performance_test.cpp verb_render_test.cpp
     LIBS mien_cli mien_graphics)
   add_dependencies(mien_render_verb_tests mien)
 endif()
