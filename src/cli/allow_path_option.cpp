@@ -6,7 +6,7 @@
 
 namespace mien::cli {
 
-bool read_allowed_paths(const Arguments& args, std::ostream& err, std::string_view verb,
+bool read_allowed_paths(const Arguments& args, VerbContext& context,
                         std::vector<std::string>& folders) {
     for (const std::string& folder : args.values_of(kAllowPathOption.name)) {
         const PathStatus status = path_status(folder);
@@ -14,7 +14,7 @@ bool read_allowed_paths(const Arguments& args, std::ostream& err, std::string_vi
             const std::string why = status.kind == PathKind::missing      ? "no such folder"
                                     : status.kind == PathKind::unresolved ? status.problem
                                                                           : "not a folder";
-            err << "mien " << verb << ": --allow-path '" << folder << "': " << why << '\n';
+            context.report() << "--allow-path '" << folder << "': " << why << '\n';
             return false;
         }
         folders.push_back(folder);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli/arguments.h"
+#include "cli/verb.h"
 
 namespace mien::cli {
 
@@ -15,8 +16,8 @@ namespace mien::cli {
 inline constexpr OptionSpec kAllowPathOption{"--allow-path", true};
 
 // The folders given with --allow-path, each checked to be a folder. False, with
-// "mien VERB: --allow-path ..." on `err`, when one is not.
-bool read_allowed_paths(const Arguments& args, std::ostream& err, std::string_view verb,
+// "--allow-path ..." reported (VerbContext::report), when one is not.
+bool read_allowed_paths(const Arguments& args, VerbContext& context,
                         std::vector<std::string>& folders);
 
 }  // namespace mien::cli

@@ -75,9 +75,7 @@ void ChosenFace::caster_pose_for(const AuFrame& frame, Pose& pose) const {
 }
 
 std::optional<ChosenFace> choose_face(const Arguments& args, VerbContext& context,
-                                      std::string_view verb, bool expression_shown,
-                                      int& exit_code) {
-    const std::string prefix = "mien " + std::string(verb) + ": ";
+                                      bool expression_shown, int& exit_code) {
     const RigDataResult& rig_data = default_rig_data();
     if (!rig_data.ok()) {
         context.err << format_diagnostics(rig_data.diagnostics, {context.colour, true});
@@ -119,9 +117,8 @@ std::optional<ChosenFace> choose_face(const Arguments& args, VerbContext& contex
         // Without landmarks the rig has nowhere to go: the face is shown as modelled, and we
         // say so instead of pretending.
         if (expression_shown) {
-            context.err << prefix
-                        << "note: no landmarks for this face, so the AU rig cannot be carried "
-                           "to it; it is shown at rest\n";
+            context.report() << "note: no landmarks for this face, so the AU rig cannot be carried "
+                                "to it; it is shown at rest\n";
         }
         return chosen;
     }
@@ -142,7 +139,7 @@ std::optional<ChosenFace> choose_face(const Arguments& args, VerbContext& contex
         write_landmark_file(text, *found.landmarks, import.report.metres_per_unit,
                             "landmarks of " + *face + " for mien");
         if (auto failure = write_file_atomically(*save, text.str(), read_output_options(args))) {
-            context.err << prefix << *failure << '\n';
+            context.report() << *failure << '\n';
             exit_code = kExitIo;
             return std::nullopt;
         }
@@ -164,8 +161,8 @@ std::optional<ChosenFace> choose_face(const Arguments& args, VerbContext& contex
           "teeth");
     lacks(chosen.rig->tongue_part < 0, "tongue");
     if (!chosen.lacking.empty() && expression_shown) {
-        context.err << prefix << "note: this face has no " << chosen.lacking
-                    << "; the rig moves its skin only (and what it has)\n";
+        context.report() << "note: this face has no " << chosen.lacking
+                         << "; the rig moves its skin only (and what it has)\n";
     }
     return chosen;
 }

@@ -70,10 +70,10 @@ inline constexpr std::string_view kFaceOptionsUsage =
 std::string with_face_options(std::string_view usage);
 
 // Reads --face, --landmarks and --save-landmarks. Reports what it found on context.out and
-// problems on context.err (prefixed with "mien VERB: "); nullopt with `exit_code` set when the
+// problems with context.report(); nullopt with `exit_code` set when the
 // face cannot be had. `expression_shown` says whether the pictures show an expression at all
 // (notes about a rig that cannot move are left out of neutral pictures).
 std::optional<ChosenFace> choose_face(const Arguments& args, VerbContext& context,
-                                      std::string_view verb, bool expression_shown, int& exit_code);
+                                      bool expression_shown, int& exit_code);
 
 }  // namespace mien::cli

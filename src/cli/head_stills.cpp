@@ -26,14 +26,14 @@ HeadStills::HeadStills(std::unique_ptr<State> state) : state_(std::move(state)) 
 HeadStills::~HeadStills() = default;
 
 std::unique_ptr<HeadStills> HeadStills::create(const Arguments& args, VerbContext& context,
-                                               std::string_view verb, int& exit_code) {
-    std::optional<ChosenFace> face = choose_face(args, context, verb, false, exit_code);
+                                               int& exit_code) {
+    std::optional<ChosenFace> face = choose_face(args, context, false, exit_code);
     if (!face)
         return nullptr;
     if (!face->rig) {
-        context.err << "mien " << verb << ": '" << face->name
-                    << "' has no landmarks, so it cannot show expressions; give them with "
-                       "--landmarks FILE\n";
+        context.report() << "'" << face->name
+                         << "' has no landmarks, so it cannot show expressions; give them with "
+                            "--landmarks FILE\n";
         exit_code = kExitInputErrors;
         return nullptr;
     }
@@ -41,7 +41,7 @@ std::unique_ptr<HeadStills> HeadStills::create(const Arguments& args, VerbContex
     auto renderer = HeadlessRenderer::create(diagnostics);
     if (!renderer) {
         context.err << format_diagnostics(diagnostics, {context.colour, false});
-        context.err << "mien " << verb << ": no offscreen OpenGL context, so nothing is rendered\n";
+        context.report() << "no offscreen OpenGL context, so nothing is rendered\n";
         exit_code = kExitUnavailable;
         return nullptr;
     }

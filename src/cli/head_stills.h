@@ -30,7 +30,7 @@ class HeadStills {
     // `args` may hold --face, --landmarks and --save-landmarks; a face without landmarks cannot
     // show expressions and is refused.
     static std::unique_ptr<HeadStills> create(const Arguments& args, VerbContext& context,
-                                              std::string_view verb, int& exit_code);
+                                              int& exit_code);
     ~HeadStills();
 
     // The head deformed by `frame`, framed for options.view as the head at rest is (so a head

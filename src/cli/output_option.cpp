@@ -10,12 +10,12 @@ OutputOptions read_output_options(const Arguments& args) {
     return options;
 }
 
-bool write_output(VerbContext& context, std::string_view verb, const std::string& path,
-                  const OutputOptions& options, const std::function<void(std::ostream&)>& write) {
+bool write_output(VerbContext& context, const std::string& path, const OutputOptions& options,
+                  const std::function<void(std::ostream&)>& write) {
     if (path == "-") {
         write(context.out);
         if (!context.out.flush()) {
-            context.err << "mien " << verb << ": cannot write to standard output\n";
+            context.report() << "cannot write to standard output\n";
             return false;
         }
         return true;
@@ -23,12 +23,12 @@ bool write_output(VerbContext& context, std::string_view verb, const std::string
     std::string error;
     auto file = OutputFile::create(path, options, error);
     if (!file) {
-        context.err << "mien " << verb << ": " << error << '\n';
+        context.report() << error << '\n';
         return false;
     }
     write(file->stream());
     if (auto failure = file->commit()) {
-        context.err << "mien " << verb << ": " << *failure << '\n';
+        context.report() << *failure << '\n';
         return false;
     }
     return true;

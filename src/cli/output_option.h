@@ -20,8 +20,8 @@ OutputOptions read_output_options(const Arguments& args);
 
 // Writes through `write` into `path` as an output (files/output_file.h), or to context.out for
 // "-" (checked after a flush, so a full disk behind standard output is reported too). False,
-// with "mien VERB: ..." on context.err, when the file may not or could not be written.
-bool write_output(VerbContext& context, std::string_view verb, const std::string& path,
-                  const OutputOptions& options, const std::function<void(std::ostream&)>& write);
+// with the reason reported (VerbContext::report), when the file may not or could not be written.
+bool write_output(VerbContext& context, const std::string& path, const OutputOptions& options,
+                  const std::function<void(std::ostream&)>& write);
 
 }  // namespace mien::cli

@@ -7,9 +7,9 @@
 
 namespace mien::cli {
 
-bool read_performance_options(const Arguments& args, std::ostream& err, std::string_view verb,
+bool read_performance_options(const Arguments& args, VerbContext& context,
                               PerformanceFileOptions& options) {
-    if (!read_allowed_paths(args, err, verb, options.allowed_paths))
+    if (!read_allowed_paths(args, context, options.allowed_paths))
         return false;
     for (std::string_view name : {"lexicon", "rules", "idle", "seed", "rate"}) {
         const auto value = args.value("--" + std::string(name));
@@ -17,7 +17,7 @@ bool read_performance_options(const Arguments& args, std::ostream& err, std::str
             continue;
         const std::string problem = set_performance_option(name, *value, options);
         if (!problem.empty()) {
-            err << "mien " << verb << ": --" << name << ": " << problem << '\n';
+            context.report() << "--" << name << ": " << problem << '\n';
             return false;
         }
     }

@@ -5,14 +5,15 @@
 
 #include "blend/performance_file.h"
 #include "cli/arguments.h"
+#include "cli/verb.h"
 
 namespace mien::cli {
 
 // The options that say how to load a performance, as the verbs that load scripts accept them:
 // --allow-path, --lexicon, --rules, --idle, --seed, --rate and --no-speech. A verb accepts only
 // those in its option table; the others are absent from `args` and leave `options` as it was.
-// False, with "mien VERB: --NAME ..." on `err`, when a value is not accepted.
-bool read_performance_options(const Arguments& args, std::ostream& err, std::string_view verb,
+// False, with "--NAME ..." reported (VerbContext::report), when a value is not accepted.
+bool read_performance_options(const Arguments& args, VerbContext& context,
                               PerformanceFileOptions& options);
 
 }  // namespace mien::cli

@@ -19,12 +19,22 @@ enum ExitCode : int {
 
 // What a verb gets: its own arguments (after the verb name) and where to write. Verbs write only
 // to these streams, so tests can run them in-process.
+// Writes "mien VERB: " on `err` and gives it back: how every problem a verb reports begins, so
+// that a message in a pipeline's log says whose it is. VerbContext::report() is the same for the
+// running verb; this is for the readers that get a stream and a verb name, and for sub-commands
+// ("lexicon render").
+std::ostream& report_to(std::ostream& err, std::string_view verb);
+
 struct VerbContext {
     std::vector<std::string> args;
     std::ostream& out;
     std::ostream& err;
     bool colour = false;    // the stream is a terminal and NO_COLOR is unset
     bool terminal = false;  // `err` is a terminal: progress bars may redraw a line
+    std::string verb = {};  // the running verb's name, as its messages give it
+
+    // `err` after "mien VERB: ", for a problem to report: context.report() << "give one script\n".
+    std::ostream& report() const { return report_to(err, verb); }
 };
 
 struct VerbOptions;

@@ -300,14 +300,14 @@ int render_gallery(const Arguments& args, VerbContext& context) {
     int width = 180, height = 180;
     if (const auto size = args.value("--size");
         size && !parse_size(*size, 16, 8192, width, height)) {
-        context.err << "mien aus: --size wants WIDTHxHEIGHT in pixels, 16 to 8192 (such as "
-                       "180x180), not '"
-                    << *size << "'\n";
+        context.report() << "--size wants WIDTHxHEIGHT in pixels, 16 to 8192 (such as "
+                            "180x180), not '"
+                         << *size << "'\n";
         return kExitUsage;
     }
 #if !MIEN_HAVE_GRAPHICS
-    context.err << "mien aus: this mien was built without graphics (MIEN_BUILD_PLAYER=OFF), so "
-                   "it cannot render the gallery; configure with -DMIEN_BUILD_PLAYER=ON\n";
+    context.report() << "this mien was built without graphics (MIEN_BUILD_PLAYER=OFF), so "
+                        "it cannot render the gallery; configure with -DMIEN_BUILD_PLAYER=ON\n";
     return kExitUnavailable;
 #else
     namespace fs = std::filesystem;
@@ -315,12 +315,12 @@ int render_gallery(const Arguments& args, VerbContext& context) {
     std::error_code error;
     fs::create_directories(folder, error);
     if (error) {
-        context.err << "mien aus: cannot make the folder '" << folder.string()
-                    << "': " << error.message() << '\n';
+        context.report() << "cannot make the folder '" << folder.string()
+                         << "': " << error.message() << '\n';
         return kExitIo;
     }
     int code = kExitOk;
-    auto stills = HeadStills::create(args, context, "aus", code);
+    auto stills = HeadStills::create(args, context, code);
     if (!stills)
         return code;
     StillOptions options;
@@ -357,13 +357,13 @@ int render_gallery(const Arguments& args, VerbContext& context) {
                                          preset_of(p.shot->view), aspect, 0.02f);
         const Image image = stills->render(p.frame, options, camera);
         if (image.empty()) {
-            context.err << "mien aus: the OpenGL driver cannot make a " << width << "x" << height
-                        << " picture; try a smaller --size\n";
+            context.report() << "the OpenGL driver cannot make a " << width << "x" << height
+                             << " picture; try a smaller --size\n";
             return kExitUnavailable;
         }
         std::string write_error;
         if (!write_png(image, path.string(), write_error, read_output_options(args))) {
-            context.err << "mien aus: " << write_error << '\n';
+            context.report() << write_error << '\n';
             return kExitIo;
         }
         bytes += fs::file_size(path, error);
@@ -378,11 +378,11 @@ int run_aus(VerbContext& context) {
     std::string error;
     const auto args = parse_arguments(context.args, options(), error);
     if (!args) {
-        context.err << "mien aus: " << error << '\n';
+        context.report() << error << '\n';
         return kExitUsage;
     }
     if ((args->has("--gallery") || args->has("--markdown")) && !args->positional.empty()) {
-        context.err << "mien aus: --gallery and --markdown take no CODE\n" << usage();
+        context.report() << "--gallery and --markdown take no CODE\n" << usage();
         return kExitUsage;
     }
     if (args->has("--markdown")) {

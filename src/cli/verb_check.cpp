@@ -50,7 +50,7 @@ class CheckRun {
     CheckRun(VerbContext& context, const Arguments& args) : context_(context), args_(args) {}
 
     int run() {
-        if (!read_allowed_paths(args_, context_.err, "check", allowed_paths_))
+        if (!read_allowed_paths(args_, context_, allowed_paths_))
             return kExitUsage;
         const bool json = args_.has("--json");
         for (const std::string& path : args_.positional)
@@ -82,21 +82,22 @@ class CheckRun {
             return found->second ? &found->second->lexicon : nullptr;
         }
         if (const PathStatus status = path_status(directory); status.kind != PathKind::folder) {
-            context_.err << "mien check: cannot read the dictionary '" << directory << "': "
-                         << (status.kind == PathKind::missing      ? "no such folder"
-                             : status.kind == PathKind::unresolved ? status.problem
-                                                                   : std::string("not a folder"))
-                         << '\n';
+            context_.report() << "cannot read the dictionary '" << directory << "': "
+                              << (status.kind == PathKind::missing ? "no such folder"
+                                  : status.kind == PathKind::unresolved
+                                      ? status.problem
+                                      : std::string("not a folder"))
+                              << '\n';
             lexicons_[directory] = nullptr;
             return nullptr;
         }
         auto load = std::make_unique<LexiconLoad>(load_lexicon_directory(directory));
         const int broken = count_severity(load->diagnostics, Severity::error);
         if (broken > 0) {
-            context_.err << "mien check: note: the dictionary '" << directory << "' has "
-                         << plural(broken, "error")
-                         << "; its broken entries are left out ('mien lexicon check' shows "
-                            "them)\n";
+            context_.report() << "note: the dictionary '" << directory << "' has "
+                              << plural(broken, "error")
+                              << "; its broken entries are left out ('mien lexicon check' shows "
+                                 "them)\n";
         }
         const Lexicon* result = &load->lexicon;
         lexicons_[directory] = std::move(load);
@@ -154,7 +155,7 @@ class CheckRun {
         if (args_.has("--json")) {
             all_.push_back(make_error(nullptr, {}, message));
         } else {
-            context_.err << "mien check: " << message << '\n';
+            context_.report() << message << '\n';
         }
     }
 
@@ -172,11 +173,11 @@ int run_check(VerbContext& context) {
     std::string error;
     const auto args = parse_arguments(context.args, options(), error);
     if (!args) {
-        context.err << "mien check: " << error << '\n';
+        context.report() << error << '\n';
         return kExitUsage;
     }
     if (args->positional.empty()) {
-        context.err << "mien check: no script given\n" << usage();
+        context.report() << "no script given\n" << usage();
         return kExitUsage;
     }
     return CheckRun(context, *args).run();

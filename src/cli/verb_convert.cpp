@@ -45,17 +45,17 @@ int run_convert(VerbContext& context) {
     std::string error;
     const auto args = parse_arguments(context.args, options(), error);
     if (!args) {
-        context.err << "mien convert: " << error << '\n';
+        context.report() << error << '\n';
         return kExitUsage;
     }
     const auto output = args->value("--output");
     if (args->positional.size() != 1 || !output) {
-        context.err << "mien convert: give one input FILE and -o OUT.anim\n"
-                    << "Run 'mien help convert' for the options.\n";
+        context.report() << "give one input FILE and -o OUT.anim\n"
+                         << "Run 'mien help convert' for the options.\n";
         return kExitUsage;
     }
     PerformanceFileOptions options;
-    if (!read_performance_options(*args, context.err, "convert", options))
+    if (!read_performance_options(*args, context, options))
         return kExitUsage;
 
     AnimationFile animation;
@@ -64,7 +64,7 @@ int run_convert(VerbContext& context) {
         std::string reason;
         const SourceFilePtr file = read_source_file(input, input_limits::kAnimation, reason);
         if (!file) {
-            context.err << "mien convert: cannot read '" << input << "': " << reason << '\n';
+            context.report() << "cannot read '" << input << "': " << reason << '\n';
             return kExitIo;
         }
         AnimationRead read = read_animation(file);
@@ -82,7 +82,7 @@ int run_convert(VerbContext& context) {
             return kExitInputErrors;
         animation = animation_from_performance(loaded.performance, loaded.lexicon->lexicon);
     }
-    if (!write_output(context, "convert", *output, read_output_options(*args),
+    if (!write_output(context, *output, read_output_options(*args),
                       [&](std::ostream& out) { write_animation(animation, out); }))
         return kExitIo;
     return kExitOk;

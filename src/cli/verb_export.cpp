@@ -86,41 +86,40 @@ int run_export(VerbContext& context) {
     std::string error;
     const auto args = parse_arguments(context.args, options(), error);
     if (!args) {
-        context.err << "mien export: " << error << '\n';
+        context.report() << error << '\n';
         return kExitUsage;
     }
     if (args->positional.size() != 1) {
-        context.err << "mien export: give one script (.mien) or animation (.anim)\n"
-                    << "Run 'mien help export' for the options.\n";
+        context.report() << "give one script (.mien) or animation (.anim)\n"
+                         << "Run 'mien help export' for the options.\n";
         return kExitUsage;
     }
     const std::string& script = args->positional[0];
     int fps = 30;
     if (const auto v = args->value("--fps"); v && !parse_count(*v, 1, 240, fps)) {
-        context.err << "mien export: --fps wants a whole number from 1 to 240, not '" << *v
-                    << "'\n";
+        context.report() << "--fps wants a whole number from 1 to 240, not '" << *v << "'\n";
         return kExitUsage;
     }
     double tolerance = 0;
     const auto tolerance_text = args->value("--tolerance");
     if (tolerance_text && !parse_weight(*tolerance_text, tolerance)) {
-        context.err << "mien export: --tolerance wants a weight from 0 to 0.1 (such as 0.001), "
-                       "not '"
-                    << *tolerance_text << "'\n";
+        context.report() << "--tolerance wants a weight from 0 to 0.1 (such as 0.001), "
+                            "not '"
+                         << *tolerance_text << "'\n";
         return kExitUsage;
     }
     const std::string output =
         args->value("--output")
             .value_or(std::filesystem::path(script).filename().replace_extension(".glb").string());
     if (std::filesystem::path(output).extension() != ".glb") {
-        context.err << "mien export: the output is a glTF binary and its name ends in .glb, not '"
-                    << output << "'\n";
+        context.report() << "the output is a glTF binary and its name ends in .glb, not '" << output
+                         << "'\n";
         return kExitUsage;
     }
     const std::string audio_path = std::filesystem::path(output).replace_extension(".wav").string();
 
     PerformanceFileOptions performance;
-    if (!read_performance_options(*args, context.err, "export", performance))
+    if (!read_performance_options(*args, context, performance))
         return kExitUsage;
 
     HeadsMadeAhead heads(*args, false);  // the head is made while the script is spoken
@@ -132,7 +131,7 @@ int run_export(VerbContext& context) {
         return kExitInputErrors;
 
     int exit_code = kExitOk;
-    const std::optional<ChosenFace> face = choose_face(*args, context, "export", true, exit_code);
+    const std::optional<ChosenFace> face = choose_face(*args, context, true, exit_code);
     if (!face)
         return exit_code;
 
@@ -149,13 +148,13 @@ int run_export(VerbContext& context) {
         const double keys = std::floor(seconds * fps) + 1;
         const double bytes = keys * static_cast<double>(targets.targets.size() + 1) * sizeof(float);
         if (bytes > kLargestAnimationBytes) {
-            context.err << "mien export: " << std::fixed << std::setprecision(2) << seconds
-                        << " s at " << fps << " fps is " << static_cast<long long>(keys)
-                        << " keys of " << targets.targets.size() << " morph targets ("
-                        << megabytes(static_cast<std::size_t>(bytes))
-                        << "), more than a GLB's animation may hold ("
-                        << megabytes(static_cast<std::size_t>(kLargestAnimationBytes))
-                        << "): give a lower --fps\n";
+            context.report() << std::fixed << std::setprecision(2) << seconds << " s at " << fps
+                             << " fps is " << static_cast<long long>(keys) << " keys of "
+                             << targets.targets.size() << " morph targets ("
+                             << megabytes(static_cast<std::size_t>(bytes))
+                             << "), more than a GLB's animation may hold ("
+                             << megabytes(static_cast<std::size_t>(kLargestAnimationBytes))
+                             << "): give a lower --fps\n";
             return kExitInputErrors;
         }
         const PerformanceSampler sampler = file.sampler();
@@ -177,13 +176,13 @@ int run_export(VerbContext& context) {
     scene.provenance.frame_rate = fps;
     std::ostringstream glb;
     if (!write_glb(glb, scene, error)) {
-        context.err << "mien export: " << error << '\n';
+        context.report() << error << '\n';
         return kExitInputErrors;
     }
     const std::string bytes = std::move(glb).str();
     const OutputOptions output_options = read_output_options(*args);
     if (const auto problem = write_file_atomically(output, bytes, output_options)) {
-        context.err << "mien export: cannot write '" << output << "': " << *problem << '\n';
+        context.report() << "cannot write '" << output << "': " << *problem << '\n';
         return kExitIo;
     }
     context.out << "wrote " << output << " (" << megabytes(bytes.size()) << ", " << face->name
@@ -192,13 +191,13 @@ int run_export(VerbContext& context) {
                 << file.performance.duration().count() << " s" << std::defaultfloat
                 << (tolerance_text ? "" : " at " + std::to_string(fps) + " fps") << ")\n";
     if (!face->rig) {
-        context.err << "mien export: note: without a rig the head is written at rest, with no "
-                       "morph targets and no animation\n";
+        context.report() << "note: without a rig the head is written at rest, with no "
+                            "morph targets and no animation\n";
     }
     if (with_audio) {
         const SynthesizedSpeech& speech = file.speech->speech;
         if (!write_wav(audio_path, {speech.sample_rate, speech.samples}, error, output_options)) {
-            context.err << "mien export: cannot write '" << audio_path << "': " << error << '\n';
+            context.report() << "cannot write '" << audio_path << "': " << error << '\n';
             return kExitIo;
         }
         context.out << "wrote " << audio_path << " (the speech, " << std::fixed

@@ -21,7 +21,7 @@ int run_help(VerbContext& context) {
     if (!context.args.empty()) {
         const Verb* verb = find_verb(context.args[0]);
         if (!verb) {
-            context.err << "mien help: unknown command '" << context.args[0] << "'\n";
+            context.report() << "unknown command '" << context.args[0] << "'\n";
             return kExitUsage;
         }
         context.out << verb->usage;

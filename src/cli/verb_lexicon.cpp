@@ -156,7 +156,8 @@ std::optional<int> table_width(const Arguments& args, std::ostream& err) {
         const auto [end, error] =
             std::from_chars(value->data(), value->data() + value->size(), width);
         if (error != std::errc{} || end != value->data() + value->size() || width < 0) {
-            err << "mien lexicon: --width needs a number of columns, got '" << *value << "'\n";
+            report_to(err, "lexicon")
+                << "--width needs a number of columns, got '" << *value << "'\n";
             return std::nullopt;
         }
         return width;
@@ -393,9 +394,11 @@ std::optional<LexiconLoad> load(const std::string& directory, VerbContext& conte
     }
     const int errors = count_severity(loaded.diagnostics, Severity::error);
     if (errors > 0) {
-        context.err << "mien lexicon: " << errors << (errors == 1 ? " error" : " errors") << " in "
-                    << directory << "; entries with errors are left out (run 'mien "
-                    << "lexicon check' for details)\n";
+        // The dictionary's, whichever sub-command loaded it.
+        report_to(context.err, "lexicon")
+            << errors << (errors == 1 ? " error" : " errors") << " in " << directory
+            << "; entries with errors are left out (run 'mien "
+            << "lexicon check' for details)\n";
     }
     return loaded;
 }
@@ -410,7 +413,7 @@ std::string positional_text(const Arguments& args) {
 
 int run_check(const Arguments& args, const std::string& directory, VerbContext& context) {
     if (args.positional.size() > 2) {
-        context.err << "mien lexicon check: one folder at most\n" << kUsage;
+        context.report() << "one folder at most\n" << kUsage;
         return kExitUsage;
     }
     const std::string folder = args.positional.size() == 2 ? args.positional[1] : directory;
@@ -452,22 +455,22 @@ int run_render(const Arguments& args, const std::string& directory, VerbContext&
     int picture_width = 200, picture_height = 200;
     if (const auto size = args.value("--size");
         size && !parse_size(*size, 16, 8192, picture_width, picture_height)) {
-        context.err << "mien lexicon render: --size wants WIDTHxHEIGHT in pixels, 16 to 8192 "
-                       "(such as 200x200), not '"
-                    << *size << "'\n";
+        context.report() << "--size wants WIDTHxHEIGHT in pixels, 16 to 8192 "
+                            "(such as 200x200), not '"
+                         << *size << "'\n";
         return kExitUsage;
     }
 #if !MIEN_HAVE_GRAPHICS
-    context.err << "mien lexicon render: this mien was built without graphics "
-                   "(MIEN_BUILD_PLAYER=OFF), so it cannot render; configure with "
-                   "-DMIEN_BUILD_PLAYER=ON\n";
+    context.report() << "this mien was built without graphics "
+                        "(MIEN_BUILD_PLAYER=OFF), so it cannot render; configure with "
+                        "-DMIEN_BUILD_PLAYER=ON\n";
     (void)directory;
     return kExitUnavailable;
 #else
     // Without --view, each entry from the front (NAME.png) and from three-quarters (NAME-3q.png):
     // some expressions read only from one of them.
     ViewPreset view = ViewPreset::front;
-    if (!read_view_option(args, context, "lexicon render", view))
+    if (!read_view_option(args, context, view))
         return kExitUsage;
     std::vector<ViewPreset> views{view};
     if (!args.has("--view"))
@@ -477,9 +480,9 @@ int run_render(const Arguments& args, const std::string& directory, VerbContext&
         return kExitIo;
     if (!loaded->refused_pictures.empty()) {
         // The path policy: a picture is written inside the dictionary folder or not at all.
-        context.err << format_diagnostics(loaded->refused_pictures, {context.colour, true})
-                    << "mien lexicon render: refused: an entry's PICTURE leads out of the "
-                       "dictionary folder; nothing was written\n";
+        context.err << format_diagnostics(loaded->refused_pictures, {context.colour, true});
+        context.report() << "refused: an entry's PICTURE leads out of the "
+                            "dictionary folder; nothing was written\n";
         return kExitInputErrors;
     }
     const Lexicon& lexicon = loaded->lexicon;
@@ -491,8 +494,7 @@ int run_render(const Arguments& args, const std::string& directory, VerbContext&
     for (std::size_t i = 1; i < args.positional.size(); ++i) {
         const LexiconEntry* entry = lexicon.find(args.positional[i]);
         if (!entry) {
-            context.err << "mien lexicon render: no entry '" << args.positional[i] << "' in "
-                        << directory;
+            context.report() << "no entry '" << args.positional[i] << "' in " << directory;
             const std::string suggestion =
                 did_you_mean(closest_names(args.positional[i], lexicon.names()));
             if (!suggestion.empty())
@@ -507,10 +509,10 @@ int run_render(const Arguments& args, const std::string& directory, VerbContext&
     int code = kExitOk;
     if (args.has("--face") && !out_folder) {
         // The pictures in docs/ are the default head's; another head's go where asked.
-        context.err << "mien lexicon render: with --face, say where the pictures go (--out DIR)\n";
+        context.report() << "with --face, say where the pictures go (--out DIR)\n";
         return kExitUsage;
     }
-    auto stills = HeadStills::create(args, context, "lexicon render", code);
+    auto stills = HeadStills::create(args, context, code);
     if (!stills)
         return code;
     StillOptions options;
@@ -534,23 +536,22 @@ int run_render(const Arguments& args, const std::string& directory, VerbContext&
             context.err << counter << e.name << " -> " << shown_path(path) << '\n' << std::flush;
             if (!out_folder && !e.picture.empty() && !inside_folder(path, directory)) {
                 // Checked when the dictionary was read; a link made since must not move it out.
-                context.err << "mien lexicon render: refused: the picture of '" << e.name
-                            << "' would be written outside the dictionary folder ("
-                            << shown_path(path) << ")\n";
+                context.report() << "refused: the picture of '" << e.name
+                                 << "' would be written outside the dictionary folder ("
+                                 << shown_path(path) << ")\n";
                 return kExitInputErrors;
             }
             std::error_code error;
             fs::create_directories(path.parent_path(), error);
             const Image image = stills->render(frame_from_activations(e.aus), options, camera);
             if (image.empty()) {
-                context.err << "mien lexicon render: the OpenGL driver cannot make a "
-                            << options.width << "x" << options.height
-                            << " picture; try a smaller --size\n";
+                context.report() << "the OpenGL driver cannot make a " << options.width << "x"
+                                 << options.height << " picture; try a smaller --size\n";
                 return kExitUnavailable;
             }
             std::string write_error;
             if (!write_png(image, path.string(), write_error, read_output_options(args))) {
-                context.err << "mien lexicon render: " << write_error << '\n';
+                context.report() << write_error << '\n';
                 return kExitIo;
             }
             // file_size gives (uintmax_t)-1 on an error: a picture that cannot be sized adds 0.
@@ -573,7 +574,7 @@ int run_lexicon(VerbContext& context) {
     std::string error;
     const auto args = parse_arguments(context.args, kOptions, error);
     if (!args) {
-        context.err << "mien lexicon: " << error << '\n';
+        context.report() << error << '\n';
         return kExitUsage;
     }
     static const std::vector<std::string> kCommands{"list", "show", "search", "check", "render"};
@@ -583,13 +584,14 @@ int run_lexicon(VerbContext& context) {
     }
     const std::string& command = args->positional[0];
     if (std::find(kCommands.begin(), kCommands.end(), command) == kCommands.end()) {
-        context.err << "mien lexicon: unknown sub-command '" << command << "'";
+        context.report() << "unknown sub-command '" << command << "'";
         const std::string suggestion = did_you_mean(closest_names(command, kCommands));
         if (!suggestion.empty())
             context.err << "; " << suggestion;
         context.err << "\n" << kUsage;
         return kExitUsage;
     }
+    context.verb = "lexicon " + command;  // the sub-command's messages say which it is
     const std::string directory = args->value("--lexicon").value_or(default_lexicon_directory());
     if (command == "check")
         return run_check(*args, directory, context);
@@ -598,13 +600,11 @@ int run_lexicon(VerbContext& context) {
 
     const std::string query = positional_text(*args);
     if (command == "list" && !query.empty()) {
-        context.err << "mien lexicon list: unexpected argument '" << args->positional[1] << "'\n";
+        context.report() << "unexpected argument '" << args->positional[1] << "'\n";
         return kExitUsage;
     }
     if (command != "list" && query.empty()) {
-        context.err << "mien lexicon " << command << ": missing "
-                    << (command == "show" ? "NAME" : "TEXT") << '\n'
-                    << kUsage;
+        context.report() << "missing " << (command == "show" ? "NAME" : "TEXT") << '\n' << kUsage;
         return kExitUsage;
     }
     const auto width = table_width(*args, context.err);
@@ -626,7 +626,7 @@ int run_lexicon(VerbContext& context) {
     if (command == "show") {
         const LexiconEntry* entry = lexicon.find(query);
         if (!entry) {
-            context.err << "mien lexicon show: no entry '" << query << "' in " << directory;
+            context.report() << "no entry '" << query << "' in " << directory;
             const std::string suggestion = did_you_mean(closest_names(query, lexicon.names()));
             if (!suggestion.empty())
                 context.err << "; " << suggestion;

@@ -45,11 +45,11 @@ int run_play(VerbContext& context) {
     std::string error;
     const auto args = parse_arguments(context.args, options(), error);
     if (!args) {
-        context.err << "mien play: " << error << '\n';
+        context.report() << error << '\n';
         return kExitUsage;
     }
     if (args->positional.size() != 1) {
-        context.err << "mien play: give one script to play\n" << usage();
+        context.report() << "give one script to play\n" << usage();
         return kExitUsage;
     }
 #if MIEN_HAVE_PLAYER
@@ -58,8 +58,7 @@ int run_play(VerbContext& context) {
     if (auto size = args->value("--size");
         size &&
         (!parse_size(*size, 240, 8192, player.width, player.height) || player.width < 320)) {
-        context.err
-            << "mien play: --size wants WIDTHxHEIGHT of at least 320x240, such as 1280x720\n";
+        context.report() << "--size wants WIDTHxHEIGHT of at least 320x240, such as 1280x720\n";
         return kExitUsage;
     }
     player.screenshot_path = args->value("--screenshot");
@@ -68,33 +67,32 @@ int run_play(VerbContext& context) {
     player.screenshot_after_change = args->has("--after-change");
     player.reload_stats = args->has("--stats");
     if (player.screenshot_after_change && !player.screenshot_path) {
-        context.err << "mien play: --after-change goes with --screenshot\n";
+        context.report() << "--after-change goes with --screenshot\n";
         return kExitUsage;
     }
     if (auto at = args->value("--at")) {
         if (!parse_time(*at, player.screenshot_at)) {
-            context.err << "mien play: --at wants a time such as 2.5s or 2500ms, not '" << *at
-                        << "'\n";
+            context.report() << "--at wants a time such as 2.5s or 2500ms, not '" << *at << "'\n";
             return kExitUsage;
         }
         if (!player.screenshot_path) {
-            context.err << "mien play: --at goes with --screenshot\n";
+            context.report() << "--at goes with --screenshot\n";
             return kExitUsage;
         }
     }
     if (auto frames = args->value("--frames")) {
         int count = 0;
         if (!parse_count(*frames, 1, 1'000'000'000, count)) {
-            context.err << "mien play: --frames wants a positive number\n";
+            context.report() << "--frames wants a positive number\n";
             return kExitUsage;
         }
         player.frame_limit = count;
     }
-    if (!read_performance_options(*args, context.err, "play", player.performance))
+    if (!read_performance_options(*args, context, player.performance))
         return kExitUsage;
     if (args->has("--face")) {
         int exit_code = kExitOk;
-        std::optional<ChosenFace> face = choose_face(*args, context, "play", true, exit_code);
+        std::optional<ChosenFace> face = choose_face(*args, context, true, exit_code);
         if (!face)
             return exit_code;
         player.face = std::make_shared<const FaceModel>(std::move(face->model));
@@ -103,7 +101,7 @@ int run_play(VerbContext& context) {
     }
     return run_player(player, context.out, context.err);
 #else
-    context.err << "mien play: this mien was built without the player (MIEN_BUILD_PLAYER=OFF)\n";
+    context.report() << "this mien was built without the player (MIEN_BUILD_PLAYER=OFF)\n";
     return kExitUnavailable;
 #endif
 }

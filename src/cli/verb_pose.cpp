@@ -78,7 +78,7 @@ bool frame_for(const std::string& text, VerbContext& context, AuFrame& frame,
     const LexiconEntry* entry = load.lexicon.find(text);
     if (!entry) {
         context.err << format_diagnostics(load.diagnostics, {context.colour, true});
-        context.err << "mien pose: '" << text << "' is neither a FACS code nor a dictionary entry";
+        context.report() << "'" << text << "' is neither a FACS code nor a dictionary entry";
         const std::string suggestion = did_you_mean(closest_names(text, load.lexicon.names()));
         if (!suggestion.empty())
             context.err << "; " << suggestion;
@@ -96,12 +96,11 @@ int run_pose(VerbContext& context) {
     std::string error;
     const auto args = parse_arguments(context.args, options(), error);
     if (!args) {
-        context.err << "mien pose: " << error << '\n';
+        context.report() << error << '\n';
         return kExitUsage;
     }
     if (args->positional.empty()) {
-        context.err << "mien pose: give a FACS code or a dictionary name (or 'neutral')\n"
-                    << usage();
+        context.report() << "give a FACS code or a dictionary name (or 'neutral')\n" << usage();
         return kExitUsage;
     }
     std::string text;
@@ -112,23 +111,22 @@ int run_pose(VerbContext& context) {
     int width = 800, height = 800, samples = 4, supersample = 2;
     if (const auto size = args->value("--size");
         size && !parse_size(*size, 16, 8192, width, height)) {
-        context.err << "mien pose: --size wants WIDTHxHEIGHT in pixels, 16 to 8192 (such as "
-                       "800x800), not '"
-                    << *size << "'\n";
+        context.report() << "--size wants WIDTHxHEIGHT in pixels, 16 to 8192 (such as "
+                            "800x800), not '"
+                         << *size << "'\n";
         return kExitUsage;
     }
     if (const auto s = args->value("--samples"); s && !parse_count(*s, 1, 64, samples)) {
-        context.err << "mien pose: --samples wants a whole number from 1 to 64, not '" << *s
-                    << "'\n";
+        context.report() << "--samples wants a whole number from 1 to 64, not '" << *s << "'\n";
         return kExitUsage;
     }
     if (const auto s = args->value("--supersample"); s && !parse_count(*s, 1, 4, supersample)) {
-        context.err << "mien pose: --supersample wants 1, 2, 3 or 4, not '" << *s << "'\n";
+        context.report() << "--supersample wants 1, 2, 3 or 4, not '" << *s << "'\n";
         return kExitUsage;
     }
 #if MIEN_HAVE_GRAPHICS
     ViewPreset view = ViewPreset::front;
-    if (!read_view_option(*args, context, "pose", view))
+    if (!read_view_option(*args, context, view))
         return kExitUsage;
 #endif
 
@@ -137,14 +135,14 @@ int run_pose(VerbContext& context) {
     if (!frame_for(text, context, frame, description))
         return kExitInputErrors;
 #if !MIEN_HAVE_GRAPHICS
-    context.err << "mien pose: this mien was built without graphics (MIEN_BUILD_PLAYER=OFF), so "
-                   "it cannot render; configure with -DMIEN_BUILD_PLAYER=ON\n";
+    context.report() << "this mien was built without graphics (MIEN_BUILD_PLAYER=OFF), so "
+                        "it cannot render; configure with -DMIEN_BUILD_PLAYER=ON\n";
     return kExitUnavailable;
 #else
 
     int exit_code = kExitOk;
     const std::optional<ChosenFace> face =
-        choose_face(*args, context, "pose", !frame.is_neutral(), exit_code);
+        choose_face(*args, context, !frame.is_neutral(), exit_code);
     if (!face)
         return exit_code;
     const FaceModel* model = &face->model;
@@ -169,12 +167,13 @@ int run_pose(VerbContext& context) {
     still.supersample = supersample;
     const Image image = renderer->render(still);
     if (image.empty()) {
-        context.err << "mien pose: the OpenGL driver cannot make a " << width * supersample << "x"
-                    << height * supersample << " picture; try a smaller --size or --supersample\n";
+        context.report() << "the OpenGL driver cannot make a " << width * supersample << "x"
+                         << height * supersample
+                         << " picture; try a smaller --size or --supersample\n";
         return kExitUnavailable;
     }
     if (!write_png(image, output, error, read_output_options(*args))) {
-        context.err << "mien pose: " << error << '\n';
+        context.report() << error << '\n';
         return kExitIo;
     }
     context.out << "wrote " << output << " (" << width << "x" << height << ", "

@@ -119,23 +119,23 @@ struct RenderRequest {
 };
 
 // Reads the command line into a request; a message and false when it is not one.
-bool read_request(const Arguments& args, RenderRequest& request, std::ostream& err) {
+bool read_request(const Arguments& args, RenderRequest& request, VerbContext& context) {
     request.script = args.positional[0];
     request.output = args.value("--output")
                          .value_or(std::filesystem::path(request.script).stem().string() + ".mp4");
     if (const auto size = args.value("--size")) {
         if (!parse_size(*size, 16, 8192, request.width, request.height) || request.width % 2 != 0 ||
             request.height % 2 != 0) {
-            err << "mien render: --size wants WIDTHxHEIGHT in even pixels, 16 to 8192 (such as "
-                   "1280x720), not '"
-                << *size << "'\n";
+            context.report() << "--size wants WIDTHxHEIGHT in even pixels, 16 to 8192 (such as "
+                                "1280x720), not '"
+                             << *size << "'\n";
             return false;
         }
     }
     if (const auto fps = args.value("--fps")) {
         int whole = 0;
         if (!parse_count(*fps, 1, 240, whole)) {
-            err << "mien render: --fps wants a whole number from 1 to 240, not '" << *fps << "'\n";
+            context.report() << "--fps wants a whole number from 1 to 240, not '" << *fps << "'\n";
             return false;
         }
         request.fps = whole;
@@ -144,24 +144,24 @@ bool read_request(const Arguments& args, RenderRequest& request, std::ostream& e
         if (const auto text = args.value(name)) {
             double seconds = 0.0;
             if (!parse_time(*text, seconds)) {
-                err << "mien render: " << name << " wants a time such as 2.5s, 2500ms or 1:02.5, "
-                    << "not '" << *text << "'\n";
+                context.report() << name << " wants a time such as 2.5s, 2500ms or 1:02.5, "
+                                 << "not '" << *text << "'\n";
                 return false;
             }
             (std::string_view(name) == "--from" ? request.from : request.to) = seconds;
         }
     }
     if (request.from && request.to && *request.to <= *request.from) {
-        err << "mien render: --to (" << *request.to << " s) must come after --from ("
-            << *request.from << " s)\n";
+        context.report() << "--to (" << *request.to << " s) must come after --from ("
+                         << *request.from << " s)\n";
         return false;
     }
     if (const auto s = args.value("--samples"); s && !parse_count(*s, 1, 64, request.samples)) {
-        err << "mien render: --samples wants a whole number from 1 to 64, not '" << *s << "'\n";
+        context.report() << "--samples wants a whole number from 1 to 64, not '" << *s << "'\n";
         return false;
     }
     if (const auto q = args.value("--quality"); q && !parse_count(*q, 0, 51, request.quality)) {
-        err << "mien render: --quality wants a whole number from 0 to 51, not '" << *q << "'\n";
+        context.report() << "--quality wants a whole number from 0 to 51, not '" << *q << "'\n";
         return false;
     }
     if (const auto preset = args.value("--preset")) {
@@ -169,9 +169,10 @@ bool read_request(const Arguments& args, RenderRequest& request, std::ostream& e
             "ultrafast", "superfast", "veryfast", "faster",   "fast",
             "medium",    "slow",      "slower",   "veryslow", "placebo"};
         if (std::find(presets.begin(), presets.end(), *preset) == presets.end()) {
-            err << "mien render: unknown --preset '" << *preset << "'";
+            context.report() << "unknown --preset '" << *preset << "'";
             const std::string suggestion = did_you_mean(closest_names(*preset, presets));
-            err << (suggestion.empty() ? "" : "; ") << suggestion
+            context.err
+                << (suggestion.empty() ? "" : "; ") << suggestion
                 << "\nThe presets are libx264's: ultrafast superfast veryfast faster fast medium "
                    "slow slower veryslow\n";
             return false;
@@ -183,7 +184,7 @@ bool read_request(const Arguments& args, RenderRequest& request, std::ostream& e
     request.best = args.has("--best");
     request.output_options.no_clobber = args.has("--no-clobber");
     request.wrinkles = !args.has("--no-wrinkles");
-    if (!read_performance_options(args, err, "render", request.performance))
+    if (!read_performance_options(args, context, request.performance))
         return false;
     if (!is_image_pattern(request.output)) {
         std::string extension = std::filesystem::path(request.output).extension().string();
@@ -191,15 +192,16 @@ bool read_request(const Arguments& args, RenderRequest& request, std::ostream& e
             c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
         if (extension != ".mp4" && extension != ".mov" && extension != ".mkv" &&
             extension != ".webm") {
-            err << "mien render: '" << request.output
+            context.report()
+                << "'" << request.output
                 << "' is not a video name mien writes: end it in .mp4, .mov, .mkv or .webm, or "
                    "give a frame pattern such as frames/%05d.png\n";
             return false;
         }
     }
     if (is_image_pattern(request.output) && frame_name(request.output, 0).empty()) {
-        err << "mien render: '" << request.output
-            << "' is not a frame pattern: use one %d, such as frames/%05d.png\n";
+        context.report() << "'" << request.output
+                         << "' is not a frame pattern: use one %d, such as frames/%05d.png\n";
         return false;
     }
     return true;
@@ -325,15 +327,15 @@ int render_performance(const RenderRequest& request, const Arguments& args, View
     const double from = request.from.value_or(0.0);
     const double to = request.to.value_or(duration);
     if (from >= duration && duration > 0.0) {
-        context.err << "mien render: --from " << from << " s is past the performance's end ("
-                    << duration << " s)\n";
+        context.report() << "--from " << from << " s is past the performance's end (" << duration
+                         << " s)\n";
         return kExitUsage;
     }
     const int frame_count = std::max(1, static_cast<int>(std::lround((to - from) * request.fps)));
     const double video_seconds = frame_count / request.fps;
 
     int exit_code = kExitOk;
-    std::optional<ChosenFace> face = choose_face(args, context, "render", true, exit_code);
+    std::optional<ChosenFace> face = choose_face(args, context, true, exit_code);
     if (!face)
         return exit_code;
     Pose pose;
@@ -372,8 +374,8 @@ int render_performance(const RenderRequest& request, const Arguments& args, View
         std::error_code made;
         std::filesystem::create_directories(folder, made);
         if (made) {
-            context.err << "mien render: cannot make the folder '" << folder.string()
-                        << "': " << made.message() << '\n';
+            context.report() << "cannot make the folder '" << folder.string()
+                             << "': " << made.message() << '\n';
             return kExitIo;
         }
     }
@@ -382,7 +384,7 @@ int render_performance(const RenderRequest& request, const Arguments& args, View
                             file.speech->speech.length().count() > from;
     TemporaryAudio audio;
     if (with_audio && !audio.write(file.speech->speech, error)) {
-        context.err << "mien render: " << error << '\n';
+        context.report() << error << '\n';
         return kExitIo;
     }
 
@@ -406,7 +408,7 @@ int render_performance(const RenderRequest& request, const Arguments& args, View
         }
         encoder = VideoEncoder::open(video, error);
         if (!encoder) {
-            context.err << "mien render: " << error << '\n';
+            context.report() << error << '\n';
             return find_program(video.ffmpeg) ? kExitIo : kExitUnavailable;
         }
     }
@@ -465,15 +467,15 @@ int render_performance(const RenderRequest& request, const Arguments& args, View
         delivery = deliver(std::move(last));
     }
     if (delivery == Delivery::no_picture) {
-        context.err << "mien render: the OpenGL driver cannot make a " << request.width << "x"
-                    << request.height << " picture; try a smaller --size\n";
+        context.report() << "the OpenGL driver cannot make a " << request.width << "x"
+                         << request.height << " picture; try a smaller --size\n";
         return kExitUnavailable;
     }
     rendered = delivered;
     const bool stopped_early = rendered < frame_count;
     if (images ? !sequence->wait(error) : !encoder->finish(error)) {
         progress.clear();
-        context.err << "mien render: " << error << '\n';
+        context.report() << error << '\n';
         return kExitIo;
     }
     progress.clear();
@@ -496,24 +498,24 @@ int run_render(VerbContext& context) {
     std::string error;
     const auto args = parse_arguments(context.args, options(), error);
     if (!args) {
-        context.err << "mien render: " << error << '\n';
+        context.report() << error << '\n';
         return kExitUsage;
     }
     if (args->positional.size() != 1) {
-        context.err << "mien render: give one script to render\n" << usage();
+        context.report() << "give one script to render\n" << usage();
         return kExitUsage;
     }
     RenderRequest request;
-    if (!read_request(*args, request, context.err))
+    if (!read_request(*args, request, context))
         return kExitUsage;
 #if MIEN_HAVE_GRAPHICS
     ViewPreset view = ViewPreset::front;
-    if (!read_view_option(*args, context, "render", view))
+    if (!read_view_option(*args, context, view))
         return kExitUsage;
     return render_performance(request, *args, view, context);
 #else
-    context.err << "mien render: this mien was built without graphics (MIEN_BUILD_PLAYER=OFF), "
-                   "so it cannot render; configure with -DMIEN_BUILD_PLAYER=ON\n";
+    context.report() << "this mien was built without graphics (MIEN_BUILD_PLAYER=OFF), "
+                        "so it cannot render; configure with -DMIEN_BUILD_PLAYER=ON\n";
     return kExitUnavailable;
 #endif
 }

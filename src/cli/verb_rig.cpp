@@ -108,8 +108,7 @@ std::optional<SourceHead> source_head(const std::string& path, VerbContext& cont
         landmarks_for_face(*import.model, path, import.report.metres_per_unit, std::nullopt);
     context.err << format_diagnostics(found.diagnostics, {context.colour, true});
     if (!found.landmarks) {
-        context.err << "mien rig fit: no landmarks for '" << path
-                    << "', so its shapes cannot be carried\n";
+        context.report() << "no landmarks for '" << path << "', so its shapes cannot be carried\n";
         return std::nullopt;
     }
     SourceHead head{std::move(*import.model), {}, import.report.metres_per_unit};
@@ -151,24 +150,22 @@ Image beside(const Image& a, const Image& b) {
 #endif
 
 int run_fit(VerbContext& context, const Arguments& args) {
-    const std::string prefix = "mien rig fit: ";
     const int given = static_cast<int>(args.value("--shapes").has_value()) +
                       static_cast<int>(args.value("--markers").has_value()) +
                       static_cast<int>(args.value("--target-rig").has_value());
     if (given != 1) {
-        context.err << prefix
-                    << "give one target: --shapes DIR --mapping FILE, --markers FILE "
-                       "or --target-rig FILE\n";
+        context.report() << "give one target: --shapes DIR --mapping FILE, --markers FILE "
+                            "or --target-rig FILE\n";
         return kExitUsage;
     }
     if (args.value("--shapes") && !args.value("--mapping")) {
-        context.err << prefix << "--shapes needs --mapping FILE (presets: assets/mappings/)\n";
+        context.report() << "--shapes needs --mapping FILE (presets: assets/mappings/)\n";
         return kExitUsage;
     }
     std::vector<int> only;
     if (const auto list = args.value("--aus"); list && !parse_au_list(*list, only)) {
-        context.err << prefix << "--aus wants AU numbers separated by commas (12,6,4), not '"
-                    << *list << "'\n";
+        context.report() << "--aus wants AU numbers separated by commas (12,6,4), not '" << *list
+                         << "'\n";
         return kExitUsage;
     }
     auto wanted = [&](int au) {
@@ -192,12 +189,12 @@ int run_fit(VerbContext& context, const Arguments& args) {
         return kExitInputErrors;
 
     int exit_code = kExitOk;
-    std::optional<ChosenFace> face = choose_face(args, context, "rig fit", true, exit_code);
+    std::optional<ChosenFace> face = choose_face(args, context, true, exit_code);
     if (!face)
         return exit_code;
     if (!face->rig) {
-        context.err << prefix << "'" << face->name << "' has no landmarks; give them with "
-                    << "--landmarks FILE\n";
+        context.report() << "'" << face->name << "' has no landmarks; give them with "
+                         << "--landmarks FILE\n";
         return kExitInputErrors;
     }
     const FaceRig rig = FaceRig::build(face->model, face->rig->landmarks, start.data);
@@ -212,9 +209,8 @@ int run_fit(VerbContext& context, const Arguments& args) {
         const std::string shapes_face =
             args.value("--shapes-face").value_or(args.value("--face").value_or(std::string()));
         if (shapes_face.empty()) {
-            context.err << prefix
-                        << "whose shapes are these? give --shapes-face FILE (the "
-                           "neutral mesh the shapes displace)\n";
+            context.report() << "whose shapes are these? give --shapes-face FILE (the "
+                                "neutral mesh the shapes displace)\n";
             return kExitUsage;
         }
         const bool same_head = shapes_face == args.value("--face").value_or(std::string());
@@ -274,7 +270,7 @@ int run_fit(VerbContext& context, const Arguments& args) {
     fit_options.fit_gradient = !args.has("--no-gradient");
     if (const auto k = args.value("--robust")) {
         if (!finite_float(*k, fit_options.robust_scale) || !(fit_options.robust_scale >= 0.0f)) {
-            context.err << prefix << "--robust wants a number, 0 or more, not '" << *k << "'\n";
+            context.report() << "--robust wants a number, 0 or more, not '" << *k << "'\n";
             return kExitUsage;
         }
     }
@@ -318,7 +314,7 @@ int run_fit(VerbContext& context, const Arguments& args) {
         if (const auto failure = write_file_atomically(
                 *out_path, replace_au_statements(start_text, start.data, fitted, fitted_aus),
                 read_output_options(args))) {
-            context.err << prefix << "cannot write '" << *out_path << "': " << *failure << "\n";
+            context.report() << "cannot write '" << *out_path << "': " << *failure << "\n";
             return kExitIo;
         }
         context.out << "wrote " << *out_path << "\n";
@@ -332,13 +328,12 @@ int run_fit(VerbContext& context, const Arguments& args) {
             std::vector<Diagnostic> diagnostics;
             auto renderer = HeadlessRenderer::create(diagnostics);
             if (!renderer) {
-                context.err << prefix
-                            << "no offscreen OpenGL context: the report has no "
-                               "pictures\n";
+                context.report() << "no offscreen OpenGL context: the report has no "
+                                    "pictures\n";
             } else if (std::error_code made;
                        !std::filesystem::create_directories(pictures_dir, made) && made) {
-                context.err << prefix << "cannot make '" << pictures_dir << "': " << made.message()
-                            << "; the report has no pictures\n";
+                context.report() << "cannot make '" << pictures_dir << "': " << made.message()
+                                 << "; the report has no pictures\n";
             } else {
                 renderer->set_model(face->model);
                 const FaceRig fitted_rig =
@@ -394,7 +389,7 @@ int run_fit(VerbContext& context, const Arguments& args) {
         write_fit_report(report_text, "Rig fit: " + face->name, rows);
         if (const auto failure = write_file_atomically(*report_path, std::move(report_text).str(),
                                                        read_output_options(args))) {
-            context.err << prefix << "cannot write '" << *report_path << "': " << *failure << "\n";
+            context.report() << "cannot write '" << *report_path << "': " << *failure << "\n";
             return kExitIo;
         }
         context.out << "wrote " << *report_path << "\n";
@@ -404,14 +399,15 @@ int run_fit(VerbContext& context, const Arguments& args) {
 
 int run_rig(VerbContext& context) {
     if (context.args.empty() || context.args[0] != "fit") {
-        context.err << "mien rig: the one subcommand is 'fit'\n" << kUsage;
+        context.report() << "the one subcommand is 'fit'\n" << kUsage;
         return kExitUsage;
     }
+    context.verb = "rig fit";
     std::string error;
     const std::vector<std::string> rest(context.args.begin() + 1, context.args.end());
     const auto args = parse_arguments(rest, options(), error);
     if (!args) {
-        context.err << "mien rig fit: " << error << '\n';
+        context.report() << error << '\n';
         return kExitUsage;
     }
     return run_fit(context, *args);

@@ -47,19 +47,19 @@ int run_speak(VerbContext& context) {
     std::string error;
     const auto args = parse_arguments(context.args, options(), error);
     if (!args) {
-        context.err << "mien speak: " << error << '\n';
+        context.report() << error << '\n';
         return kExitUsage;
     }
     // A wrong command line is said first, whether or not espeak-ng could speak.
     PerformanceFileOptions performance;
-    if (!read_performance_options(*args, context.err, "speak", performance))
+    if (!read_performance_options(*args, context, performance))
         return kExitUsage;
     if (!performance.speech) {
-        context.err << "mien speak: --no-speech leaves nothing to speak\n";
+        context.report() << "--no-speech leaves nothing to speak\n";
         return kExitUsage;
     }
     if (!EspeakSynthesizer::available()) {
-        context.err << "mien speak: espeak-ng has no voice data (install espeak-ng-data)\n";
+        context.report() << "espeak-ng has no voice data (install espeak-ng-data)\n";
         return kExitUnavailable;
     }
     if (args->has("--voices")) {
@@ -73,7 +73,7 @@ int run_speak(VerbContext& context) {
         return kExitOk;
     }
     if (args->positional.size() != 1) {
-        context.err << "mien speak: give one script\n" << usage();
+        context.report() << "give one script\n" << usage();
         return kExitUsage;
     }
     const PerformanceFile file = load_performance_file(args->positional[0], performance);
@@ -83,19 +83,19 @@ int run_speak(VerbContext& context) {
     if (!file.ok())
         return kExitInputErrors;
     if (!file.speech) {
-        context.err << "mien speak: '" << args->positional[0] << "' has nothing to speak\n";
+        context.report() << "'" << args->positional[0] << "' has nothing to speak\n";
         return kExitInputErrors;
     }
     const std::string output = args->value("--output").value_or("speech.wav");
     const SynthesizedSpeech& speech = file.speech->speech;
     if (speech.samples.empty()) {
-        context.err << "mien speak: '" << args->positional[0]
-                    << "' has no audio: its @timing times it, but no @audio gives the sound\n";
+        context.report() << "'" << args->positional[0]
+                         << "' has no audio: its @timing times it, but no @audio gives the sound\n";
         return kExitInputErrors;
     }
     if (!write_wav(output, {speech.sample_rate, speech.samples}, error,
                    read_output_options(*args))) {
-        context.err << "mien speak: " << error << '\n';
+        context.report() << error << '\n';
         return kExitIo;
     }
     for (const TimedWord& word : file.speech->timeline.words) {

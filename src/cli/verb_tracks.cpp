@@ -48,22 +48,22 @@ int run_tracks(VerbContext& context) {
     std::string error;
     const auto args = parse_arguments(context.args, options(), error);
     if (!args) {
-        context.err << "mien tracks: " << error << '\n';
+        context.report() << error << '\n';
         return kExitUsage;
     }
     if (args->positional.size() != 1) {
-        context.err << "mien tracks: give one script (.mien) or animation (.anim)\n"
-                    << "Run 'mien help tracks' for the options.\n";
+        context.report() << "give one script (.mien) or animation (.anim)\n"
+                         << "Run 'mien help tracks' for the options.\n";
         return kExitUsage;
     }
     double fps = 60;
     if (const auto v = args->value("--fps"); v && (!parse_positive(*v, fps) || fps > 1000)) {
-        context.err << "mien tracks: --fps takes a number of frames per second (1..1000), not '"
-                    << *v << "'\n";
+        context.report() << "--fps takes a number of frames per second (1..1000), not '" << *v
+                         << "'\n";
         return kExitUsage;
     }
     PerformanceFileOptions options;
-    if (!read_performance_options(*args, context.err, "tracks", options))
+    if (!read_performance_options(*args, context, options))
         return kExitUsage;
 
     const PerformanceFile loaded = load_performance_file(args->positional[0], options);
@@ -85,11 +85,11 @@ int run_tracks(VerbContext& context) {
     const PerformanceSampler sampler = loaded.sampler();  // with the speech channel, if spoken
     const std::vector<AuFrame> frames = sample_frames(sampler, loaded.performance.duration(), fps);
     const OutputOptions output = read_output_options(*args);
-    if (csv && !write_output(context, "tracks", *csv, output,
+    if (csv && !write_output(context, *csv, output,
                              [&](std::ostream& out) { write_openface_csv(out, frames, fps); })) {
         return kExitIo;
     }
-    if (plot && !write_output(context, "tracks", *plot, output, [&](std::ostream& out) {
+    if (plot && !write_output(context, *plot, output, [&](std::ostream& out) {
             write_tracks_svg(out, loaded.performance, frames, fps);
         })) {
         return kExitIo;

@@ -8,6 +8,10 @@
 
 namespace mien::cli {
 
+std::ostream& report_to(std::ostream& err, std::string_view verb) {
+    return err << "mien " << verb << ": ";
+}
+
 std::span<const Verb> verbs() {
     // The order is the order of `mien help`.
     static const std::vector<Verb> all = {
@@ -30,7 +34,7 @@ int run_mien(std::span<const std::string> args, std::ostream& out, std::ostream&
              bool terminal) {
     forget_inputs();  // a run's outputs may not replace its own inputs: a new run, new inputs
     if (args.empty()) {
-        VerbContext context{{}, out, err, colour, terminal};
+        VerbContext context{{}, out, err, colour, terminal, "help"};
         help_verb().run(context);
         return kExitUsage;
     }
@@ -51,7 +55,8 @@ int run_mien(std::span<const std::string> args, std::ostream& out, std::ostream&
         err << "\nRun 'mien help' for the list of commands.\n";
         return kExitUsage;
     }
-    VerbContext context{{args.begin() + 1, args.end()}, out, err, colour, terminal};
+    VerbContext context{{args.begin() + 1, args.end()}, out, err, colour, terminal,
+                        std::string(verb->name)};
     for (const std::string& arg : context.args) {
         if (arg == "--help" || arg == "-h") {
             out << verb->usage;

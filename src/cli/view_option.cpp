@@ -8,15 +8,14 @@
 namespace mien::cli {
 
 #if MIEN_HAVE_GRAPHICS
-bool read_view_option(const Arguments& args, VerbContext& context, std::string_view verb,
-                      ViewPreset& view) {
+bool read_view_option(const Arguments& args, VerbContext& context, ViewPreset& view) {
     view = ViewPreset::front;
     const auto name = args.value("--view");
     if (!name)
         return true;
     const auto parsed = parse_view_preset(*name);
     if (!parsed) {
-        context.err << "mien " << verb << ": unknown view '" << *name << "'";
+        context.report() << "unknown view '" << *name << "'";
         const std::string suggestion = did_you_mean(closest_names(*name, view_preset_names()));
         if (!suggestion.empty())
             context.err << "; " << suggestion;

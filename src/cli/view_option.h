@@ -12,10 +12,9 @@
 namespace mien::cli {
 
 #if MIEN_HAVE_GRAPHICS
-// Reads `--view` (front when absent) into `view`. False, with "mien VERB: unknown view ..." and a
+// Reads `--view` (front when absent) into `view`. False, with "unknown view ..." reported and a
 // suggestion on context.err, when it names no view.
-bool read_view_option(const Arguments& args, VerbContext& context, std::string_view verb,
-                      ViewPreset& view);
+bool read_view_option(const Arguments& args, VerbContext& context, ViewPreset& view);
 #endif
 
 }  // namespace mien::cli
