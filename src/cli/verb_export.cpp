@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <memory>
@@ -12,7 +13,9 @@
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/face_choice.h"
+#include "cli/option_table.h"
 #include "cli/output_option.h"
+#include "cli/performance_options.h"
 #include "cli/verb_list.h"
 #include "export/au_morph_targets.h"
 #include "export/glb_file.h"
@@ -24,45 +27,30 @@
 namespace mien::cli {
 namespace {
 
-constexpr std::string_view kUsage =
-    "usage: mien export SCRIPT [-o OUT.glb] [--fps N] [--tolerance W] [--no-audio]\n"
-    "                   [--lexicon DIR] [--rules FILE] [--idle on|off] [--seed N] [--rate WPM]\n"
-    "                   [--no-speech] [--face FILE] [--landmarks FILE] [--save-landmarks FILE]\n"
-    "                   [--allow-path DIR]... [--no-clobber]\n\n"
-    "Writes the performance of SCRIPT (a .mien script or a .anim animation) as a glTF 2.0\n"
-    "binary for Blender, three.js, Unity or Unreal: the head as meshes with materials, one\n"
-    "morph target per action unit and side (AU12_L, AU12_R; AU12 for what the larger side\n"
-    "drives), and an animation of their weights. The speech goes beside it as a WAVE file of the\n"
-    "same name (OUT.wav): glTF has no sound. docs/export.md says what the file holds.\n\n"
-    "  -o, --output FILE   the GLB to write (default: the script's name with .glb)\n"
-    "  --fps N             keys per second of the animation, 1 to 240 (default 30)\n"
-    "  --tolerance W       leave out the keys that linear interpolation between the others\n"
-    "                      gives back within W (a weight, 0 to 0.1; such as 0.001): keys where\n"
-    "                      the face changes, not at every frame\n"
-    "  --no-audio          write no WAVE file\n"
-    "  --lexicon DIR       the dictionary to use (default: the script's @lexicon, else mien's)\n"
-    "  --rules FILE        the blend rules (default: lexicon/rules/blend.rules)\n"
-    "  --idle on|off       idle life (blinks, drift) regardless of the script's @idle\n"
-    "  --seed N            seed of idle life (default 1)\n"
-    "  --rate WPM          speaking rate regardless of the script's @rate\n"
-    "  --no-speech         time by the rate model; no voice, no lip sync\n"
-    "  --allow-path DIR    let the script read under DIR too (repeatable; by default only under\n"
-    "                      its own folder, its dictionary and mien's data)\n"
-    "  --no-clobber        refuse to replace an existing OUT.glb or OUT.wav\n"
-    "%FACE%\n";
+const VerbOptions& verb_options() {
+    static const VerbOptions verb{
+        "export",
+        "SCRIPT",
+        option_names({"--output", "--fps", "--tolerance", "--no-audio"},
+                     {OptionGroup::performance, OptionGroup::face, OptionGroup::output}),
+        "Writes the performance of SCRIPT (a .mien script or a .anim animation) as a glTF 2.0\n"
+        "binary for Blender, three.js, Unity or Unreal: the head as meshes with materials, one\n"
+        "morph target per action unit and side (AU12_L, AU12_R; AU12 for what the larger side\n"
+        "drives), and an animation of their weights. The speech goes beside it as a WAVE file of "
+        "the\n"
+        "same name (OUT.wav): glTF has no sound. docs/export.md says what the file holds.\n",
+        "--no-clobber refuses to replace an existing OUT or OUT.wav.\n",
+    };
+    return verb;
+}
 
 std::string_view usage() {
-    static const std::string text = with_face_options(kUsage);
+    static const std::string text = verb_help(verb_options());
     return text;
 }
 
 const std::vector<OptionSpec>& options() {
-    static const std::vector<OptionSpec> specs = {
-        {"--output", true, "-o"},   {"--fps", true},   {"--tolerance", true}, {"--no-audio"},
-        {"--lexicon", true},        {"--rules", true}, {"--idle", true},      {"--seed", true},
-        {"--rate", true},           {"--no-speech"},   {"--face", true},      {"--landmarks", true},
-        {"--save-landmarks", true}, kAllowPathOption,  kNoClobberOption,
-    };
+    static const std::vector<OptionSpec> specs = option_specs(verb_options());
     return specs;
 }
 
@@ -86,6 +74,10 @@ std::vector<std::string> entries_used(const PerformanceFile& file) {
     return names;
 }
 
+// The most the animation's keys (times and weights) may take: a GLB's lengths are 32-bit, and
+// many readers take them as signed.
+constexpr double kLargestAnimationBytes = 2048.0 * 1024 * 1024;
+
 std::string megabytes(std::size_t bytes) {
     std::ostringstream text;
     text << std::fixed << std::setprecision(1) << static_cast<double>(bytes) / 1e6 << " MB";
@@ -96,53 +88,41 @@ int run_export(VerbContext& context) {
     std::string error;
     const auto args = parse_arguments(context.args, options(), error);
     if (!args) {
-        context.err << "mien export: " << error << '\n';
+        context.report() << error << '\n';
         return kExitUsage;
     }
     if (args->positional.size() != 1) {
-        context.err << "mien export: give one script (.mien) or animation (.anim)\n"
-                    << "Run 'mien help export' for the options.\n";
+        context.report() << "give one script (.mien) or animation (.anim)\n"
+                         << "Run 'mien help export' for the options.\n";
         return kExitUsage;
     }
     const std::string& script = args->positional[0];
     int fps = 30;
     if (const auto v = args->value("--fps"); v && !parse_count(*v, 1, 240, fps)) {
-        context.err << "mien export: --fps wants a whole number from 1 to 240, not '" << *v
-                    << "'\n";
+        context.report() << "--fps wants a whole number from 1 to 240, not '" << *v << "'\n";
         return kExitUsage;
     }
     double tolerance = 0;
     const auto tolerance_text = args->value("--tolerance");
     if (tolerance_text && !parse_weight(*tolerance_text, tolerance)) {
-        context.err << "mien export: --tolerance wants a weight from 0 to 0.1 (such as 0.001), "
-                       "not '"
-                    << *tolerance_text << "'\n";
+        context.report() << "--tolerance wants a weight from 0 to 0.1 (such as 0.001), "
+                            "not '"
+                         << *tolerance_text << "'\n";
         return kExitUsage;
     }
     const std::string output =
         args->value("--output")
             .value_or(std::filesystem::path(script).filename().replace_extension(".glb").string());
     if (std::filesystem::path(output).extension() != ".glb") {
-        context.err << "mien export: the output is a glTF binary and its name ends in .glb, not '"
-                    << output << "'\n";
+        context.report() << "the output is a glTF binary and its name ends in .glb, not '" << output
+                         << "'\n";
         return kExitUsage;
     }
     const std::string audio_path = std::filesystem::path(output).replace_extension(".wav").string();
 
     PerformanceFileOptions performance;
-    if (!read_allowed_paths(*args, context.err, "export", performance.allowed_paths))
+    if (!read_performance_options(*args, context, performance))
         return kExitUsage;
-    for (std::string_view name : {"lexicon", "rules", "idle", "seed", "rate"}) {
-        const auto value = args->value("--" + std::string(name));
-        if (!value)
-            continue;
-        const std::string problem = set_performance_option(name, *value, performance);
-        if (!problem.empty()) {
-            context.err << "mien export: --" << name << ": " << problem << '\n';
-            return kExitUsage;
-        }
-    }
-    performance.speech = !args->has("--no-speech");
 
     HeadsMadeAhead heads(*args, false);  // the head is made while the script is spoken
     const PerformanceFile file = load_performance_file(script, performance);
@@ -153,18 +133,39 @@ int run_export(VerbContext& context) {
         return kExitInputErrors;
 
     int exit_code = kExitOk;
-    const std::optional<ChosenFace> face = choose_face(*args, context, "export", true, exit_code);
+    const std::optional<ChosenFace> face = choose_face(*args, context, true, exit_code);
     if (!face)
         return exit_code;
 
     AuMorphTargets targets;
     if (face->rig)
         targets = build_au_morph_targets(*face->rig);
-    const PerformanceSampler sampler = file.sampler();
-    const std::vector<AuFrame> frames = sample_frames(sampler, file.performance.duration(), fps);
-    WeightTrack track = au_weight_track(targets, frames, fps);
-    if (tolerance_text)
-        track = drop_redundant_keys(track, static_cast<float>(tolerance));
+    // Without targets there is no animation to write, so nothing to sample.
+    WeightTrack track;
+    if (!targets.targets.empty()) {
+        // Every frame is sampled before the keys are thinned: a long performance at a high rate
+        // is refused before it is held in memory (24 hours at 240 fps: 9 GB of weights, more of
+        // frames).
+        const double seconds = file.performance.duration().count();
+        const double keys = std::floor(seconds * fps) + 1;
+        const double bytes = keys * static_cast<double>(targets.targets.size() + 1) * sizeof(float);
+        if (bytes > kLargestAnimationBytes) {
+            context.report() << std::fixed << std::setprecision(2) << seconds << " s at " << fps
+                             << " fps is " << static_cast<long long>(keys) << " keys of "
+                             << targets.targets.size() << " morph targets ("
+                             << megabytes(static_cast<std::size_t>(bytes))
+                             << "), more than a GLB's animation may hold ("
+                             << megabytes(static_cast<std::size_t>(kLargestAnimationBytes))
+                             << "): give a lower --fps\n";
+            return kExitInputErrors;
+        }
+        const PerformanceSampler sampler = file.sampler();
+        const std::vector<AuFrame> frames =
+            sample_frames(sampler, file.performance.duration(), fps);
+        track = au_weight_track(targets, frames, fps);
+        if (tolerance_text)
+            track = drop_redundant_keys(track, static_cast<float>(tolerance));
+    }
 
     const bool with_audio =
         !args->has("--no-audio") && file.speech && !file.speech->speech.samples.empty();
@@ -177,7 +178,7 @@ int run_export(VerbContext& context) {
     scene.provenance.frame_rate = fps;
     std::ostringstream glb;
     if (!write_glb(glb, scene, error)) {
-        context.err << "mien export: " << error << '\n';
+        context.report() << error << '\n';
         return kExitInputErrors;
     }
     const std::string bytes = std::move(glb).str();
@@ -189,7 +190,7 @@ int run_export(VerbContext& context) {
     if (model && with_audio)
         sound = OutputFile::create(audio_path, output_options, error);
     if (!model || (with_audio && !sound)) {
-        context.err << "mien export: " << error << '\n';
+        context.report() << error << '\n';
         return kExitIo;
     }
     model->write(bytes);
@@ -201,7 +202,7 @@ int run_export(VerbContext& context) {
         if (!written)
             continue;
         if (const auto problem = written->commit()) {
-            context.err << "mien export: " << *problem << '\n';
+            context.report() << *problem << '\n';
             return kExitIo;
         }
     }
@@ -211,8 +212,8 @@ int run_export(VerbContext& context) {
                 << file.performance.duration().count() << " s" << std::defaultfloat
                 << (tolerance_text ? "" : " at " + std::to_string(fps) + " fps") << ")\n";
     if (!face->rig) {
-        context.err << "mien export: note: without a rig the head is written at rest, with no "
-                       "morph targets and no animation\n";
+        context.report() << "note: without a rig the head is written at rest, with no "
+                            "morph targets and no animation\n";
     }
     if (sound) {
         context.out << "wrote " << audio_path << " (the speech, " << std::fixed
@@ -229,7 +230,7 @@ const Verb& export_verb() {
     static const Verb verb{"export",
                            "write the performance as a glTF binary (head, AU morph targets, "
                            "animation) and its speech as WAV",
-                           usage(), run_export};
+                           usage(), run_export, &verb_options()};
     return verb;
 }
 

@@ -7,6 +7,7 @@
 
 #include "cli/arguments.h"
 #include "cli/face_choice.h"
+#include "cli/option_table.h"
 #include "cli/output_option.h"
 #include "cli/verb_list.h"
 #include "cli/view_option.h"
@@ -31,36 +32,27 @@
 namespace mien::cli {
 namespace {
 
-constexpr std::string_view kUsage =
-    "usage: mien pose CODE|NAME [-o OUT.png] [--view VIEW] [--size WxH] [--face FILE]\n"
-    "                 [--landmarks FILE] [--save-landmarks FILE] [--samples N]\n"
-    "                 [--supersample N] [--no-wrinkles]\n\n"
-    "Renders a still of the face showing an expression, without a display (offscreen EGL).\n"
-    "CODE is a FACS code (6+12, 1+2+5B+26, R12A); NAME is a dictionary entry (smile) or one of\n"
-    "its symbols. 'neutral' shows the face at rest.\n\n"
-    "  -o, --output FILE   the PNG to write (default pose.png)\n"
-    "  --view VIEW         front (default), 3q (= 3q-left), 3q-left, 3q-right,\n"
-    "                      profile (= profile-left), profile-left, profile-right;\n"
-    "                      named after the side of the face the camera sees\n"
-    "  --size WxH          picture size in pixels (default 800x800)\n"
-    "  --face FILE         render a face model read with Assimp (.ase .obj .gltf .glb .fbx\n"
-    "                      .dae .ply ...) instead of mien's default head; the AU rig is\n"
-    "                      carried to it by landmarks, fitted or read from FILE's sidecar\n"
-    "                      (head.obj: head.landmarks beside it, if there is one)\n"
-    "  --landmarks FILE    the sidecar to read instead (name x y z per line, docs/face.md)\n"
-    "  --save-landmarks FILE  write the landmarks used, in the sidecar format\n"
-    "  --samples N         MSAA samples per pixel (default 4)\n"
-    "  --supersample N     draw N times larger and filter down, 1-4 (default 2)\n"
-    "  --no-clobber        refuse to replace an existing output file\n"
-    "  --no-wrinkles       draw the skin smooth, without the AUs' wrinkles\n";
+const VerbOptions& verb_options() {
+    static const VerbOptions verb{
+        "pose",
+        "CODE|NAME",
+        option_names({"--output", "--size", "--samples", "--supersample"},
+                     {OptionGroup::view, OptionGroup::face, OptionGroup::output}),
+        "Renders a still of the face showing an expression, without a display (offscreen EGL).\n"
+        "CODE is a FACS code (6+12, 1+2+5B+26, R12A); NAME is a dictionary entry (smile) or one "
+        "of\n"
+        "its symbols. 'neutral' shows the face at rest.\n",
+    };
+    return verb;
+}
+
+std::string_view usage() {
+    static const std::string text = verb_help(verb_options());
+    return text;
+}
 
 const std::vector<OptionSpec>& options() {
-    static const std::vector<OptionSpec> specs = {
-        {"--output", true, "-o"}, {"--view", true},           {"--size", true},
-        {"--face", true},         {"--samples", true},        {"--supersample", true},
-        {"--landmarks", true},    {"--save-landmarks", true}, kNoClobberOption,
-        {"--no-wrinkles"},
-    };
+    static const std::vector<OptionSpec> specs = option_specs(verb_options());
     return specs;
 }
 
@@ -86,7 +78,7 @@ bool frame_for(const std::string& text, VerbContext& context, AuFrame& frame,
     const LexiconEntry* entry = load.lexicon.find(text);
     if (!entry) {
         context.err << format_diagnostics(load.diagnostics, {context.colour, true});
-        context.err << "mien pose: '" << text << "' is neither a FACS code nor a dictionary entry";
+        context.report() << "'" << text << "' is neither a FACS code nor a dictionary entry";
         const std::string suggestion = did_you_mean(closest_names(text, load.lexicon.names()));
         if (!suggestion.empty())
             context.err << "; " << suggestion;
@@ -104,12 +96,11 @@ int run_pose(VerbContext& context) {
     std::string error;
     const auto args = parse_arguments(context.args, options(), error);
     if (!args) {
-        context.err << "mien pose: " << error << '\n';
+        context.report() << error << '\n';
         return kExitUsage;
     }
     if (args->positional.empty()) {
-        context.err << "mien pose: give a FACS code or a dictionary name (or 'neutral')\n"
-                    << kUsage;
+        context.report() << "give a FACS code or a dictionary name (or 'neutral')\n" << usage();
         return kExitUsage;
     }
     std::string text;
@@ -120,23 +111,22 @@ int run_pose(VerbContext& context) {
     int width = 800, height = 800, samples = 4, supersample = 2;
     if (const auto size = args->value("--size");
         size && !parse_size(*size, 16, 8192, width, height)) {
-        context.err << "mien pose: --size wants WIDTHxHEIGHT in pixels, 16 to 8192 (such as "
-                       "800x800), not '"
-                    << *size << "'\n";
+        context.report() << "--size wants WIDTHxHEIGHT in pixels, 16 to 8192 (such as "
+                            "800x800), not '"
+                         << *size << "'\n";
         return kExitUsage;
     }
     if (const auto s = args->value("--samples"); s && !parse_count(*s, 1, 64, samples)) {
-        context.err << "mien pose: --samples wants a whole number from 1 to 64, not '" << *s
-                    << "'\n";
+        context.report() << "--samples wants a whole number from 1 to 64, not '" << *s << "'\n";
         return kExitUsage;
     }
     if (const auto s = args->value("--supersample"); s && !parse_count(*s, 1, 4, supersample)) {
-        context.err << "mien pose: --supersample wants 1, 2, 3 or 4, not '" << *s << "'\n";
+        context.report() << "--supersample wants 1, 2, 3 or 4, not '" << *s << "'\n";
         return kExitUsage;
     }
 #if MIEN_HAVE_GRAPHICS
     ViewPreset view = ViewPreset::front;
-    if (!read_view_option(*args, context, "pose", view))
+    if (!read_view_option(*args, context, view))
         return kExitUsage;
 #endif
 
@@ -145,14 +135,14 @@ int run_pose(VerbContext& context) {
     if (!frame_for(text, context, frame, description))
         return kExitInputErrors;
 #if !MIEN_HAVE_GRAPHICS
-    context.err << "mien pose: this mien was built without graphics (MIEN_BUILD_PLAYER=OFF), so "
-                   "it cannot render; configure with -DMIEN_BUILD_PLAYER=ON\n";
+    context.report() << "this mien was built without graphics (MIEN_BUILD_PLAYER=OFF), so "
+                        "it cannot render; configure with -DMIEN_BUILD_PLAYER=ON\n";
     return kExitUnavailable;
 #else
 
     int exit_code = kExitOk;
     const std::optional<ChosenFace> face =
-        choose_face(*args, context, "pose", !frame.is_neutral(), exit_code);
+        choose_face(*args, context, !frame.is_neutral(), exit_code);
     if (!face)
         return exit_code;
     const FaceModel* model = &face->model;
@@ -177,12 +167,13 @@ int run_pose(VerbContext& context) {
     still.supersample = supersample;
     const Image image = renderer->render(still);
     if (image.empty()) {
-        context.err << "mien pose: the OpenGL driver cannot make a " << width * supersample << "x"
-                    << height * supersample << " picture; try a smaller --size or --supersample\n";
+        context.report() << "the OpenGL driver cannot make a " << width * supersample << "x"
+                         << height * supersample
+                         << " picture; try a smaller --size or --supersample\n";
         return kExitUnavailable;
     }
     if (!write_png(image, output, error, read_output_options(*args))) {
-        context.err << "mien pose: " << error << '\n';
+        context.report() << error << '\n';
         return kExitIo;
     }
     context.out << "wrote " << output << " (" << width << "x" << height << ", "
@@ -194,8 +185,8 @@ int run_pose(VerbContext& context) {
 }  // namespace
 
 const Verb& pose_verb() {
-    static const Verb verb{"pose", "render a still of the face showing an expression", kUsage,
-                           run_pose};
+    static const Verb verb{"pose", "render a still of the face showing an expression", usage(),
+                           run_pose, &verb_options()};
     return verb;
 }
 

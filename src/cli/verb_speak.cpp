@@ -5,7 +5,9 @@
 #include "blend/performance_file.h"
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
+#include "cli/option_table.h"
 #include "cli/output_option.h"
+#include "cli/performance_options.h"
 #include "cli/verb_list.h"
 #include "speech/espeak_synthesizer.h"
 #include "speech/wav_file.h"
@@ -13,24 +15,31 @@
 namespace mien::cli {
 namespace {
 
-constexpr std::string_view kUsage =
-    "usage: mien speak SCRIPT [-o speech.wav] [--rate WPM] [--lexicon DIR]\n"
-    "       mien speak --voices\n\n"
-    "Speaks the script's text with espeak-ng (the voice, rate and pitch of its @voice and @rate)\n"
-    "and writes the audio as a WAVE file; prints each word with its time in the speech. A script\n"
-    "with @audio and @timing writes its recording, timed by the alignment.\n\n"
-    "  -o, --output FILE  the WAVE file to write (default speech.wav)\n"
-    "  --rate WPM         words per minute, regardless of the script's @rate\n"
-    "  --lexicon DIR      the dictionary the script's emblems are checked against\n"
-    "  --allow-path DIR   let the script read under DIR too (repeatable; by default only under\n"
-    "                     its own folder, its dictionary and mien's data)\n"
-    "  --voices           list the installed voices and exit\n"
-    "  --no-clobber       refuse to replace an existing output file\n";
+const VerbOptions& verb_options() {
+    static const VerbOptions verb{
+        "speak",
+        "SCRIPT",
+        option_names({"--output", "--voices"}, {OptionGroup::performance, OptionGroup::output}),
+        "Speaks the script's text with espeak-ng (the voice, rate and pitch of its @voice and "
+        "@rate)\n"
+        "and writes the audio as a WAVE file; prints each word with its time in the speech. A "
+        "script\n"
+        "with @audio and @timing writes its recording, timed by the alignment. --no-speech leaves\n"
+        "nothing to speak, so it is refused; --idle and --seed change nothing in the sound.\n",
+        {},
+        {{"SCRIPT", option_names({"--output"}, {OptionGroup::performance, OptionGroup::output})},
+         {"--voices", {}}},
+    };
+    return verb;
+}
+
+std::string_view usage() {
+    static const std::string text = verb_help(verb_options());
+    return text;
+}
 
 const std::vector<OptionSpec>& options() {
-    static const std::vector<OptionSpec> specs = {{"--output", true, "-o"}, {"--rate", true},
-                                                  {"--lexicon", true},      {"--voices", false},
-                                                  kAllowPathOption,         kNoClobberOption};
+    static const std::vector<OptionSpec> specs = option_specs(verb_options());
     return specs;
 }
 
@@ -38,11 +47,19 @@ int run_speak(VerbContext& context) {
     std::string error;
     const auto args = parse_arguments(context.args, options(), error);
     if (!args) {
-        context.err << "mien speak: " << error << '\n';
+        context.report() << error << '\n';
+        return kExitUsage;
+    }
+    // A wrong command line is said first, whether or not espeak-ng could speak.
+    PerformanceFileOptions performance;
+    if (!read_performance_options(*args, context, performance))
+        return kExitUsage;
+    if (!performance.speech) {
+        context.report() << "--no-speech leaves nothing to speak\n";
         return kExitUsage;
     }
     if (!EspeakSynthesizer::available()) {
-        context.err << "mien speak: espeak-ng has no voice data (install espeak-ng-data)\n";
+        context.report() << "espeak-ng has no voice data (install espeak-ng-data)\n";
         return kExitUnavailable;
     }
     if (args->has("--voices")) {
@@ -56,20 +73,8 @@ int run_speak(VerbContext& context) {
         return kExitOk;
     }
     if (args->positional.size() != 1) {
-        context.err << "mien speak: give one script\n" << kUsage;
+        context.report() << "give one script\n" << usage();
         return kExitUsage;
-    }
-    PerformanceFileOptions performance;
-    if (!read_allowed_paths(*args, context.err, "speak", performance.allowed_paths))
-        return kExitUsage;
-    for (const char* name : {"lexicon", "rate"}) {
-        if (auto value = args->value(std::string("--") + name)) {
-            const std::string problem = set_performance_option(name, *value, performance);
-            if (!problem.empty()) {
-                context.err << "mien speak: --" << name << ": " << problem << '\n';
-                return kExitUsage;
-            }
-        }
     }
     const PerformanceFile file = load_performance_file(args->positional[0], performance);
     context.err << format_diagnostics(file.diagnostics, {context.colour, true});
@@ -78,19 +83,19 @@ int run_speak(VerbContext& context) {
     if (!file.ok())
         return kExitInputErrors;
     if (!file.speech) {
-        context.err << "mien speak: '" << args->positional[0] << "' has nothing to speak\n";
+        context.report() << "'" << args->positional[0] << "' has nothing to speak\n";
         return kExitInputErrors;
     }
     const std::string output = args->value("--output").value_or("speech.wav");
     const SynthesizedSpeech& speech = file.speech->speech;
     if (speech.samples.empty()) {
-        context.err << "mien speak: '" << args->positional[0]
-                    << "' has no audio: its @timing times it, but no @audio gives the sound\n";
+        context.report() << "'" << args->positional[0]
+                         << "' has no audio: its @timing times it, but no @audio gives the sound\n";
         return kExitInputErrors;
     }
     if (!write_wav(output, {speech.sample_rate, speech.samples}, error,
                    read_output_options(*args))) {
-        context.err << "mien speak: " << error << '\n';
+        context.report() << error << '\n';
         return kExitIo;
     }
     for (const TimedWord& word : file.speech->timeline.words) {
@@ -106,8 +111,8 @@ int run_speak(VerbContext& context) {
 }  // namespace
 
 const Verb& speak_verb() {
-    static const Verb verb{"speak", "speak a script with espeak-ng into a WAVE file", kUsage,
-                           run_speak};
+    static const Verb verb{"speak", "speak a script with espeak-ng into a WAVE file", usage(),
+                           run_speak, &verb_options()};
     return verb;
 }
 
