@@ -15,11 +15,11 @@
 
 #include <glm/geometric.hpp>
 
-#include "blend/performance_file.h"
 #include "export/au_morph_targets.h"
 #include "export/glb_file.h"
 #include "face/default_head.h"
 #include "face/face_rig.h"
+#include "perform/perform.h"
 
 namespace {
 
@@ -38,9 +38,9 @@ const AuMorphTargets& targets() {
     return t;
 }
 
-const PerformanceFile& demo() {
-    static const PerformanceFile file =
-        load_performance_file(std::string(MIEN_SOURCE_DIR) + "/scripts/demo.mien");
+const PerformResult& demo() {
+    static const PerformResult file =
+        perform_file(std::string(MIEN_SOURCE_DIR) + "/scripts/demo.mien");
     return file;
 }
 

@@ -6,7 +6,7 @@
 //   BM_Synthesise/...       the synthesis and its timing alone
 //   BM_SynthesiseInProcess  the same synthesis without the child process (not deterministic;
 //                           only here to measure what the child process costs)
-//   BM_LoadPerformanceFile  load_performance_file on scripts/demo.mien: all of the above plus
+//   BM_LoadPerformanceFile  perform_file on scripts/demo.mien: all of the above plus
 //                           reading the script, the dictionary, the rules and the viseme table
 // The counter `per_speech_s` is the time per second of speech produced.
 #include <benchmark/benchmark.h>
@@ -14,7 +14,7 @@
 #include <memory>
 #include <string>
 
-#include "blend/performance_file.h"
+#include "perform/perform.h"
 #include "schedule/random_sequence.h"
 #include "schedule/script_performance.h"
 #include "script/check_script.h"
@@ -180,7 +180,7 @@ void BM_LoadPerformanceFile(benchmark::State& state) {
     }
     double speech_seconds = 0;
     for (auto _ : state) {
-        const PerformanceFile file = load_performance_file(kDemo);
+        const PerformResult file = perform_file(kDemo);
         if (!file.ok() || !file.speech) {
             state.SkipWithError("scripts/demo.mien did not load");
             return;

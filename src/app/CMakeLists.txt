@@ -24,7 +24,6 @@ target_link_libraries(mien_imgui_backends PUBLIC PkgConfig::IMGUI glfw OpenGL::O
 
 # The player's model side (no window, no ImGui): testable headless.
 add_library(mien_player_session STATIC
-  file_stamp.cpp
   player_session.cpp
 )
 target_include_directories(mien_player_session PUBLIC ${MIEN_SOURCE_ROOT}/src)

@@ -281,7 +281,7 @@ bool DictionaryPanel::pictures_pending() const {
 // Search by name, symbol, meaning or AU; click an entry (or its picture) to see it on the face,
 // Insert to put its emblem at the editor's cursor.
 void DictionaryPanel::draw(PlayerState& state) {
-    const PerformanceFile* file = state.session.performance();
+    const PerformResult* file = state.session.performance();
     ImGui::SetNextItemWidth(-1);
     ImGui::InputTextWithHint("##search", "search: name, :-), meaning, 12", &query);
     if (!file || !file->lexicon) {

@@ -102,7 +102,7 @@ bool reorder_rows(const char* id, std::string_view keyword, const BlendRules& ru
 // writes the rules file, whose comments and layout belong to the user; "Copy as rules" gives the
 // reordered file to paste.
 void MixerPanel::draw(PlayerState& state) {
-    const PerformanceFile* file = state.session.performance();
+    const PerformResult* file = state.session.performance();
     if (!file) {
         ImGui::TextDisabled("nothing loaded yet");
         return;

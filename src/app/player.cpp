@@ -166,7 +166,7 @@ struct FrameStatistics {
 };
 
 // The speech of a loaded performance, for the sound device: shares the file's samples.
-std::shared_ptr<const SynthesizedSpeech> playback_audio(const PerformanceFile* file) {
+std::shared_ptr<const SynthesizedSpeech> playback_audio(const PerformResult* file) {
     if (!file || !file->speech || file->speech->speech.samples.empty())
         return nullptr;
     return {file->speech, &file->speech->speech};

@@ -5,10 +5,10 @@
 #include <optional>
 #include <string>
 
-#include "blend/performance_file.h"
 #include "face/face_model.h"
 #include "face/face_rig.h"
 #include "files/output_file.h"
+#include "perform/perform.h"
 
 namespace mien {
 
@@ -16,7 +16,7 @@ struct PlayerOptions {
     std::string script_path;
     int width = 1280;
     int height = 720;
-    PerformanceFileOptions performance;
+    PerformRequest performance;
     // --face: another head and the rig carried to it (null: mien's default head).
     std::shared_ptr<const FaceModel> face;
     std::shared_ptr<const FaceRig> face_rig;

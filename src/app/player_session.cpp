@@ -1,6 +1,7 @@
 #include "app/player_session.h"
 
 #include "lexicon/entry_writer.h"
+#include "perform/source_kinds.h"
 #include "source/input_file.h"
 
 #include <algorithm>
@@ -162,9 +163,8 @@ bool PlayerSession::load_from_disk(bool only_if_changed,
         // The one reader of inputs: a FIFO, a device or an oversized file is refused, not read.
         const std::string& path = options_.script_path;
         std::string reason;
-        std::optional<std::string> read = read_input_file(
-            path, is_animation_path(path) ? input_limits::kAnimation : input_limits::kScript,
-            reason);
+        std::optional<std::string> read =
+            read_input_file(path, source_kind_for(path).limit, reason);
         readable = read.has_value();
         if (read)
             text = std::move(*read);
@@ -183,8 +183,8 @@ bool PlayerSession::load_from_disk(bool only_if_changed,
     read_stamp_ = stamp;
     if (!readable) {
         // Asked for, but not there or not readable: the loader says so, with the file's name.
-        auto file = std::make_shared<PerformanceFile>(
-            load_performance_file(options_.script_path, options_.performance));
+        auto file = std::make_shared<PerformResult>(
+            perform_file(options_.script_path, options_.performance));
         ++loads_made_;
         std::lock_guard lock(mutex_);
         result_ = Result{std::move(file), {}, std::nullopt};
@@ -239,8 +239,8 @@ bool PlayerSession::load_from_disk(bool only_if_changed,
 }
 
 PlayerSession::Result PlayerSession::perform(std::string text) {
-    auto file = std::make_shared<PerformanceFile>(
-        load_performance_source(make_source(options_.script_path, text), options_.performance));
+    auto file = std::make_shared<PerformResult>(
+        perform_source(make_source(options_.script_path, text), options_.performance));
     ++loads_made_;
     return Result{std::move(file), std::move(text), std::nullopt};
 }

@@ -11,12 +11,12 @@
 #include <thread>
 #include <vector>
 
-#include "app/file_stamp.h"
-#include "blend/performance_file.h"
 #include "blend/performance_sampler.h"
 #include "face/default_head.h"
 #include "face/face_rig.h"
 #include "facs/au_frame.h"
+#include "files/file_stamp.h"
+#include "perform/perform.h"
 
 namespace mien {
 
@@ -41,7 +41,7 @@ class PlayerSession {
 
     struct Options {
         std::string script_path;
-        PerformanceFileOptions performance;
+        PerformRequest performance;
         // Another head (`--face`): its model, and the rig carried to it (null: it has no
         // landmarks and is shown at rest). Null `face` means mien's default head.
         std::shared_ptr<const FaceModel> face = nullptr;
@@ -76,7 +76,7 @@ class PlayerSession {
     const std::string& script_text() const { return script_text_; }
     const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
     // The performance playing (the last good one); null before the first good load.
-    const PerformanceFile* performance() const { return current_.get(); }
+    const PerformResult* performance() const { return current_.get(); }
     std::chrono::duration<double> duration() const;
     // Loads installed by take_result (with or without errors).
     int load_count() const { return load_count_; }
@@ -171,7 +171,7 @@ class PlayerSession {
     std::shared_ptr<const FaceRig> motion_rig_;
     Pose motion_pose_;
 
-    std::shared_ptr<const PerformanceFile> current_;
+    std::shared_ptr<const PerformResult> current_;
     std::unique_ptr<PerformanceSampler> sampler_;
     MixerOrder mixer_order_;
     bool mixer_edited_ = false;
@@ -201,7 +201,7 @@ class PlayerSession {
         bool only_if_changed = false;  // check_file()
     };
     struct Result {
-        std::shared_ptr<PerformanceFile> file;
+        std::shared_ptr<PerformResult> file;
         std::string text;
         std::optional<ReloadTiming> timing;
     };

@@ -30,7 +30,7 @@ void clipped_text(ImDrawList& draw, ImVec2 at, ImU32 colour, const std::string& 
 // Words along the top, then one lane per region with the expression instances as labelled
 // blocks (their envelope drawn inside), then the curves of the chosen AUs; the playhead over all.
 void TimelinePanel::draw(PlayerState& state) {
-    const PerformanceFile* file = state.session.performance();
+    const PerformResult* file = state.session.performance();
     ImGui::BeginChild("timeline scroll", ImVec2(0, 0), false, ImGuiWindowFlags_HorizontalScrollbar);
     ImDrawList* draw = ImGui::GetWindowDrawList();
     const ImVec2 origin = ImGui::GetCursorScreenPos();

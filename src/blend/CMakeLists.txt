@@ -5,11 +5,9 @@ add_library(mien_blend STATIC
   au_mixer.cpp
   blend_rules.cpp
   openface_csv.cpp
-  performance_file.cpp
   performance_sampler.cpp
   tracks_svg.cpp
 )
 target_include_directories(mien_blend PUBLIC ${MIEN_SOURCE_ROOT}/src)
-target_link_libraries(mien_blend PUBLIC mien_schedule mien_script mien_lexicon mien_facs mien_source
-                      mien_timing mien_speech
+target_link_libraries(mien_blend PUBLIC mien_schedule mien_lexicon mien_facs mien_source
                       PRIVATE mien_warnings)

@@ -1,10 +1,10 @@
 #include <ostream>
 
-#include "blend/performance_file.h"
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/output_option.h"
 #include "cli/verb_list.h"
+#include "perform/perform.h"
 #include "schedule/animation_file.h"
 #include "schedule/animation_performance.h"
 
@@ -45,14 +45,14 @@ int run_convert(VerbContext& context) {
                     << "Run 'mien help convert' for the options.\n";
         return kExitUsage;
     }
-    PerformanceFileOptions options;
+    PerformRequest options;
     if (!read_allowed_paths(*args, context.err, "convert", options.allowed_paths))
         return kExitUsage;
     for (std::string_view name : {"lexicon", "rules", "rate"}) {
         const auto value = args->value("--" + std::string(name));
         if (!value)
             continue;
-        const std::string problem = set_performance_option(name, *value, options);
+        const std::string problem = set_perform_option(name, *value, options);
         if (!problem.empty()) {
             context.err << "mien convert: --" << name << ": " << problem << '\n';
             return kExitUsage;
@@ -76,7 +76,7 @@ int run_convert(VerbContext& context) {
     } else {
         options.idle = false;
         options.speech = !args->has("--no-speech");
-        const PerformanceFile loaded = load_performance_file(input, options);
+        const PerformResult loaded = perform_file(input, options);
         context.err << format_diagnostics(loaded.diagnostics, {context.colour, true});
         if (!loaded.readable)
             return kExitIo;

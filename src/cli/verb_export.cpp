@@ -6,7 +6,6 @@
 #include <sstream>
 #include <string>
 
-#include "blend/performance_file.h"
 #include "blend/performance_sampler.h"
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
@@ -17,6 +16,7 @@
 #include "export/glb_file.h"
 #include "export/weight_track.h"
 #include "mien_version.h"
+#include "perform/perform.h"
 #include "speech/wav_file.h"
 
 namespace mien::cli {
@@ -70,7 +70,7 @@ bool parse_weight(std::string_view text, double& value) {
 }
 
 // The dictionary entries the performance plays, in the order they first appear.
-std::vector<std::string> entries_used(const PerformanceFile& file) {
+std::vector<std::string> entries_used(const PerformResult& file) {
     std::vector<std::string> names;
     if (!file.lexicon)
         return names;
@@ -127,14 +127,14 @@ int run_export(VerbContext& context) {
     }
     const std::string audio_path = std::filesystem::path(output).replace_extension(".wav").string();
 
-    PerformanceFileOptions performance;
+    PerformRequest performance;
     if (!read_allowed_paths(*args, context.err, "export", performance.allowed_paths))
         return kExitUsage;
     for (std::string_view name : {"lexicon", "rules", "idle", "seed", "rate"}) {
         const auto value = args->value("--" + std::string(name));
         if (!value)
             continue;
-        const std::string problem = set_performance_option(name, *value, performance);
+        const std::string problem = set_perform_option(name, *value, performance);
         if (!problem.empty()) {
             context.err << "mien export: --" << name << ": " << problem << '\n';
             return kExitUsage;
@@ -143,7 +143,7 @@ int run_export(VerbContext& context) {
     performance.speech = !args->has("--no-speech");
 
     HeadsMadeAhead heads(*args, false);  // the head is made while the script is spoken
-    const PerformanceFile file = load_performance_file(script, performance);
+    const PerformResult file = perform_file(script, performance);
     context.err << format_diagnostics(file.diagnostics, {context.colour, true});
     if (!file.readable)
         return kExitIo;

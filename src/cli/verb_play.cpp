@@ -109,7 +109,7 @@ int run_play(VerbContext& context) {
         return kExitUsage;
     for (const char* name : {"lexicon", "idle", "rate"}) {
         if (auto value = args->value(std::string("--") + name)) {
-            const std::string problem = set_performance_option(name, *value, player.performance);
+            const std::string problem = set_perform_option(name, *value, player.performance);
             if (!problem.empty()) {
                 context.err << "mien play: --" << name << ": " << problem << '\n';
                 return kExitUsage;

@@ -12,7 +12,6 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include "blend/performance_file.h"
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/face_choice.h"
@@ -20,6 +19,7 @@
 #include "cli/verb_list.h"
 #include "cli/view_option.h"
 #include "files/temporary_file.h"
+#include "perform/perform.h"
 #include "source/closest_names.h"
 #include "speech/wav_file.h"
 
@@ -155,7 +155,7 @@ struct RenderRequest {
     bool best = false;
     OutputOptions output_options;
     bool wrinkles = true;
-    PerformanceFileOptions performance;
+    PerformRequest performance;
 };
 
 // Reads the command line into a request; a message and false when it is not one.
@@ -229,7 +229,7 @@ bool read_request(const Arguments& args, RenderRequest& request, std::ostream& e
         return false;
     for (const char* name : {"lexicon", "idle", "rate"}) {
         if (auto value = args.value(std::string("--") + name)) {
-            const std::string problem = set_performance_option(name, *value, request.performance);
+            const std::string problem = set_perform_option(name, *value, request.performance);
             if (!problem.empty()) {
                 err << "mien render: --" << name << ": " << problem << '\n';
                 return false;
@@ -365,7 +365,7 @@ class TemporaryAudio {
 int render_performance(const RenderRequest& request, const Arguments& args, ViewPreset view,
                        VerbContext& context) {
     HeadsMadeAhead heads(args, !request.best);
-    PerformanceFile file = load_performance_file(request.script, request.performance);
+    PerformResult file = perform_file(request.script, request.performance);
     context.err << format_diagnostics(file.diagnostics, {context.colour, true});
     if (!file.readable)
         return kExitIo;

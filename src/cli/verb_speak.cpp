@@ -2,11 +2,11 @@
 #include <ostream>
 #include <string>
 
-#include "blend/performance_file.h"
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/output_option.h"
 #include "cli/verb_list.h"
+#include "perform/perform.h"
 #include "speech/espeak_synthesizer.h"
 #include "speech/wav_file.h"
 
@@ -59,19 +59,19 @@ int run_speak(VerbContext& context) {
         context.err << "mien speak: give one script\n" << kUsage;
         return kExitUsage;
     }
-    PerformanceFileOptions performance;
+    PerformRequest performance;
     if (!read_allowed_paths(*args, context.err, "speak", performance.allowed_paths))
         return kExitUsage;
     for (const char* name : {"lexicon", "rate"}) {
         if (auto value = args->value(std::string("--") + name)) {
-            const std::string problem = set_performance_option(name, *value, performance);
+            const std::string problem = set_perform_option(name, *value, performance);
             if (!problem.empty()) {
                 context.err << "mien speak: --" << name << ": " << problem << '\n';
                 return kExitUsage;
             }
         }
     }
-    const PerformanceFile file = load_performance_file(args->positional[0], performance);
+    const PerformResult file = perform_file(args->positional[0], performance);
     context.err << format_diagnostics(file.diagnostics, {context.colour, true});
     if (!file.readable)
         return kExitIo;

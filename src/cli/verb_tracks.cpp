@@ -2,13 +2,13 @@
 #include <ostream>
 
 #include "blend/openface_csv.h"
-#include "blend/performance_file.h"
 #include "blend/performance_sampler.h"
 #include "blend/tracks_svg.h"
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/output_option.h"
 #include "cli/verb_list.h"
+#include "perform/perform.h"
 #include "schedule/performance_summary.h"
 
 namespace mien::cli {
@@ -43,12 +43,12 @@ bool parse_positive(std::string_view text, double& value) {
 
 // The options that say how to load a performance.
 bool parse_performance_options(const Arguments& args, std::string_view verb, std::ostream& err,
-                               PerformanceFileOptions& options) {
+                               PerformRequest& options) {
     for (std::string_view name : {"lexicon", "rules", "idle", "seed", "rate"}) {
         const auto value = args.value("--" + std::string(name));
         if (!value)
             continue;
-        const std::string problem = set_performance_option(name, *value, options);
+        const std::string problem = set_perform_option(name, *value, options);
         if (!problem.empty()) {
             err << "mien " << verb << ": --" << name << ": " << problem << '\n';
             return false;
@@ -81,13 +81,13 @@ int run_tracks(VerbContext& context) {
                     << *v << "'\n";
         return kExitUsage;
     }
-    PerformanceFileOptions options;
+    PerformRequest options;
     if (!parse_performance_options(*args, "tracks", context.err, options) ||
         !read_allowed_paths(*args, context.err, "tracks", options.allowed_paths))
         return kExitUsage;
     options.speech = !args->has("--no-speech");
 
-    const PerformanceFile loaded = load_performance_file(args->positional[0], options);
+    const PerformResult loaded = perform_file(args->positional[0], options);
     context.err << format_diagnostics(loaded.diagnostics, {context.colour, true});
     if (!loaded.readable)
         return kExitIo;

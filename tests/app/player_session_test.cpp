@@ -290,7 +290,7 @@ TEST(PlayerSession, SavedEntryPassesLexiconCheckAndAppearsAtOnce) {
     }
     const fs::path script = dir.path / "d.mien";
     write(script, "@idle off\nHello.\n");
-    PerformanceFileOptions options;
+    PerformRequest options;
     options.lexicon_directory = lexicon.string();
     PlayerSession session({script.string(), options});
     settle(session);
@@ -343,7 +343,7 @@ TEST(PlayerSession, MixerOrderChangesTheFaceLiveWhereChannelsConflict) {
     const std::string text =
         "@idle on\n{look_left} Hello there, it is good to see you again after so long.\n";
     write(script, text);
-    PerformanceFileOptions options;
+    PerformRequest options;
     options.rules_path = rules.string();
     options.speech = false;
     PlayerSession session({script.string(), options});

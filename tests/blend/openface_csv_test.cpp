@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <sstream>
 
-#include "blend/performance_file.h"
 #include "blend/performance_sampler.h"
+#include "perform/perform.h"
 
 namespace mien {
 namespace {
@@ -36,8 +36,8 @@ TEST(OpenFaceCsv, ColumnsAreOpenFacesThenTheRest) {
 }
 
 TEST(OpenFaceCsv, APerformanceReadsBackByColumnName) {
-    const PerformanceFile loaded = load_performance_file(std::string(MIEN_SOURCE_DIR) +
-                                                         "/tests/schedule/scripts/greeting.mien");
+    const PerformResult loaded =
+        perform_file(std::string(MIEN_SOURCE_DIR) + "/tests/schedule/scripts/greeting.mien");
     ASSERT_TRUE(loaded.ok()) << format_diagnostics(loaded.diagnostics);
     const PerformanceSampler sampler(loaded.performance, loaded.rules);
     const auto frames = sample_frames(sampler, loaded.performance.duration(), 25);

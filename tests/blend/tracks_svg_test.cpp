@@ -4,15 +4,15 @@
 
 #include <sstream>
 
-#include "blend/performance_file.h"
 #include "blend/performance_sampler.h"
+#include "perform/perform.h"
 
 namespace mien {
 namespace {
 
 TEST(TracksSvg, ShowsInstancesWordsAndActiveAus) {
-    const PerformanceFile loaded = load_performance_file(std::string(MIEN_SOURCE_DIR) +
-                                                         "/tests/schedule/scripts/greeting.mien");
+    const PerformResult loaded =
+        perform_file(std::string(MIEN_SOURCE_DIR) + "/tests/schedule/scripts/greeting.mien");
     ASSERT_TRUE(loaded.ok()) << format_diagnostics(loaded.diagnostics);
     const PerformanceSampler sampler(loaded.performance, loaded.rules);
     const auto frames = sample_frames(sampler, loaded.performance.duration(), 60);

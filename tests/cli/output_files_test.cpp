@@ -19,7 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 using Names = std::vector<std::string>;
 
-const std::string kRecorded = std::string(MIEN_TEST_DIR) + "/../blend/recorded";
+const std::string kRecorded = std::string(MIEN_TEST_DIR) + "/../perform/recorded";
 
 // A copy of the recorded take (script, WAVE, TextGrid) in `folder`: every input a run reads.
 void copy_take(const ScratchFolder& folder) {

@@ -65,7 +65,7 @@ TEST(DirectivePaths, ProcSelfAndSystemFoldersAreRefused) {
 }
 
 TEST(DirectivePaths, TheSameRefusalWhenTheScriptIsPerformed) {
-    // tracks, convert, render, speak and play load scripts through load_performance_file.
+    // tracks, convert, render, speak and play load scripts through perform_file.
     const test::ScratchFolder scratch;
     const std::string script = scratch.write("s.mien", "@lexicon /proc/self\nHello {smile}.\n");
     const VerbRun r = run({"tracks", "--no-speech", script});

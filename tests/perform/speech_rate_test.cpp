@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "blend/performance_file.h"
+#include "perform/perform.h"
 #include "speech/espeak_synthesizer.h"
 
 namespace mien {
@@ -13,10 +13,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-PerformanceFile load(const std::string& name, const std::string& text) {
+PerformResult load(const std::string& name, const std::string& text) {
     const fs::path path = fs::path(testing::TempDir()) / name;
     std::ofstream(path) << text;
-    return load_performance_file(path.string());
+    return perform_file(path.string());
 }
 
 TEST(SpeechRate, TwoRatesScaleTheSchedule) {
@@ -25,8 +25,8 @@ TEST(SpeechRate, TwoRatesScaleTheSchedule) {
     const std::string body =
         "{smile} We will see you all tomorrow morning, {surprise} then we can talk about "
         "{happy} everything that happened {/happy} at the river. {frown} Not now.\n";
-    const PerformanceFile slow = load("slow_rate.mien", "@idle off\n@rate 110wpm\n" + body);
-    const PerformanceFile fast = load("fast_rate.mien", "@idle off\n@rate 220wpm\n" + body);
+    const PerformResult slow = load("slow_rate.mien", "@idle off\n@rate 110wpm\n" + body);
+    const PerformResult fast = load("fast_rate.mien", "@idle off\n@rate 220wpm\n" + body);
     ASSERT_TRUE(slow.ok()) << format_diagnostics(slow.diagnostics);
     ASSERT_TRUE(fast.ok()) << format_diagnostics(fast.diagnostics);
     ASSERT_TRUE(slow.speech && fast.speech);

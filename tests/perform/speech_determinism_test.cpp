@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "blend/performance_file.h"
+#include "perform/perform.h"
 #include "speech/espeak_synthesizer.h"
 #include "speech/wav_file.h"
 
@@ -39,9 +39,9 @@ TEST(SpeechDeterminism, TheSameScriptSpeaksTheSameInThisProcessAndAnother) {
     const fs::path script = dir / "same.mien";
     std::ofstream(script) << kScript;
 
-    std::vector<PerformanceFile> runs;
+    std::vector<PerformResult> runs;
     for (int i = 0; i < 3; ++i) {
-        runs.push_back(load_performance_file(script.string()));
+        runs.push_back(perform_file(script.string()));
         ASSERT_TRUE(runs.back().ok() && runs.back().speech)
             << format_diagnostics(runs.back().diagnostics);
     }

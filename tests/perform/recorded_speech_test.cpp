@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "blend/performance_file.h"
+#include "perform/perform.h"
 #include "speech/espeak_synthesizer.h"
 #include "speech/text_grid.h"
 #include "speech/wav_file.h"
@@ -66,7 +66,7 @@ std::string lower(std::string text) {
 void regenerate_fixture() {
     const fs::path temp = fs::path(testing::TempDir()) / "take_source.mien";
     std::ofstream(temp) << "@idle off\n" << kTakeText;
-    const PerformanceFile spoken = load_performance_file(temp.string());
+    const PerformResult spoken = perform_file(temp.string());
     ASSERT_TRUE(spoken.ok() && spoken.speech) << format_diagnostics(spoken.diagnostics);
     const SpeechTiming& speech = *spoken.speech;
     fs::create_directories(kFixture);
@@ -102,25 +102,25 @@ void regenerate_fixture() {
     std::ofstream(kFixture / "take.mien", std::ios::binary)
         << "# A recorded take: mien's own test recording (espeak-ng's voice), with the TextGrid a\n"
            "# forced aligner would write for it (words and phones). Made by\n"
-           "# MIEN_UPDATE_GOLDEN=1 tests/blend/recorded_speech_test.\n"
+           "# MIEN_UPDATE_GOLDEN=1 tests/perform/recorded_speech_test.\n"
            "@audio take.wav\n@timing take.TextGrid\n@idle off\n"
         << kTakeText;
 }
 
 TEST(RecordedSpeech, FixtureIsMadeByEspeak) {
     if (!std::getenv("MIEN_UPDATE_GOLDEN"))
-        GTEST_SKIP() << "set MIEN_UPDATE_GOLDEN=1 to make tests/blend/recorded/ again";
+        GTEST_SKIP() << "set MIEN_UPDATE_GOLDEN=1 to make tests/perform/recorded/ again";
     if (!EspeakSynthesizer::available())
         GTEST_SKIP() << "espeak-ng data not installed";
     regenerate_fixture();
 }
 
-PerformanceFile load_take() {
-    return load_performance_file((kFixture / "take.mien").string());
+PerformResult load_take() {
+    return perform_file((kFixture / "take.mien").string());
 }
 
 TEST(RecordedSpeech, TheRecordingTimesTheWordsAndIsTheSpeechAudio) {
-    const PerformanceFile file = load_take();
+    const PerformResult file = load_take();
     ASSERT_TRUE(file.ok()) << format_diagnostics(file.diagnostics);
     ASSERT_NE(file.speech, nullptr);
     EXPECT_EQ(file.speech->origin, SpeechOrigin::recorded);
@@ -161,7 +161,7 @@ TEST(RecordedSpeech, TheRecordingTimesTheWordsAndIsTheSpeechAudio) {
 }
 
 TEST(RecordedSpeech, ThePhoneTierDrivesTheVisemesAndBilabialsCloseTheLips) {
-    const PerformanceFile file = load_take();
+    const PerformResult file = load_take();
     ASSERT_TRUE(file.ok()) << format_diagnostics(file.diagnostics);
     ASSERT_NE(file.lip_sync, nullptr);
     EXPECT_FALSE(file.lip_sync->empty());
@@ -186,16 +186,16 @@ TEST(RecordedSpeech, ThePhoneTierDrivesTheVisemesAndBilabialsCloseTheLips) {
 }
 
 // Scripts next to the fixture, in memory, so that their paths resolve against recorded/.
-PerformanceFile load_beside(const fs::path& folder, const std::string& text) {
-    return load_performance_source(make_source((folder / "script.mien").string(), text));
+PerformResult load_beside(const fs::path& folder, const std::string& text) {
+    return perform_source(make_source((folder / "script.mien").string(), text));
 }
 
-std::string formatted(const PerformanceFile& file) {
+std::string formatted(const PerformResult& file) {
     return format_diagnostics(file.diagnostics, {false, true});
 }
 
 TEST(RecordedSpeech, AScriptThatSaysOtherWordsIsALocatedError) {
-    const PerformanceFile file =
+    const PerformResult file =
         load_beside(kFixture, "@audio take.wav\n@timing take.TextGrid\nHello, my name is Rob.\n");
     ASSERT_FALSE(file.ok());
     ASSERT_EQ(file.diagnostics.size(), 1u) << formatted(file);
@@ -219,7 +219,7 @@ TEST(RecordedSpeech, MissingAndUnreadableFilesAreErrorsAtTheirDirectives) {
     std::ofstream(dir / "noise.wav") << "not a wave file";
     std::ofstream(dir / "broken.TextGrid") << "File type = \"ooTextFile\"\nObject class = ";
 
-    const PerformanceFile missing =
+    const PerformResult missing =
         load_beside(dir, "@audio gone.wav\n@timing take.TextGrid\nHello.\n");
     ASSERT_FALSE(missing.ok());
     EXPECT_NE(
@@ -227,19 +227,19 @@ TEST(RecordedSpeech, MissingAndUnreadableFilesAreErrorsAtTheirDirectives) {
         std::string::npos)
         << formatted(missing);
 
-    const PerformanceFile unreadable =
+    const PerformResult unreadable =
         load_beside(dir, "@audio noise.wav\n@timing take.TextGrid\nHello.\n");
     ASSERT_FALSE(unreadable.ok());
     EXPECT_NE(formatted(unreadable).find("script.mien:1:8: error: cannot read the audio file"),
               std::string::npos)
         << formatted(unreadable);
 
-    const PerformanceFile broken =
+    const PerformResult broken =
         load_beside(dir, "@audio noise.wav\n@timing broken.TextGrid\nHello.\n");
     ASSERT_FALSE(broken.ok());
     EXPECT_NE(formatted(broken).find("broken.TextGrid:2:"), std::string::npos) << formatted(broken);
 
-    const PerformanceFile alone = load_beside(dir, "@audio noise.wav\nHello.\n");
+    const PerformResult alone = load_beside(dir, "@audio noise.wav\nHello.\n");
     ASSERT_FALSE(alone.ok());
     EXPECT_NE(formatted(alone).find("script.mien:1:8: error: @audio needs @timing"),
               std::string::npos)
@@ -254,7 +254,7 @@ TEST(RecordedSpeech, AnAlignmentLongerThanTheAudioIsAnError) {
     std::string error;
     ASSERT_TRUE(
         write_wav((dir / "short.wav").string(), {22050, std::vector<std::int16_t>(2205)}, error));
-    const PerformanceFile file = load_beside(
+    const PerformResult file = load_beside(
         dir,
         "@audio short.wav\n@timing take.TextGrid\nHello, my name is Bob. Maybe we meet again?\n");
     ASSERT_FALSE(file.ok());
@@ -271,7 +271,7 @@ TEST(RecordedSpeech, SubtitleCuesTimeTheirWords) {
     std::ofstream(dir / "take.vtt")
         << "WEBVTT\n\n00:00.000 --> 00:01.600\nHello, my name is Bob.\n\n"
            "00:01.900 --> 00:03.200\nMaybe we meet again?\n";
-    const PerformanceFile file = load_beside(
+    const PerformResult file = load_beside(
         dir, "@audio take.wav\n@timing take.vtt\nHello, my name is Bob. Maybe we meet again?\n");
     ASSERT_TRUE(file.ok()) << formatted(file);
     const Timeline& t = file.performance.timeline();
@@ -295,7 +295,7 @@ TEST(RecordedSpeech, AnUnknownPhoneIsReportedInTheTextGrid) {
         << "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\n0\n1\n<exists>\n2\n"
            "\"IntervalTier\"\n\"words\"\n0\n1\n1\n0\n1\n\"hi\"\n"
            "\"IntervalTier\"\n\"phones\"\n0\n1\n2\n0\n0.5\n\"h\"\n0.5\n1\n\"\xE2\x98\x83\"\n";
-    const PerformanceFile file = load_beside(dir, "@timing hi.TextGrid\nHi.\n");
+    const PerformResult file = load_beside(dir, "@timing hi.TextGrid\nHi.\n");
     ASSERT_TRUE(file.ok()) << formatted(file);
     ASSERT_EQ(count_severity(file.diagnostics, Severity::warning), 1) << formatted(file);
     EXPECT_NE(formatted(file).find("hi.TextGrid:26:1: warning: no viseme for phoneme"),
@@ -318,7 +318,7 @@ TEST(RecordedSpeech, SharedTextGridsLoadAsTimings) {
         std::string text;
         for (const AlignedInterval& i : grid.grid.word_tier()->intervals)
             text += i.text + " ";
-        const PerformanceFile file = load_beside(
+        const PerformResult file = load_beside(
             kShared, "@idle off\n@timing " + entry.path().filename().string() + "\n" + text + "\n");
         ASSERT_TRUE(file.ok()) << entry.path() << "\n" << formatted(file);
         ASSERT_NE(file.speech, nullptr);
@@ -347,7 +347,7 @@ TEST(RecordedSpeech, WithoutAPhoneTierSynthesisedPhonemesFitTheRecording) {
         GTEST_SKIP() << "../shared/data/textgrid absent";
     if (!EspeakSynthesizer::available())
         GTEST_SKIP() << "espeak-ng data not installed";
-    const PerformanceFile file = load_beside(
+    const PerformResult file = load_beside(
         kShared,
         "@idle off\n@timing mfa_tests_61-70968-0000.TextGrid\nHe began a confused complaint "
         "against the wizard, who had vanished behind the curtain on the left.\n");
@@ -372,7 +372,7 @@ TEST(RecordedSpeech, WithoutAPhoneTierSynthesisedPhonemesFitTheRecording) {
 TEST(RecordedSpeech, ASharedTextGridAgainstAWrongScript) {
     if (!fs::exists(kShared))
         GTEST_SKIP() << "../shared/data/textgrid absent";
-    const PerformanceFile file = load_beside(
+    const PerformResult file = load_beside(
         kShared, "@timing mfa_tests_mfa_michael.TextGrid\nMontreal enforced aligner.\n");
     ASSERT_FALSE(file.ok());
     EXPECT_EQ(file.diagnostics[0].message,

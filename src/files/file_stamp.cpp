@@ -1,4 +1,4 @@
-#include "app/file_stamp.h"
+#include "files/file_stamp.h"
 
 #include <sys/stat.h>
 

@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "blend/performance_file.h"
 #include "face/default_head.h"
 #include "face/face_rig.h"
+#include "perform/perform.h"
 #include "speech/espeak_synthesizer.h"
 
 namespace mien {
@@ -18,10 +18,10 @@ namespace fs = std::filesystem;
     if (!EspeakSynthesizer::available()) \
     GTEST_SKIP() << "espeak-ng data not installed"
 
-PerformanceFile load(const std::string& name, const std::string& text) {
+PerformResult load(const std::string& name, const std::string& text) {
     const fs::path path = fs::path(testing::TempDir()) / name;
     std::ofstream(path) << text;
-    return load_performance_file(path.string());
+    return perform_file(path.string());
 }
 
 bool bilabial(const std::string& label) {
@@ -53,7 +53,7 @@ struct LipProbe {
 
 TEST(SpeechChannel, BilabialsCloseTheLipsEvenInsideAnOpenMouthExpression) {
     REQUIRE_ESPEAK();
-    const PerformanceFile file =
+    const PerformResult file =
         load("bilabial.mien", "@idle off\n{grin} Papa, Bob bought my map, maybe. {/grin}\n");
     ASSERT_TRUE(file.ok()) << format_diagnostics(file.diagnostics);
     ASSERT_NE(file.speech, nullptr);
@@ -92,7 +92,7 @@ TEST(SpeechChannel, BilabialsCloseTheLipsEvenInsideAnOpenMouthExpression) {
 
 TEST(SpeechChannel, SpeechNeverPopsBetweenFrames) {
     REQUIRE_ESPEAK();
-    const PerformanceFile file =
+    const PerformResult file =
         load("smooth.mien", "@idle off\n{smile} Peter picked a peck of peppers. {/smile}\n");
     ASSERT_TRUE(file.ok()) << format_diagnostics(file.diagnostics);
     const PerformanceSampler sampler = file.sampler();
@@ -119,9 +119,9 @@ TEST(SpeechChannel, SpeechNeverPopsBetweenFrames) {
 
 TEST(SpeechChannel, TheScriptIsTimedByItsSpeech) {
     REQUIRE_ESPEAK();
-    const PerformanceFile slow =
+    const PerformResult slow =
         load("slow.mien", "@idle off\n@rate 110wpm\nWe will see you all tomorrow morning, then.\n");
-    const PerformanceFile fast =
+    const PerformResult fast =
         load("fast.mien", "@idle off\n@rate 220wpm\nWe will see you all tomorrow morning, then.\n");
     ASSERT_TRUE(slow.ok() && fast.ok());
     ASSERT_TRUE(slow.speech && fast.speech);
@@ -133,10 +133,10 @@ TEST(SpeechChannel, TheScriptIsTimedByItsSpeech) {
     EXPECT_EQ(slow.performance.timeline().words[0].start, slow.speech->timeline.words[0].start);
 }
 
-// The same for a recorded voice: the phone tier of tests/blend/recorded/take.TextGrid, and no
+// The same for a recorded voice: the phone tier of tests/perform/recorded/take.TextGrid, and no
 // espeak-ng needed.
 TEST(SpeechChannel, BilabialsOfARecordingCloseTheLipsInThePose) {
-    const PerformanceFile file = load_performance_file(MIEN_TEST_DIR "/recorded/take.mien");
+    const PerformResult file = perform_file(MIEN_TEST_DIR "/recorded/take.mien");
     ASSERT_TRUE(file.ok()) << format_diagnostics(file.diagnostics);
     ASSERT_TRUE(file.speech && file.lip_sync);
     const PerformanceSampler sampler = file.sampler();
@@ -164,7 +164,7 @@ TEST(SpeechChannel, BilabialsOfARecordingCloseTheLipsInThePose) {
 
 TEST(SpeechChannel, UnknownVoiceListsTheInstalledOnes) {
     REQUIRE_ESPEAK();
-    const PerformanceFile file = load("voice.mien", "@voice zz-nowhere\nHello.\n");
+    const PerformResult file = load("voice.mien", "@voice zz-nowhere\nHello.\n");
     ASSERT_FALSE(file.ok());
     const Diagnostic& d = file.diagnostics.back();
     EXPECT_EQ(d.message, "unknown voice 'zz-nowhere'");

@@ -5,8 +5,8 @@
 
 #include <filesystem>
 
-#include "blend/performance_file.h"
 #include "blend/performance_sampler.h"
+#include "perform/perform.h"
 
 namespace mien {
 namespace {
@@ -33,14 +33,14 @@ std::vector<std::string> all_inputs() {
 
 // The rate model times the scripts here: these are properties of scheduling and blending, and
 // the rate model is exact and needs no speech synthesiser.
-PerformanceFileOptions rate_model() {
-    PerformanceFileOptions options;
+PerformRequest rate_model() {
+    PerformRequest options;
     options.speech = false;
     return options;
 }
 
-PerformanceFile load(const std::string& path) {
-    PerformanceFile loaded = load_performance_file(path, rate_model());
+PerformResult load(const std::string& path) {
+    PerformResult loaded = perform_file(path, rate_model());
     EXPECT_TRUE(loaded.ok()) << format_diagnostics(loaded.diagnostics);
     return loaded;
 }
@@ -50,7 +50,7 @@ TEST(PerformanceProperties, ValuesInRangeContinuousAndNeutralAtTheEnd) {
     ASSERT_GE(inputs.size(), 7u);
     for (const std::string& path : inputs) {
         SCOPED_TRACE(path);
-        const PerformanceFile loaded = load(path);
+        const PerformResult loaded = load(path);
         if (!loaded.ok())
             continue;
         const PerformanceSampler sampler(loaded.performance, loaded.rules);
@@ -84,8 +84,8 @@ TEST(PerformanceProperties, ValuesInRangeContinuousAndNeutralAtTheEnd) {
 TEST(PerformanceProperties, RepeatedRunsAreIdentical) {
     for (const std::string& path : all_inputs()) {
         SCOPED_TRACE(path);
-        const PerformanceFile a = load(path);
-        const PerformanceFile b = load(path);
+        const PerformResult a = load(path);
+        const PerformResult b = load(path);
         const PerformanceSampler sa(a.performance, a.rules);
         const PerformanceSampler sb(b.performance, b.rules);
         const auto fa = sample_frames(sa, a.performance.duration(), 60);
@@ -98,13 +98,13 @@ TEST(PerformanceProperties, RepeatedRunsAreIdentical) {
 
 TEST(PerformanceProperties, IdleLifeFollowsTheSeedAndCanBeSwitchedOff) {
     const std::string path = std::string(MIEN_SOURCE_DIR) + "/tests/schedule/scripts/greeting.mien";
-    PerformanceFileOptions options = rate_model();
-    const PerformanceFile one = load_performance_file(path, options);
+    PerformRequest options = rate_model();
+    const PerformResult one = perform_file(path, options);
     options.seed = 2;
-    const PerformanceFile two = load_performance_file(path, options);
+    const PerformResult two = perform_file(path, options);
     options.idle = false;
-    const PerformanceFile off = load_performance_file(path, options);
-    auto blinks = [](const PerformanceFile& f) {
+    const PerformResult off = perform_file(path, options);
+    auto blinks = [](const PerformResult& f) {
         std::vector<double> starts;
         for (const ExpressionInstance& i : f.performance.instances()) {
             if (i.channel == Channel::idle)
@@ -119,18 +119,18 @@ TEST(PerformanceProperties, IdleLifeFollowsTheSeedAndCanBeSwitchedOff) {
 }
 
 TEST(PerformanceProperties, UnreadableAndBadInputsAreReported) {
-    const PerformanceFile missing = load_performance_file("/nonexistent/x.mien");
+    const PerformResult missing = perform_file("/nonexistent/x.mien");
     EXPECT_FALSE(missing.readable);
     ASSERT_FALSE(missing.diagnostics.empty());
     EXPECT_NE(missing.diagnostics[0].message.find("cannot read the file"), std::string::npos);
 
-    PerformanceFileOptions options = rate_model();
+    PerformRequest options = rate_model();
     options.rules_path = "/nonexistent/blend.rules";
-    EXPECT_FALSE(load_performance_file(all_inputs().front(), options).readable);
+    EXPECT_FALSE(perform_file(all_inputs().front(), options).readable);
 
-    EXPECT_NE(set_performance_option("idle", "maybe", options), "");
-    EXPECT_NE(set_performance_option("rate", "5", options), "");
-    EXPECT_EQ(set_performance_option("rate", "200", options), "");
+    EXPECT_NE(set_perform_option("idle", "maybe", options), "");
+    EXPECT_NE(set_perform_option("rate", "5", options), "");
+    EXPECT_EQ(set_perform_option("rate", "200", options), "");
     EXPECT_EQ(options.words_per_minute, 200.0);
 }
 

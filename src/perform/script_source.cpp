@@ -1,0 +1,115 @@
+// A script (.mien): parse -> dictionary -> check -> time -> place and schedule.
+#include "perform/source_kinds.h"
+#include "perform/speech_channel.h"
+#include "schedule/script_performance.h"
+#include "script/check_directives.h"
+#include "script/check_script.h"
+#include "script/parse_script.h"
+#include "speech/espeak_synthesizer.h"
+#include "timing/recorded_speech.h"
+
+namespace mien {
+namespace {
+
+// The request's dictionary, else the script's @lexicon, else mien's.
+std::string script_dictionary(const ScriptParse& parse, const PerformRequest& request) {
+    if (request.lexicon_directory)
+        return *request.lexicon_directory;
+    // A @lexicon the script may not use is reported by the check, at the directive.
+    if (const auto directive = usable_lexicon_directive(parse.script, request.allowed_paths))
+        return *directive;
+    return default_lexicon_directory();
+}
+
+// Speaks the checked script with espeak-ng; null (with the reason in the diagnostics) when it
+// cannot be spoken.
+std::shared_ptr<SpeechTiming> speak(const CheckedScript& checked, const SourceFilePtr& file,
+                                    const PerformRequest& request, Staged& staged) {
+    if (auto problem = check_voice(checked.settings, file)) {
+        staged.result.diagnostics.push_back(*problem);
+        return nullptr;
+    }
+    VoiceSettings voice = voice_settings(checked.settings);
+    if (request.words_per_minute)
+        voice.words_per_minute = static_cast<int>(*request.words_per_minute);
+    auto timing =
+        std::make_shared<SpeechTiming>(time_by_speech(script_speech_tokens(checked), voice));
+    if (!timing->ok) {
+        staged.result.diagnostics.push_back(
+            make_error(nullptr, {}, "cannot speak '" + file->path() + "': " + timing->error,
+                       "use --no-speech to time the script without a voice"));
+        return nullptr;
+    }
+    return timing;
+}
+
+// The script's recording (`@audio`, `@timing`): its alignment times the words, its audio is the
+// performance's speech and its phone tier moves the mouth. Null when it cannot be used.
+std::shared_ptr<SpeechTiming> use_recording(const CheckedScript& checked, const SourceFilePtr& file,
+                                            Staged& staged) {
+    RecordedTiming recorded =
+        time_by_recording(script_speech_tokens(checked), checked.settings, file);
+    staged.add(recorded.diagnostics);
+    if (!recorded.ok())
+        return nullptr;
+    auto timing = std::make_shared<SpeechTiming>(std::move(recorded.timing));
+    if (timing->phonemes.empty() && EspeakSynthesizer::available()) {
+        // No phone tier: espeak-ng says the same words, and its phonemes are fitted into the
+        // recording's word times.
+        const SpeechTiming spoken =
+            time_by_speech(script_speech_tokens(checked), voice_settings(checked.settings));
+        if (spoken.ok) {
+            timing->phonemes = fit_phonemes(spoken, timing->timeline);
+            timing->alphabet = PhonemeAlphabet::ipa;
+            timing->phoneme_file = nullptr;
+        }
+    }
+    return timing;
+}
+
+// The words' and pauses' times: by the recording when the script has one, else by espeak-ng's
+// speech, else (speech off, or no espeak-ng) by the rate model. Null when the speech fails.
+std::optional<Timeline> time_script(const CheckedScript& checked, const SourceFilePtr& file,
+                                    const PerformRequest& request,
+                                    const ScriptPerformanceOptions& options, Staged& staged) {
+    std::shared_ptr<SpeechTiming> timing;
+    if (request.speech && (checked.settings.audio || checked.settings.timing))
+        timing = use_recording(checked, file, staged);
+    else if (request.speech && EspeakSynthesizer::available())
+        timing = speak(checked, file, request, staged);
+    else
+        return script_timeline(checked, options);
+    if (!timing || !add_speech(staged, timing))
+        return std::nullopt;
+    return timing->timeline;
+}
+
+}  // namespace
+
+Staged draft_script(Staged staged, const SourceFilePtr& file, const PerformRequest& request) {
+    const ScriptParse parse = parse_script(file);
+    const std::string directory = script_dictionary(parse, request);
+    if (!read_dictionary(staged, directory))
+        return staged;
+
+    CheckOptions check;
+    check.directives.dictionary_directory = directory;
+    check.directives.allowed_paths = request.allowed_paths;
+    const CheckedScript checked = check_script(parse.script, staged.result.lexicon->lexicon, check);
+    staged.add(script_diagnostics(parse, checked));
+    if (staged.has_errors())
+        return staged;
+
+    ScriptPerformanceOptions options;
+    options.forced_words_per_minute = request.words_per_minute;
+    options.forced_idle = false;  // the pipeline's add_idle pass adds it, with the rules' say
+    std::optional<Timeline> timeline = time_script(checked, file, request, options, staged);
+    if (!timeline)
+        return staged;
+    staged.draft = draft_from_script(checked, std::move(*timeline), options);
+    if (checked.settings.idle)
+        staged.idle = checked.settings.idle->value;
+    return staged;
+}
+
+}  // namespace mien
