@@ -8,6 +8,8 @@
 //                           only here to measure what the child process costs)
 //   BM_LoadPerformanceFile  perform_file on scripts/demo.mien: all of the above plus
 //                           reading the script, the dictionary, the rules and the viseme table
+//   BM_Reload/0|1           perform_source on scripts/greeting.mien's text, the player's reload:
+//                           its inputs read afresh (0), or kept from the last run (1)
 // The counter `per_speech_s` is the time per second of speech produced.
 #include <benchmark/benchmark.h>
 
@@ -190,6 +192,28 @@ void BM_LoadPerformanceFile(benchmark::State& state) {
     count_speech(state, speech_seconds);
 }
 BENCHMARK(BM_LoadPerformanceFile)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The player's reload: scripts/greeting.mien performed again from its text, with the
+// dictionary, rules and viseme table read afresh (0) or kept from the last run (1).
+void BM_Reload(benchmark::State& state) {
+    if (!EspeakSynthesizer::available()) {
+        state.SkipWithError("espeak-ng data not installed");
+        return;
+    }
+    const std::string path = std::string(MIEN_SOURCE_DIR) + "/scripts/greeting.mien";
+    std::string error;
+    const SourceFilePtr file = read_source_file(path, input_limits::kScript, error);
+    PerformCache kept;
+    for (auto _ : state) {
+        PerformCache fresh;
+        const PerformResult result = perform_source(file, {}, state.range(0) ? kept : fresh);
+        if (!result.ok()) {
+            state.SkipWithError("scripts/greeting.mien did not load");
+            return;
+        }
+    }
+}
+BENCHMARK(BM_Reload)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

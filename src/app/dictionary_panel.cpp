@@ -78,8 +78,8 @@ class PictureShelf {
     PictureShelf(const PictureShelf&) = delete;
     PictureShelf& operator=(const PictureShelf&) = delete;
 
-    // Follows the lexicon: on a new one (every reload makes one), maps its entries to pictures,
-    // drops the pictures no entry uses any more and asks the worker to check the rest.
+    // Follows the lexicon: on a new one (a reload after the dictionary changed), maps its entries
+    // to pictures, drops the pictures no entry uses any more and asks the worker to check the rest.
     void update(const std::shared_ptr<const LexiconLoad>& lexicon, double now) {
         if (lexicon != lexicon_) {
             lexicon_ = lexicon;

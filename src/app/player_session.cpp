@@ -184,10 +184,10 @@ bool PlayerSession::load_from_disk(bool only_if_changed,
     if (!readable) {
         // Asked for, but not there or not readable: the loader says so, with the file's name.
         auto file = std::make_shared<PerformResult>(
-            perform_file(options_.script_path, options_.performance));
+            perform_file(options_.script_path, options_.performance, inputs_));
         ++loads_made_;
         std::lock_guard lock(mutex_);
-        result_ = Result{std::move(file), {}, std::nullopt};
+        result_ = Result{std::move(file), {}, std::nullopt, inputs_.reads()};
         return true;
     }
     if (std::chrono::system_clock::now() - stamp.changed_at() < options_.settle)
@@ -240,9 +240,9 @@ bool PlayerSession::load_from_disk(bool only_if_changed,
 
 PlayerSession::Result PlayerSession::perform(std::string text) {
     auto file = std::make_shared<PerformResult>(
-        perform_source(make_source(options_.script_path, text), options_.performance));
+        perform_source(make_source(options_.script_path, text), options_.performance, inputs_));
     ++loads_made_;
-    return Result{std::move(file), std::move(text), std::nullopt};
+    return Result{std::move(file), std::move(text), std::nullopt, inputs_.reads()};
 }
 
 void PlayerSession::hand_over(Result result) {
@@ -263,6 +263,7 @@ bool PlayerSession::take_result() {
     script_text_ = std::move(result->text);
     diagnostics_ = result->file->diagnostics;
     reload_timing_ = result->timing;
+    input_reads_ = result->input_reads;
     if (!result->file->ok())
         return false;
     current_ = std::move(result->file);

@@ -84,6 +84,10 @@ class PlayerSession {
     // when they finish; a load replaced before take_result took it, or dropped because the file
     // changed again while it settled, counts here and not above.
     int loads_made() const { return loads_made_.load(); }
+    // How often the loads so far read the dictionary, the blend rules and the viseme table from
+    // their files, as of the load take_result installed last: the worker keeps them between
+    // loads while their files are unchanged (perform/perform_cache.h).
+    const PerformCache::Reads& input_reads() const { return input_reads_; }
 
     // How the installed load went when a change on disk caused it (for `mien play --stats`): the
     // times, on the steady clock, the file was written (its change time, carried over from the
@@ -185,6 +189,7 @@ class PlayerSession {
     std::optional<ReloadTiming> reload_timing_;
     int load_count_ = 0;
     int sampler_generation_ = 0;
+    PerformCache::Reads input_reads_;
 
     // The worker's own state (touched on its thread only): what it last read from disk and
     // what it last performed.
@@ -194,6 +199,8 @@ class PlayerSession {
     // The last read came within `settle` of the file's change: look at its content again then.
     std::optional<std::chrono::steady_clock::time_point> recheck_at_;
     std::atomic<int> loads_made_{0};
+    // The dictionary, rules and viseme table of the last loads, kept while unchanged.
+    PerformCache inputs_;
 
     // Worker hand-over.
     struct Request {
@@ -204,6 +211,7 @@ class PlayerSession {
         std::shared_ptr<PerformResult> file;
         std::string text;
         std::optional<ReloadTiming> timing;
+        PerformCache::Reads input_reads;
     };
     std::mutex mutex_;
     std::condition_variable wake_;

@@ -3,6 +3,7 @@
 add_library(mien_perform STATIC
   animation_source.cpp
   perform.cpp
+  perform_cache.cpp
   perform_request.cpp
   perform_result.cpp
   script_source.cpp

@@ -5,8 +5,10 @@
 
 namespace mien {
 
-Staged draft_animation(Staged staged, const SourceFilePtr& file, const PerformRequest& request) {
-    if (!read_dictionary(staged, request.lexicon_directory.value_or(default_lexicon_directory())))
+Staged draft_animation(Staged staged, const SourceFilePtr& file, const PerformRequest& request,
+                       PerformCache& inputs) {
+    if (!read_dictionary(staged, request.lexicon_directory.value_or(default_lexicon_directory()),
+                         inputs))
         return staged;
     AnimationRead read = read_animation(file);
     staged.add(read.diagnostics);

@@ -9,7 +9,7 @@
 namespace mien {
 namespace {
 
-Staged read_rules(const PerformRequest& request) {
+Staged read_rules(const PerformRequest& request, PerformCache& inputs) {
     Staged staged;
     const std::string path = request.rules_path.value_or(default_blend_rules_path());
     if (const std::string problem = not_readable(path, false); !problem.empty()) {
@@ -17,9 +17,9 @@ Staged read_rules(const PerformRequest& request) {
         staged.result.diagnostics.push_back(unreadable("the blend rules", path, problem));
         return staged;
     }
-    BlendRulesLoad rules = load_blend_rules(path);
-    staged.add(rules.diagnostics);
-    staged.result.rules = std::move(rules.rules);
+    const std::shared_ptr<const BlendRulesLoad> rules = inputs.rules(path);
+    staged.add(rules->diagnostics);
+    staged.result.rules = rules->rules;
     return staged;
 }
 
@@ -48,6 +48,17 @@ PerformResult build(Staged staged) {
 }  // namespace
 
 PerformResult perform_file(const std::string& path, const PerformRequest& request) {
+    PerformCache inputs;
+    return perform_file(path, request, inputs);
+}
+
+PerformResult perform_source(const SourceFilePtr& file, const PerformRequest& request) {
+    PerformCache inputs;
+    return perform_source(file, request, inputs);
+}
+
+PerformResult perform_file(const std::string& path, const PerformRequest& request,
+                           PerformCache& inputs) {
     std::string reason;
     const SourceFilePtr file = read_source_file(path, source_kind_for(path).limit, reason);
     if (!file) {
@@ -56,14 +67,15 @@ PerformResult perform_file(const std::string& path, const PerformRequest& reques
         result.diagnostics.push_back(unreadable("the file", path, reason));
         return result;
     }
-    return perform_source(file, request);
+    return perform_source(file, request, inputs);
 }
 
-PerformResult perform_source(const SourceFilePtr& file, const PerformRequest& request) {
-    Staged staged = read_rules(request);
+PerformResult perform_source(const SourceFilePtr& file, const PerformRequest& request,
+                             PerformCache& inputs) {
+    Staged staged = read_rules(request, inputs);
     if (!staged.result.readable)
         return std::move(staged.result);
-    staged = source_kind_for(file->path()).draft(std::move(staged), file, request);
+    staged = source_kind_for(file->path()).draft(std::move(staged), file, request, inputs);
     staged = check_length(std::move(staged));
     if (!staged.draft || staged.has_errors())
         return std::move(staged.result);

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "perform/perform_cache.h"
 #include "perform/perform_request.h"
 #include "perform/perform_result.h"
 #include "source/source_file.h"
@@ -29,6 +30,13 @@ PerformResult perform_file(const std::string& path, const PerformRequest& reques
 // The same for text already in memory (an editor's buffer), read as if it were the file at
 // file->path(): relative paths in it resolve against that file's folder.
 PerformResult perform_source(const SourceFilePtr& file, const PerformRequest& request = {});
+
+// The same, reading the dictionary, the rules and the viseme table through `inputs`, which keeps
+// them for the next call while their files are unchanged (the player's reloads).
+PerformResult perform_file(const std::string& path, const PerformRequest& request,
+                           PerformCache& inputs);
+PerformResult perform_source(const SourceFilePtr& file, const PerformRequest& request,
+                             PerformCache& inputs);
 
 // True for names ending in .anim (either variant); anything else is read as a script.
 bool is_animation_path(const std::string& path);

@@ -71,7 +71,8 @@ std::shared_ptr<SpeechTiming> use_recording(const CheckedScript& checked, const 
 // speech, else (speech off, or no espeak-ng) by the rate model. Null when the speech fails.
 std::optional<Timeline> time_script(const CheckedScript& checked, const SourceFilePtr& file,
                                     const PerformRequest& request,
-                                    const ScriptPerformanceOptions& options, Staged& staged) {
+                                    const ScriptPerformanceOptions& options, PerformCache& inputs,
+                                    Staged& staged) {
     std::shared_ptr<SpeechTiming> timing;
     if (request.speech && (checked.settings.audio || checked.settings.timing))
         timing = use_recording(checked, file, staged);
@@ -79,17 +80,18 @@ std::optional<Timeline> time_script(const CheckedScript& checked, const SourceFi
         timing = speak(checked, file, request, staged);
     else
         return script_timeline(checked, options);
-    if (!timing || !add_speech(staged, timing))
+    if (!timing || !add_speech(staged, timing, inputs))
         return std::nullopt;
     return timing->timeline;
 }
 
 }  // namespace
 
-Staged draft_script(Staged staged, const SourceFilePtr& file, const PerformRequest& request) {
+Staged draft_script(Staged staged, const SourceFilePtr& file, const PerformRequest& request,
+                    PerformCache& inputs) {
     const ScriptParse parse = parse_script(file);
     const std::string directory = script_dictionary(parse, request);
-    if (!read_dictionary(staged, directory))
+    if (!read_dictionary(staged, directory, inputs))
         return staged;
 
     CheckOptions check;
@@ -103,7 +105,7 @@ Staged draft_script(Staged staged, const SourceFilePtr& file, const PerformReque
     ScriptPerformanceOptions options;
     options.forced_words_per_minute = request.words_per_minute;
     options.forced_idle = false;  // the pipeline's add_idle pass adds it, with the rules' say
-    std::optional<Timeline> timeline = time_script(checked, file, request, options, staged);
+    std::optional<Timeline> timeline = time_script(checked, file, request, options, inputs, staged);
     if (!timeline)
         return staged;
     staged.draft = draft_from_script(checked, std::move(*timeline), options);

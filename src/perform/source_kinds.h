@@ -27,7 +27,9 @@ std::span<const SourceKind> source_kinds();
 const SourceKind& source_kind_for(const std::string& path);
 
 // The kinds' passes (script_source.cpp, animation_source.cpp).
-Staged draft_script(Staged staged, const SourceFilePtr& file, const PerformRequest& request);
-Staged draft_animation(Staged staged, const SourceFilePtr& file, const PerformRequest& request);
+Staged draft_script(Staged staged, const SourceFilePtr& file, const PerformRequest& request,
+                    PerformCache& inputs);
+Staged draft_animation(Staged staged, const SourceFilePtr& file, const PerformRequest& request,
+                       PerformCache& inputs);
 
 }  // namespace mien

@@ -37,14 +37,14 @@ std::string viseme_table_path() {
 
 }  // namespace
 
-bool add_speech(Staged& staged, std::shared_ptr<const SpeechTiming> timing) {
+bool add_speech(Staged& staged, std::shared_ptr<const SpeechTiming> timing, PerformCache& inputs) {
     if (!timing->phonemes.empty()) {
-        const VisemeTableLoad table = load_viseme_table(viseme_table_path());
-        staged.add(table.diagnostics);
-        if (!table.ok())
+        const std::shared_ptr<const VisemeTableLoad> table = inputs.visemes(viseme_table_path());
+        staged.add(table->diagnostics);
+        if (!table->ok())
             return false;
         LipSyncBuild lip =
-            build_lip_sync(timing->phonemes, timing->alphabet, table.table, timing->phoneme_file);
+            build_lip_sync(timing->phonemes, timing->alphabet, table->table, timing->phoneme_file);
         staged.add(lip.diagnostics);
         auto lip_sync = std::make_shared<LipSync>(std::move(lip.lip_sync));
         staged.result.speech_source = std::make_shared<LipSyncSource>(*lip_sync);

@@ -27,13 +27,13 @@ std::string not_readable(const std::string& path, bool folder) {
     return {};
 }
 
-bool read_dictionary(Staged& staged, const std::string& directory) {
+bool read_dictionary(Staged& staged, const std::string& directory, PerformCache& inputs) {
     if (const std::string problem = not_readable(directory, true); !problem.empty()) {
         staged.result.readable = false;
         staged.result.diagnostics.push_back(unreadable("the dictionary", directory, problem));
         return false;
     }
-    staged.result.lexicon = std::make_shared<LexiconLoad>(load_lexicon_directory(directory));
+    staged.result.lexicon = inputs.dictionary(directory);
     return true;
 }
 

@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 
+#include "perform/perform_cache.h"
 #include "perform/perform_request.h"
 #include "perform/perform_result.h"
 #include "schedule/performance.h"
@@ -24,15 +25,16 @@ struct Staged {
 };
 
 // A source's passes: from `staged` (with the rules read) to a draft, or to diagnostics that say
-// why there is none. One function per kind of source (perform/source_kinds.h).
+// why there is none; what it reads besides `file` it reads through `inputs`. One function per
+// kind of source (perform/source_kinds.h).
 using DraftPass = Staged (*)(Staged staged, const SourceFilePtr& file,
-                             const PerformRequest& request);
+                             const PerformRequest& request, PerformCache& inputs);
 
 // Reads the dictionary folder into staged.result.lexicon; false (not readable, with the reason)
 // when it is no folder that can be read. The dictionary's own problems are `mien lexicon
 // check`'s business: broken entries are simply not there, and names that need them are reported
 // where they are used.
-bool read_dictionary(Staged& staged, const std::string& directory);
+bool read_dictionary(Staged& staged, const std::string& directory, PerformCache& inputs);
 
 // "cannot read the blend rules '...': why", unlocated.
 Diagnostic unreadable(const std::string& what, const std::string& path, const std::string& why);

@@ -317,6 +317,41 @@ TEST(PlayerSession, SavedEntryPassesLexiconCheckAndAppearsAtOnce) {
     EXPECT_FALSE(session.save_entry_from_frame(AuFrame{}, "empty", "").error.empty());
 }
 
+// The player performs its script again on every edit: the dictionary, the rules and the viseme
+// table are read once while unchanged, and again when they change.
+TEST(PlayerSession, AReloadReadsTheDictionaryAgainOnlyWhenItChanged) {
+    TempDir dir("session_inputs");
+    const fs::path lexicon = dir.path / "lexicon";
+    fs::create_directories(lexicon);
+    fs::copy_file(fs::path(MIEN_SOURCE_DIR) / "lexicon" / "smile.exp", lexicon / "smile.exp");
+    const fs::path script = dir.path / "f.mien";
+    write(script, "@idle off\n{smile} Hello.\n");
+    std::this_thread::sleep_for(PerformCache::kSettle + std::chrono::milliseconds(20));
+    PerformRequest options;
+    options.lexicon_directory = lexicon.string();
+    PlayerSession session({script.string(), options});
+    settle(session);
+    ASSERT_NE(session.performance(), nullptr) << format_diagnostics(session.diagnostics());
+    EXPECT_EQ(session.input_reads().dictionaries, 1);
+    const auto first = session.performance()->lexicon;
+
+    session.reload("@idle off\n{smile} Hello, and hello again.\n");
+    settle(session);
+    EXPECT_EQ(session.load_count(), 2);
+    EXPECT_EQ(session.input_reads().dictionaries, 1);
+    EXPECT_EQ(session.input_reads().rules, 1);
+    EXPECT_EQ(session.performance()->lexicon, first);
+
+    write(lexicon / "grin.exp",
+          "FEM Expression File\nNAME grin\nDURATION 2000\nONSET 20\nOFFSET 80\nAU12 70\n");
+    session.reload("@idle off\n{grin} Hello.\n");
+    settle(session);
+    ASSERT_NE(session.performance(), nullptr);
+    EXPECT_TRUE(session.diagnostics().empty()) << format_diagnostics(session.diagnostics());
+    EXPECT_EQ(session.input_reads().dictionaries, 2);
+    EXPECT_NE(session.performance()->lexicon->lexicon.find("grin"), nullptr);
+}
+
 // Two overrides that contradict each other: whichever applies first silences the other channel's
 // gaze, so the order decides whether the face looks where the script says or where idle drift
 // wanders.

@@ -1,6 +1,6 @@
 mien_add_tests(mien_perform_tests
-  SOURCES performance_properties_test.cpp recorded_speech_test.cpp speech_determinism_test.cpp
-          speech_rate_test.cpp
+  SOURCES perform_cache_test.cpp performance_properties_test.cpp recorded_speech_test.cpp
+          speech_determinism_test.cpp speech_rate_test.cpp
   LIBS mien_perform)
 
 # Speech through the blend rules onto the face: the lip-sync channel end to end.
