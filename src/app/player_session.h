@@ -11,12 +11,12 @@
 #include <thread>
 #include <vector>
 
-#include "app/file_stamp.h"
-#include "blend/performance_file.h"
 #include "blend/performance_sampler.h"
 #include "face/default_head.h"
 #include "face/face_rig.h"
 #include "facs/au_frame.h"
+#include "files/file_stamp.h"
+#include "perform/perform.h"
 
 namespace mien {
 
@@ -41,7 +41,7 @@ class PlayerSession {
 
     struct Options {
         std::string script_path;
-        PerformanceFileOptions performance;
+        PerformRequest performance;
         // Another head (`--face`): its model, and the rig carried to it (null: it has no
         // landmarks and is shown at rest). Null `face` means mien's default head.
         std::shared_ptr<const FaceModel> face = nullptr;
@@ -76,7 +76,7 @@ class PlayerSession {
     const std::string& script_text() const { return script_text_; }
     const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
     // The performance playing (the last good one); null before the first good load.
-    const PerformanceFile* performance() const { return current_.get(); }
+    const PerformResult* performance() const { return current_.get(); }
     std::chrono::duration<double> duration() const;
     // Loads installed by take_result (with or without errors).
     int load_count() const { return load_count_; }
@@ -84,6 +84,10 @@ class PlayerSession {
     // when they finish; a load replaced before take_result took it, or dropped because the file
     // changed again while it settled, counts here and not above.
     int loads_made() const { return loads_made_.load(); }
+    // How often the loads so far read the dictionary, the blend rules and the viseme table from
+    // their files, as of the load take_result installed last: the worker keeps them between
+    // loads while their files are unchanged (perform/perform_cache.h).
+    const PerformCache::Reads& input_reads() const { return input_reads_; }
 
     // How the installed load went when a change on disk caused it (for `mien play --stats`): the
     // times, on the steady clock, the file was written (its change time, carried over from the
@@ -171,7 +175,7 @@ class PlayerSession {
     std::shared_ptr<const FaceRig> motion_rig_;
     Pose motion_pose_;
 
-    std::shared_ptr<const PerformanceFile> current_;
+    std::shared_ptr<const PerformResult> current_;
     std::unique_ptr<PerformanceSampler> sampler_;
     MixerOrder mixer_order_;
     bool mixer_edited_ = false;
@@ -185,6 +189,7 @@ class PlayerSession {
     std::optional<ReloadTiming> reload_timing_;
     int load_count_ = 0;
     int sampler_generation_ = 0;
+    PerformCache::Reads input_reads_;
 
     // The worker's own state (touched on its thread only): what it last read from disk and
     // what it last performed.
@@ -194,6 +199,8 @@ class PlayerSession {
     // The last read came within `settle` of the file's change: look at its content again then.
     std::optional<std::chrono::steady_clock::time_point> recheck_at_;
     std::atomic<int> loads_made_{0};
+    // The dictionary, rules and viseme table of the last loads, kept while unchanged.
+    PerformCache inputs_;
 
     // Worker hand-over.
     struct Request {
@@ -201,9 +208,10 @@ class PlayerSession {
         bool only_if_changed = false;  // check_file()
     };
     struct Result {
-        std::shared_ptr<PerformanceFile> file;
+        std::shared_ptr<PerformResult> file;
         std::string text;
         std::optional<ReloadTiming> timing;
+        PerformCache::Reads input_reads;
     };
     std::mutex mutex_;
     std::condition_variable wake_;

@@ -8,14 +8,14 @@
 namespace mien::cli {
 
 bool read_performance_options(const Arguments& args, VerbContext& context,
-                              PerformanceFileOptions& options) {
+                              PerformRequest& options) {
     if (!read_allowed_paths(args, context, options.allowed_paths))
         return false;
     for (std::string_view name : {"lexicon", "rules", "idle", "seed", "rate"}) {
         const auto value = args.value("--" + std::string(name));
         if (!value)
             continue;
-        const std::string problem = set_performance_option(name, *value, options);
+        const std::string problem = set_perform_option(name, *value, options);
         if (!problem.empty()) {
             context.report() << "--" << name << ": " << problem << '\n';
             return false;

@@ -3,9 +3,9 @@
 #include <iosfwd>
 #include <string_view>
 
-#include "blend/performance_file.h"
 #include "cli/arguments.h"
 #include "cli/verb.h"
+#include "perform/perform_request.h"
 
 namespace mien::cli {
 
@@ -13,7 +13,6 @@ namespace mien::cli {
 // --allow-path, --lexicon, --rules, --idle, --seed, --rate and --no-speech. A verb accepts only
 // those in its option table; the others are absent from `args` and leave `options` as it was.
 // False, with "--NAME ..." reported (VerbContext::report), when a value is not accepted.
-bool read_performance_options(const Arguments& args, VerbContext& context,
-                              PerformanceFileOptions& options);
+bool read_performance_options(const Arguments& args, VerbContext& context, PerformRequest& options);
 
 }  // namespace mien::cli

@@ -1,12 +1,12 @@
 #include <ostream>
 
-#include "blend/performance_file.h"
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/option_table.h"
 #include "cli/output_option.h"
 #include "cli/performance_options.h"
 #include "cli/verb_list.h"
+#include "perform/perform.h"
 #include "schedule/animation_file.h"
 #include "schedule/animation_performance.h"
 
@@ -54,7 +54,7 @@ int run_convert(VerbContext& context) {
                          << "Run 'mien help convert' for the options.\n";
         return kExitUsage;
     }
-    PerformanceFileOptions options;
+    PerformRequest options;
     if (!read_performance_options(*args, context, options))
         return kExitUsage;
 
@@ -74,7 +74,7 @@ int run_convert(VerbContext& context) {
         animation = std::move(*read.animation);
     } else {
         options.idle = false;
-        const PerformanceFile loaded = load_performance_file(input, options);
+        const PerformResult loaded = perform_file(input, options);
         context.err << format_diagnostics(loaded.diagnostics, {context.colour, true});
         if (!loaded.readable)
             return kExitIo;

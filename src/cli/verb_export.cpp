@@ -8,7 +8,6 @@
 #include <sstream>
 #include <string>
 
-#include "blend/performance_file.h"
 #include "blend/performance_sampler.h"
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
@@ -22,6 +21,7 @@
 #include "export/weight_track.h"
 #include "files/output_file.h"
 #include "mien_version.h"
+#include "perform/perform.h"
 #include "speech/wav_file.h"
 
 namespace mien::cli {
@@ -60,7 +60,7 @@ bool parse_weight(std::string_view text, double& value) {
 }
 
 // The dictionary entries the performance plays, in the order they first appear.
-std::vector<std::string> entries_used(const PerformanceFile& file) {
+std::vector<std::string> entries_used(const PerformResult& file) {
     std::vector<std::string> names;
     if (!file.lexicon)
         return names;
@@ -120,12 +120,12 @@ int run_export(VerbContext& context) {
     }
     const std::string audio_path = std::filesystem::path(output).replace_extension(".wav").string();
 
-    PerformanceFileOptions performance;
+    PerformRequest performance;
     if (!read_performance_options(*args, context, performance))
         return kExitUsage;
 
     HeadsMadeAhead heads(*args, false);  // the head is made while the script is spoken
-    const PerformanceFile file = load_performance_file(script, performance);
+    const PerformResult file = perform_file(script, performance);
     context.err << format_diagnostics(file.diagnostics, {context.colour, true});
     if (!file.readable)
         return kExitIo;

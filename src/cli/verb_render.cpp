@@ -12,7 +12,6 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include "blend/performance_file.h"
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/face_choice.h"
@@ -22,6 +21,7 @@
 #include "cli/verb_list.h"
 #include "cli/view_option.h"
 #include "files/temporary_file.h"
+#include "perform/perform.h"
 #include "source/closest_names.h"
 #include "speech/wav_file.h"
 
@@ -115,7 +115,7 @@ struct RenderRequest {
     bool best = false;
     OutputOptions output_options;
     bool wrinkles = true;
-    PerformanceFileOptions performance;
+    PerformRequest performance;
 };
 
 // Reads the command line into a request; a message and false when it is not one.
@@ -316,7 +316,7 @@ class TemporaryAudio {
 int render_performance(const RenderRequest& request, const Arguments& args, ViewPreset view,
                        VerbContext& context) {
     HeadsMadeAhead heads(args, !request.best);
-    PerformanceFile file = load_performance_file(request.script, request.performance);
+    PerformResult file = perform_file(request.script, request.performance);
     context.err << format_diagnostics(file.diagnostics, {context.colour, true});
     if (!file.readable)
         return kExitIo;

@@ -2,13 +2,13 @@
 #include <ostream>
 #include <string>
 
-#include "blend/performance_file.h"
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/option_table.h"
 #include "cli/output_option.h"
 #include "cli/performance_options.h"
 #include "cli/verb_list.h"
+#include "perform/perform.h"
 #include "speech/espeak_synthesizer.h"
 #include "speech/wav_file.h"
 
@@ -51,7 +51,7 @@ int run_speak(VerbContext& context) {
         return kExitUsage;
     }
     // A wrong command line is said first, whether or not espeak-ng could speak.
-    PerformanceFileOptions performance;
+    PerformRequest performance;
     if (!read_performance_options(*args, context, performance))
         return kExitUsage;
     if (!performance.speech) {
@@ -76,7 +76,7 @@ int run_speak(VerbContext& context) {
         context.report() << "give one script\n" << usage();
         return kExitUsage;
     }
-    const PerformanceFile file = load_performance_file(args->positional[0], performance);
+    const PerformResult file = perform_file(args->positional[0], performance);
     context.err << format_diagnostics(file.diagnostics, {context.colour, true});
     if (!file.readable)
         return kExitIo;

@@ -2,7 +2,6 @@
 #include <ostream>
 
 #include "blend/openface_csv.h"
-#include "blend/performance_file.h"
 #include "blend/performance_sampler.h"
 #include "blend/tracks_svg.h"
 #include "cli/allow_path_option.h"
@@ -11,6 +10,7 @@
 #include "cli/output_option.h"
 #include "cli/performance_options.h"
 #include "cli/verb_list.h"
+#include "perform/perform.h"
 #include "schedule/performance_summary.h"
 
 namespace mien::cli {
@@ -62,11 +62,11 @@ int run_tracks(VerbContext& context) {
                          << "'\n";
         return kExitUsage;
     }
-    PerformanceFileOptions options;
+    PerformRequest options;
     if (!read_performance_options(*args, context, options))
         return kExitUsage;
 
-    const PerformanceFile loaded = load_performance_file(args->positional[0], options);
+    const PerformResult loaded = perform_file(args->positional[0], options);
     context.err << format_diagnostics(loaded.diagnostics, {context.colour, true});
     if (!loaded.readable)
         return kExitIo;

@@ -2,7 +2,7 @@
 // words and moves with them (docs/scheduling.md: emblems are anchored to words, not to times).
 #include <gtest/gtest.h>
 
-#include "blend/performance_file.h"
+#include "perform/perform.h"
 #include "speech/espeak_synthesizer.h"
 #include "support/espeak.h"
 
@@ -10,8 +10,8 @@ namespace mien {
 namespace {
 
 // TEXT performed as the script NAME, from memory: it names no file of its own.
-PerformanceFile load(const std::string& name, const std::string& text) {
-    return load_performance_source(make_source(name, text));
+PerformResult load(const std::string& name, const std::string& text) {
+    return perform_source(make_source(name, text));
 }
 
 TEST(SpeechRate, TwoRatesScaleTheSchedule) {
@@ -19,8 +19,8 @@ TEST(SpeechRate, TwoRatesScaleTheSchedule) {
     const std::string body =
         "{smile} We will see you all tomorrow morning, {surprise} then we can talk about "
         "{happy} everything that happened {/happy} at the river. {frown} Not now.\n";
-    const PerformanceFile slow = load("slow_rate.mien", "@idle off\n@rate 110wpm\n" + body);
-    const PerformanceFile fast = load("fast_rate.mien", "@idle off\n@rate 220wpm\n" + body);
+    const PerformResult slow = load("slow_rate.mien", "@idle off\n@rate 110wpm\n" + body);
+    const PerformResult fast = load("fast_rate.mien", "@idle off\n@rate 220wpm\n" + body);
     ASSERT_TRUE(slow.ok()) << format_diagnostics(slow.diagnostics);
     ASSERT_TRUE(fast.ok()) << format_diagnostics(fast.diagnostics);
     ASSERT_TRUE(slow.speech && fast.speech);
