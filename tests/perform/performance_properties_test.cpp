@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "blend/performance_sampler.h"
+#include "perform/perform.h"
 #include "support/mien_process.h"
 #include "support/scratch_folder.h"
 
