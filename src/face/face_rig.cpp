@@ -9,6 +9,8 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "face/eyeball_guard.h"
+
 namespace mien {
 namespace {
 
@@ -514,6 +516,33 @@ void apply_motions(const FaceRig& rig, const FrameMotions& m, Pose& out, JawPass
     }
 }
 
+// Whether eye `e` guards a skin point at rest (model units), and its distance from that eye's
+// centre: within the reach, and nearer this eye than the other (the left one on a tie).
+bool guarded_by(const FaceRig& rig, int e, vec3 rest, float& rest_radius) {
+    const FaceRig::Eye& eye = rig.eyes[static_cast<std::size_t>(e)];
+    const FaceRig::Eye& other = rig.eyes[static_cast<std::size_t>(1 - e)];
+    if (eye.guard_radius <= 0.0f)
+        return false;
+    rest_radius = glm::length(rest - eye.centre);
+    const float to_other = glm::length(rest - other.centre);
+    const bool nearer = e == 0 ? rest_radius <= to_other : rest_radius < to_other;
+    return nearer && rest_radius < kEyeballGuardReach * rig.frame.scale;
+}
+
+// Moves a skin point the linear terms pushed toward an eye centre back out as far as the guard
+// asks (face/eyeball_guard.h); only its distance from the centre changes.
+void guard_point(const FaceRig& rig, const FaceRig::Eye& eye, vec3 rest, float rest_radius,
+                 vec3& p) {
+    const vec3 d = p - eye.centre;
+    const float r = glm::length(d);
+    const float kept =
+        guarded_radius(r, rest_radius, eye.guard_radius, kEyeballGuardKnee * rig.frame.scale);
+    if (kept == r)
+        return;
+    const vec3 direction = r > 0.0f ? d / r : (rest - eye.centre) / rest_radius;
+    p = eye.centre + direction * kept;
+}
+
 void copy_rest(const FaceRig& rig, Pose& out) {
     for (std::size_t p = 0; p < rig.rest_positions.size(); ++p) {
         std::copy(rig.rest_positions[p].begin(), rig.rest_positions[p].end(),
@@ -574,6 +603,22 @@ FaceRig FaceRig::build(const FaceModel& model, const FaceLandmarks& landmarks, c
     rig.eyes[1].centre = landmarks[L::eye_centre_right];
     rig.eyes[0].margins = measure_margins(rig, rig.skin_part, true);
     rig.eyes[1].margins = measure_margins(rig, rig.skin_part, false);
+    for (FaceRig::Eye& eye : rig.eyes) {
+        if (eye.part < 0)
+            continue;
+        float outer = 0.0f;
+        for (const vec3& p : rig.rest_positions[static_cast<std::size_t>(eye.part)])
+            outer = std::max(outer, glm::length(p - eye.centre));
+        eye.guard_radius = outer + kEyeballGuardClearance * rig.frame.scale;
+    }
+    if (rig.skin_part >= 0) {
+        const auto& ps = rig.rest_positions[static_cast<std::size_t>(rig.skin_part)];
+        for (int e = 0; e < 2; ++e)
+            for (std::size_t i = 0; i < ps.size(); ++i)
+                if (float rest_radius = 0.0f; guarded_by(rig, e, ps[i], rest_radius))
+                    rig.eyes[static_cast<std::size_t>(e)].guarded.push_back(
+                        {static_cast<std::uint32_t>(i), rest_radius});
+    }
 
     // Linear terms: sparse support and displacement basis.
     for (const LinearTerm& t : data.terms) {
@@ -676,14 +721,23 @@ Pose make_pose(const FaceRig& rig) {
 void deform_positions(const FaceRig& rig, const AuFrame& frame, Pose& out) {
     copy_rest(rig, out);
     shape_wrinkles(rig.wrinkles, frame, out.wrinkles);
+    bool skin_moved = false;
     for (const FaceRig::SparseTerm& t : rig.terms) {
         const float tau = intensity(frame, t.slot, t.side);
         if (tau == 0.0f)
             continue;
+        skin_moved = skin_moved || t.part == rig.skin_part;
         vec3* ps = out.positions[static_cast<std::size_t>(t.part)].data();
         const FaceRig::Entry* e = rig.entries.data() + t.first;
         for (std::uint32_t k = 0; k < t.count; ++k)
             ps[e[k].vertex] += tau * e[k].basis;
+    }
+    if (skin_moved) {
+        const auto skin = static_cast<std::size_t>(rig.skin_part);
+        for (const FaceRig::Eye& eye : rig.eyes)
+            for (const FaceRig::GuardedVertex& g : eye.guarded)
+                guard_point(rig, eye, rig.rest_positions[skin][g.vertex], g.rest_radius,
+                            out.positions[skin][g.vertex]);
     }
     const FrameMotions m = frame_motions(rig, frame);
     apply_motions(
@@ -724,6 +778,16 @@ void deform_positions_naive(const FaceRig& rig, const AuFrame& frame, Pose& out)
             ps[i] +=
                 tau * rig.frame.direction_to_model(term_direction(t, v)) * (phi * rig.frame.scale);
         }
+    }
+    // The eyeball guard, with each point's eye and rest distance found afresh.
+    if (rig.skin_part >= 0) {
+        const auto skin = static_cast<std::size_t>(rig.skin_part);
+        for (int e = 0; e < 2; ++e)
+            for (std::size_t i = 0; i < rig.rest_positions[skin].size(); ++i)
+                if (float rest_radius = 0.0f;
+                    guarded_by(rig, e, rig.rest_positions[skin][i], rest_radius))
+                    guard_point(rig, rig.eyes[static_cast<std::size_t>(e)],
+                                rig.rest_positions[skin][i], rest_radius, out.positions[skin][i]);
     }
     const FrameMotions m = frame_motions(rig, frame);
     std::array<LidGeometry, 2> lids{LidGeometry(rig.frame_landmarks, true, &rig.eyes[0].margins),

@@ -55,11 +55,21 @@ struct FaceRig {
         bool measured = false;  // false: the skin has no eye opening; landmarks are used instead
         std::array<float, kMarginBins> upper{}, lower{};
     };
+    struct GuardedVertex {  // a skin vertex the eyeball guard watches (face/eyeball_guard.h)
+        std::uint32_t vertex;
+        float rest_radius;  // model units from the eye centre, at rest
+    };
     struct Eye {
         int part = -1;           // eyeball part, -1 if the model has none
         glm::vec3 centre{0.0f};  // model units
         LidMargins margins;
         std::vector<LidVertex> upper, lower;  // skin vertices of the lids
+        // The sphere the linear terms may not push skin into: the eyeball's outer radius (its
+        // farthest vertex from `centre`, the cornea) plus kEyeballGuardClearance, model units;
+        // 0 when the model has no eyeball. `guarded`: the skin within kEyeballGuardReach of
+        // `centre` and nearer this eye than the other.
+        float guard_radius = 0.0f;
+        std::vector<GuardedVertex> guarded;
     };
 
     FaceFrame frame;
@@ -119,7 +129,8 @@ float intensity(const AuFrame& frame, int slot, RigSide side);
 // A Pose shaped for this rig, at rest.
 Pose make_pose(const FaceRig& rig);
 
-// Deforms the rest head by the frame: linear AUs added, then jaw (lower teeth, tongue and mouth
+// Deforms the rest head by the frame: linear AUs added (skin they push into an eyeball stopped
+// just outside it: face/eyeball_guard.h), then jaw (lower teeth, tongue and mouth
 // inside with it), the tongue's own motion, lids, eyes and head (that order, always), then smooth
 // normals; the pose's wrinkles are those the frame drives. `out` must come from make_pose() (its
 // buffers are reused: no allocation). The same frame always gives the same pose.

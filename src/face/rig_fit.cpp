@@ -8,6 +8,7 @@
 #include <ceres/ceres.h>
 #include <glm/geometric.hpp>
 
+#include "face/eyeball_guard.h"
 #include "facs/action_unit.h"
 
 namespace mien {
@@ -53,6 +54,7 @@ struct AuShape {
     double eye_intensity = 0.0;
     double jaw_pivot[3]{};
     double eye_centre[2][3]{};
+    double guard_radius[2]{};  // face units; 0: no eyeball (face/eyeball_guard.h)
 };
 
 struct Sample {
@@ -63,6 +65,8 @@ struct Sample {
     double jaw = 0.0;
     double lid_angle[2][2]{}, lid_weight[2][2]{};         // [eye][0 upper, 1 lower]
     std::array<std::array<double, 2>, kMaxTerms> mask{};  // [term][0 itself, 1 its mirror]
+    int guard_eye = -1;       // the eye whose eyeball guard watches this skin point, or -1
+    double guard_rest = 0.0;  // its distance from that eye's centre at rest, face units
     bool moving = false;
 };
 
@@ -118,6 +122,17 @@ void displaced(const T* x, const AuShape& au, const Sample& s, T* p) {
         if (au.mirrored[static_cast<std::size_t>(t)] &&
             s.mask[static_cast<std::size_t>(t)][1] != 0.0)
             add_term(q, s.v, s.mask[static_cast<std::size_t>(t)][1], true, p);
+    }
+    if (au.n_terms > 0 && s.guard_eye >= 0) {  // the eyeball guard, as deform() applies it
+        using std::sqrt;
+        const double* c = au.eye_centre[s.guard_eye];
+        const T d[3] = {p[0] - c[0], p[1] - c[1], p[2] - c[2]};
+        const T r = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        const T kept = guarded_radius(r, s.guard_rest, au.guard_radius[s.guard_eye],
+                                      static_cast<double>(kEyeballGuardKnee));
+        if (kept != r && r > T(0.0))
+            for (int k = 0; k < 3; ++k)
+                p[k] = c[k] + d[k] * (kept / r);
     }
     const T* m = x + au.n_terms * kTermSize;
     if ((au.jaw >= 0 || au.tongue_jaw != 0.0) && s.jaw > 0.0) {
@@ -335,7 +350,13 @@ AuShape au_shape(const FaceRig& rig, const DisplacementTarget& target, std::stri
         au.eye_centre[0][k] = left[k];
         au.eye_centre[1][k] = right[k];
     }
+    for (std::size_t e = 0; e < 2; ++e)
+        au.guard_radius[e] = rig.eyes[e].guard_radius / rig.frame.scale;
     return au;
+}
+
+double magnitude(const double* v) {
+    return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
 }
 
 // The target's points as the fit sees them: in the face frame, with the rig's weights there.
@@ -367,6 +388,18 @@ std::vector<Sample> samples_of(const FaceRig& rig, const DisplacementTarget& giv
                     w.lids[static_cast<std::size_t>(e)][static_cast<std::size_t>(k)].weight;
             }
         if (kind == PartKind::skin) {
+            // The eyeball guard's eye, chosen as FaceRig::build chooses it (in face units).
+            double to_eye[2];
+            for (int e = 0; e < 2; ++e) {
+                const double* c = au.eye_centre[e];
+                const double from_centre[3] = {s.v[0] - c[0], s.v[1] - c[1], s.v[2] - c[2]};
+                to_eye[e] = magnitude(from_centre);
+            }
+            const int nearer = to_eye[0] <= to_eye[1] ? 0 : 1;
+            if (au.guard_radius[nearer] > 0.0 && to_eye[nearer] < kEyeballGuardReach) {
+                s.guard_eye = nearer;
+                s.guard_rest = to_eye[nearer];
+            }
             for (int t = 0; t < au.n_terms; ++t) {
                 const std::size_t index = au.term_index[static_cast<std::size_t>(t)];
                 const LinearTerm& term = rig.data.terms[index];
@@ -387,10 +420,6 @@ std::vector<Sample> samples_of(const FaceRig& rig, const DisplacementTarget& giv
         out.push_back(s);
     }
     return out;
-}
-
-double magnitude(const double* v) {
-    return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
 }
 
 // The 99.5th percentile of the target's magnitudes, and the moving region's flags.

@@ -270,6 +270,79 @@ TEST(FaceRig, LidsSlideOverTheEyeballNeverThroughIt) {
     }
 }
 
+// The eyeball's outer radius (its cornea), measured on the mesh rather than taken from the rig.
+float eyeball_outer_radius(int eye) {
+    const auto& ball = rig().rest_positions[static_cast<std::size_t>(
+        part_index(eye == 0 ? PartKind::eye_left : PartKind::eye_right))];
+    float outer = 0.0f;
+    for (const glm::vec3& p : ball)
+        outer = std::max(outer, glm::length(p - rig().eyes[static_cast<std::size_t>(eye)].centre));
+    return outer;
+}
+
+// How far the deepest skin vertex that lies outside an eyeball at rest went into it (0: none),
+// in model units, and at which vertex.
+float deepest_into_eyeball(const Pose& pose, std::uint32_t& where) {
+    const auto skin = static_cast<std::size_t>(rig().skin_part);
+    float deepest = 0.0f;
+    for (int e = 0; e < 2; ++e) {
+        const float outer = eyeball_outer_radius(e);
+        const glm::vec3 c = rig().eyes[static_cast<std::size_t>(e)].centre;
+        for (std::uint32_t i = 0; i < pose.positions[skin].size(); ++i) {
+            if (glm::length(rig().rest_positions[skin][i] - c) < outer)
+                continue;  // the lid margin's tucked-in underside
+            const float depth = outer - glm::length(pose.positions[skin][i] - c);
+            if (depth > deepest) {
+                deepest = depth;
+                where = i;
+            }
+        }
+    }
+    return deepest;
+}
+
+// AU6's cheek term lifts the skin below the lower lid by ~12 mm, which over the lower half of
+// the eyeball points into it: at full intensity the iris showed through the skin below the lid.
+// No combination of AUs may push skin into an eyeball, on the fast or the naive path.
+TEST(FaceRig, NoAuCombinationPushesSkinIntoTheEyeball) {
+    std::vector<AuFrame> frames;
+    for (const std::vector<int>& aus : std::vector<std::vector<int>>{
+             {6}, {6, 7, 43}, {5, 7}, {6, 12, 45}, {6, 7}, {6, 9, 10}, {4, 6, 7, 44}}) {
+        AuFrame f;
+        for (int au : aus)
+            f.set(au, Side::both, 1.0f);
+        frames.push_back(f);
+    }
+    // Random frames without the head's motions, which carry the eyeballs with the skin (the
+    // depths are measured from the eye centres at rest).
+    std::mt19937 rng(12);
+    for (int trial = 0; trial < 4; ++trial) {
+        AuFrame f = random_frame(rng, true);
+        for (int au = 51; au <= 58; ++au)
+            f.set(au, Side::both, 0.0f);
+        frames.push_back(f);
+    }
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+        Pose fast = make_pose(rig()), naive = make_pose(rig());
+        deform_positions(rig(), frames[k], fast);
+        deform_positions_naive(rig(), frames[k], naive);
+        std::uint32_t where = 0;
+        EXPECT_EQ(deepest_into_eyeball(fast, where), 0.0f) << "frame " << k << ", vertex " << where;
+        EXPECT_EQ(deepest_into_eyeball(naive, where), 0.0f)
+            << "frame " << k << ", vertex " << where;
+    }
+}
+
+// The guard stops skin at the eyeball, it does not weaken the AU: AU6 still lifts the cheek
+// below the eye as far as before it was added (within a millimetre), and AU6 at 60 %, which never
+// reached the eyeball, is untouched except where the skin comes within the guard's knee.
+TEST(FaceRig, TheEyeballGuardKeepsTheCheeksLift) {
+    const FaceLandmarks& l = rig().landmarks;
+    const glm::vec3 below_eye = l[L::lid_lower_left] + glm::vec3(0.004f, -0.014f, 0.0f);
+    EXPECT_GT(moved(posed(single(6)), below_eye).y, 0.007f);
+    EXPECT_GT(moved(posed(single(6, 0.6f)), below_eye).y, 0.0045f);
+}
+
 float lip_gap(const Pose& pose) {
     return testing::lip_gap(rig(), pose);
 }
