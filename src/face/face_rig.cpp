@@ -531,12 +531,10 @@ bool guarded_by(const FaceRig& rig, int e, vec3 rest, float& rest_radius) {
 
 // Moves a skin point the linear terms pushed toward an eye centre back out as far as the guard
 // asks (face/eyeball_guard.h); only its distance from the centre changes.
-void guard_point(const FaceRig& rig, const FaceRig::Eye& eye, vec3 rest, float rest_radius,
-                 vec3& p) {
+void guard_point(const FaceRig::Eye& eye, vec3 rest, float rest_radius, vec3& p) {
     const vec3 d = p - eye.centre;
     const float r = glm::length(d);
-    const float kept =
-        guarded_radius(r, rest_radius, eye.guard_radius, kEyeballGuardKnee * rig.frame.scale);
+    const float kept = guarded_radius(r, rest_radius, eye.guard_radius);
     if (kept == r)
         return;
     const vec3 direction = r > 0.0f ? d / r : (rest - eye.centre) / rest_radius;
@@ -736,7 +734,7 @@ void deform_positions(const FaceRig& rig, const AuFrame& frame, Pose& out) {
         const auto skin = static_cast<std::size_t>(rig.skin_part);
         for (const FaceRig::Eye& eye : rig.eyes)
             for (const FaceRig::GuardedVertex& g : eye.guarded)
-                guard_point(rig, eye, rig.rest_positions[skin][g.vertex], g.rest_radius,
+                guard_point(eye, rig.rest_positions[skin][g.vertex], g.rest_radius,
                             out.positions[skin][g.vertex]);
     }
     const FrameMotions m = frame_motions(rig, frame);
@@ -786,8 +784,8 @@ void deform_positions_naive(const FaceRig& rig, const AuFrame& frame, Pose& out)
             for (std::size_t i = 0; i < rig.rest_positions[skin].size(); ++i)
                 if (float rest_radius = 0.0f;
                     guarded_by(rig, e, rig.rest_positions[skin][i], rest_radius))
-                    guard_point(rig, rig.eyes[static_cast<std::size_t>(e)],
-                                rig.rest_positions[skin][i], rest_radius, out.positions[skin][i]);
+                    guard_point(rig.eyes[static_cast<std::size_t>(e)], rig.rest_positions[skin][i],
+                                rest_radius, out.positions[skin][i]);
     }
     const FrameMotions m = frame_motions(rig, frame);
     std::array<LidGeometry, 2> lids{LidGeometry(rig.frame_landmarks, true, &rig.eyes[0].margins),

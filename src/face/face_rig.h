@@ -99,9 +99,10 @@ struct FaceRig {
 };
 
 // Limits of the lid closure all AUs together may ask for (several closing AUs still close the eye
-// once), and the lift of a closing upper lid (a share of its distance from the eye centre at
+// once; an upper lid opens at most by the turn that would close it, which bares white above the
+// iris), and the lift of a closing upper lid (a share of its distance from the eye centre at
 // closure 1, scaled by the point's lid weight) so that it rides over the lower one.
-inline constexpr float kUpperClosureMin = -0.6f, kUpperClosureMax = 1.0f;
+inline constexpr float kUpperClosureMin = -1.0f, kUpperClosureMax = 1.0f;
 inline constexpr float kLowerClosureMin = -0.3f, kLowerClosureMax = 1.0f;
 inline constexpr float kUpperLidLift = 0.04f;
 

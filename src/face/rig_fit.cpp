@@ -128,8 +128,7 @@ void displaced(const T* x, const AuShape& au, const Sample& s, T* p) {
         const double* c = au.eye_centre[s.guard_eye];
         const T d[3] = {p[0] - c[0], p[1] - c[1], p[2] - c[2]};
         const T r = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-        const T kept = guarded_radius(r, s.guard_rest, au.guard_radius[s.guard_eye],
-                                      static_cast<double>(kEyeballGuardKnee));
+        const T kept = guarded_radius(r, s.guard_rest, au.guard_radius[s.guard_eye]);
         if (kept != r && r > T(0.0))
             for (int k = 0; k < 3; ++k)
                 p[k] = c[k] + d[k] * (kept / r);

@@ -133,13 +133,25 @@ TEST(AuMorphTargets, OneAuAtFullIntensityIsTheRigsOwnDeformation) {
     }
 }
 
-// The linear terms are linear: any intensities, any mixture of linear AUs, are exact.
+// The linear terms are linear: any intensities, any mixture of linear AUs that leave the eyeballs
+// alone, are exact.
 TEST(AuMorphTargets, LinearAusAreExactAtAnyIntensity) {
     AuFrame frame = frame_of(12, 0.63f, 0.21f);
     frame.set(1, Side::both, 0.4f);
-    frame.set(4, Side::both, 0.3f);
+    frame.set(2, Side::both, 0.7f);
     frame.set(20, Side::left, 0.55f);
     EXPECT_LT(largest_error(frame), 2e-6f);
+}
+
+// AU4 and AU6 at full intensity push lid skin against the eyeball, where the rig's eyeball guard
+// stops it (face/eyeball_guard.h); their targets carry that stop, scaled by the weight below full,
+// so partway they differ from the rig by at most the depth of the stop (under a millimetre).
+TEST(AuMorphTargets, AusTheEyeballStopsAreNearTheRigPartway) {
+    for (int au : {4, 6}) {
+        const float error = largest_error(frame_of(au, 0.3f, 0.3f));
+        EXPECT_GT(error, 1e-5f) << "AU" << au;  // the stop is there
+        EXPECT_LT(error, 1e-3f) << "AU" << au;
+    }
 }
 
 // Rotations become their chord: exact at 0 and 1, near between. The figures are in

@@ -343,6 +343,71 @@ TEST(FaceRig, TheEyeballGuardKeepsTheCheeksLift) {
     EXPECT_GT(moved(posed(single(6, 0.6f)), below_eye).y, 0.0045f);
 }
 
+// The top of the left iris at rest: the highest eyeball vertex of the iris's colour (darker than
+// the white, brighter than the pupil).
+glm::vec3 iris_top() {
+    const int part = part_index(PartKind::eye_left);
+    const MeshPart& eye = default_head().model.parts[static_cast<std::size_t>(part)];
+    glm::vec3 top(0.0f, -1.0f, 0.0f);
+    for (std::size_t i = 0; i < eye.positions.size(); ++i) {
+        const glm::vec3 c = eye.colours[i];
+        if (c.r < 0.5f && c.r > 0.1f && eye.positions[i].y > top.y)
+            top = eye.positions[i];
+    }
+    return top;
+}
+
+// A point of the eyeball `above` (model units, along its surface) over the top of the iris.
+glm::vec3 above_iris(float above) {
+    const glm::vec3 c = rig().eyes[0].centre, top = iris_top();
+    const float r = glm::length(top - c);
+    const float a = std::atan2(top.y - c.y, top.z - c.z) + above / r;
+    return {top.x, c.y + r * std::sin(a), c.z + r * std::cos(a)};
+}
+
+// FACS: AU5 raises the upper lid so that the white of the eye shows above the iris; at rest the
+// upper lid covers the top of the iris. (The blind viewer could not tell fear from surprise while
+// AU5 stopped at the iris's edge.)
+TEST(FaceRig, Au5BaresTheWhiteAboveTheIris) {
+    ASSERT_GT(iris_top().y, rig().eyes[0].centre.y + 0.004f);
+    EXPECT_TRUE(covered_by_skin(posed(AuFrame{}), above_iris(0.0f)));
+    EXPECT_FALSE(covered_by_skin(posed(single(5)), above_iris(0.0010f)));
+    EXPECT_FALSE(covered_by_skin(posed(single(5)), above_iris(0.0005f)));
+}
+
+// The brows as FACS describes them, in comparable amounts: AU2 raises the outer and middle brow
+// about as far as AU1 raises the inner brow; AU4 lowers the inner and middle brow markedly and
+// draws the inner ends together.
+TEST(FaceRig, BrowAusMoveTheBrowsInComparableAmounts) {
+    const FaceLandmarks& l = rig().landmarks;
+    const float au1 = moved(posed(single(1)), l[L::brow_inner_left]).y;
+    const Pose au2 = posed(single(2));
+    EXPECT_GT(moved(au2, l[L::brow_mid_left]).y, 0.8f * au1);
+    EXPECT_GT(moved(au2, l[L::brow_outer_left]).y, 0.6f * au1);
+    const Pose au4 = posed(single(4));
+    EXPECT_LT(moved(au4, l[L::brow_inner_left]).y, -0.008f);
+    EXPECT_LT(moved(au4, l[L::brow_mid_left]).y, -0.006f);
+    EXPECT_LT(moved(au4, l[L::brow_inner_left]).x, -0.004f);
+}
+
+// FACS: AU7 raises the lower lid and straightens it, more than the upper lid comes down.
+// Straighter: the lid's middle sags less below the line between the eye's corners.
+TEST(FaceRig, Au7RaisesAndStraightensTheLowerLid) {
+    const FaceLandmarks& l = rig().landmarks;
+    auto sag = [&](const Pose& pose) {
+        const glm::vec3 inner = l[L::eye_inner_left] + moved(pose, l[L::eye_inner_left]);
+        const glm::vec3 outer = l[L::eye_outer_left] + moved(pose, l[L::eye_outer_left]);
+        const glm::vec3 middle = l[L::lid_lower_left] + moved(pose, l[L::lid_lower_left]);
+        const float f = (middle.x - inner.x) / (outer.x - inner.x);
+        return inner.y + f * (outer.y - inner.y) - middle.y;
+    };
+    const Pose au7 = posed(single(7));
+    const float raised = moved(au7, l[L::lid_lower_left]).y;
+    EXPECT_GT(raised, 0.0025f);
+    EXPECT_GT(raised, -moved(au7, l[L::lid_upper_left]).y);
+    EXPECT_LT(sag(au7), sag(posed(AuFrame{})) - 0.002f);
+}
+
 float lip_gap(const Pose& pose) {
     return testing::lip_gap(rig(), pose);
 }
