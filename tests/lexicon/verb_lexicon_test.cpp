@@ -8,6 +8,7 @@
 
 #include "cli/verb.h"
 #include "lexicon/lexicon.h"
+#include "support/golden_file.h"
 #include "support/scratch_folder.h"
 #include "support/verb_run.h"
 
@@ -98,13 +99,7 @@ TEST(VerbLexicon, MarkdownIsTheDictionaryPage) {
         std::string::npos);
 
     const fs::path page = fs::path(MIEN_SOURCE_DIR) / "docs" / "lexicon.md";
-    if (std::getenv("MIEN_UPDATE_GOLDEN"))
-        std::ofstream(page, std::ios::binary) << r.out;
-    std::ifstream in(page, std::ios::binary);
-    std::stringstream committed;
-    committed << in.rdbuf();
-    EXPECT_EQ(committed.str(), r.out)
-        << "docs/lexicon.md is out of date: run the test with MIEN_UPDATE_GOLDEN=1";
+    EXPECT_EQ(test::compare_golden(page, r.out), "") << "docs/lexicon.md is out of date";
 }
 
 // Every entry of the repository's dictionary has its picture committed, so the gallery page
@@ -181,8 +176,7 @@ TEST(VerbLexicon, RenderRefusesAPictureOutsideTheDictionary) {
         EXPECT_NE(r.err.find(entry + ":3:9: error: PICTURE"), std::string::npos) << r.err;
         EXPECT_NE(r.err.find("mien lexicon render: refused"), std::string::npos) << r.err;
     }
-    std::ifstream in(victim);
-    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "precious");
+    EXPECT_EQ(file_text(victim), "precious");
 }
 
 TEST(VerbLexicon, RenderShowsAnotherFaceWhereAsked) {

@@ -6,12 +6,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "schedule/performance_summary.h"
 #include "schedule/script_performance.h"
 #include "script/check_script.h"
 #include "script/parse_script.h"
+#include "support/golden_file.h"
+#include "support/mien_process.h"
+#include "support/scratch_folder.h"
 
 namespace mien {
 namespace {
@@ -22,13 +24,6 @@ const Lexicon& dictionary() {
     static const LexiconLoad load =
         load_lexicon_directory(std::string(MIEN_SOURCE_DIR) + "/lexicon");
     return load.lexicon;
-}
-
-std::string read_text(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
 }
 
 struct Scheduled {
@@ -69,14 +64,7 @@ std::vector<fs::path> scripts_in(const fs::path& folder) {
 
 void check_golden(const fs::path& script, const fs::path& golden) {
     const std::string actual = schedule_file(script).summary;
-    if (std::getenv("MIEN_UPDATE_GOLDEN")) {
-        fs::create_directories(golden.parent_path());
-        std::ofstream(golden, std::ios::binary) << actual;
-        return;
-    }
-    ASSERT_TRUE(fs::exists(golden))
-        << golden << " is missing; run the tests with MIEN_UPDATE_GOLDEN=1";
-    EXPECT_EQ(actual, read_text(golden)) << script;
+    EXPECT_EQ(test::compare_golden(golden, actual), "") << script;
 }
 
 TEST(ScheduleGolden, TestScripts) {
@@ -101,9 +89,19 @@ TEST(ScheduleGolden, RepositoryScripts) {
     }
 }
 
+// The same script gives the same schedule when run again in this process and in two fresh
+// processes (`mien tracks` prints the same summary), byte for byte.
 TEST(ScheduleGolden, RepeatedRunsGiveTheSameSchedule) {
     const fs::path script = fs::path(MIEN_TEST_DIR) / "scripts" / "greeting.mien";
-    EXPECT_EQ(schedule_file(script).summary, schedule_file(script).summary);
+    const std::string here = schedule_file(script).summary;
+    EXPECT_EQ(schedule_file(script).summary, here);
+    const ScratchFolder folder("schedule-runs");
+    for (const std::string name : {"first.txt", "second.txt"}) {
+        MienLaunch launch({"tracks", script.string(), "--no-speech", "--words", "--blinks"},
+                          folder / name, folder / "errors.txt");
+        ASSERT_EQ(run_mien_process(launch), 0) << file_text(folder / "errors.txt");
+        EXPECT_EQ(file_text(folder / name), here) << name;
+    }
 }
 
 TEST(ScheduleGolden, TwiceTheRateHalvesTheWordAnchors) {
