@@ -55,11 +55,21 @@ struct FaceRig {
         bool measured = false;  // false: the skin has no eye opening; landmarks are used instead
         std::array<float, kMarginBins> upper{}, lower{};
     };
+    struct GuardedVertex {  // a skin vertex the eyeball guard watches (face/eyeball_guard.h)
+        std::uint32_t vertex;
+        float rest_radius;  // model units from the eye centre, at rest
+    };
     struct Eye {
         int part = -1;           // eyeball part, -1 if the model has none
         glm::vec3 centre{0.0f};  // model units
         LidMargins margins;
         std::vector<LidVertex> upper, lower;  // skin vertices of the lids
+        // The sphere the linear terms may not push skin into: the eyeball's outer radius (its
+        // farthest vertex from `centre`, the cornea) plus kEyeballGuardClearance, model units;
+        // 0 when the model has no eyeball. `guarded`: the skin within kEyeballGuardReach of
+        // `centre` and nearer this eye than the other.
+        float guard_radius = 0.0f;
+        std::vector<GuardedVertex> guarded;
     };
 
     FaceFrame frame;
@@ -89,9 +99,10 @@ struct FaceRig {
 };
 
 // Limits of the lid closure all AUs together may ask for (several closing AUs still close the eye
-// once), and the lift of a closing upper lid (a share of its distance from the eye centre at
+// once; an upper lid opens at most by the turn that would close it, which bares white above the
+// iris), and the lift of a closing upper lid (a share of its distance from the eye centre at
 // closure 1, scaled by the point's lid weight) so that it rides over the lower one.
-inline constexpr float kUpperClosureMin = -0.6f, kUpperClosureMax = 1.0f;
+inline constexpr float kUpperClosureMin = -1.0f, kUpperClosureMax = 1.0f;
 inline constexpr float kLowerClosureMin = -0.3f, kLowerClosureMax = 1.0f;
 inline constexpr float kUpperLidLift = 0.04f;
 
@@ -119,7 +130,8 @@ float intensity(const AuFrame& frame, int slot, RigSide side);
 // A Pose shaped for this rig, at rest.
 Pose make_pose(const FaceRig& rig);
 
-// Deforms the rest head by the frame: linear AUs added, then jaw (lower teeth, tongue and mouth
+// Deforms the rest head by the frame: linear AUs added (skin they push into an eyeball stopped
+// just outside it: face/eyeball_guard.h), then jaw (lower teeth, tongue and mouth
 // inside with it), the tongue's own motion, lids, eyes and head (that order, always), then smooth
 // normals; the pose's wrinkles are those the frame drives. `out` must come from make_pose() (its
 // buffers are reused: no allocation). The same frame always gives the same pose.

@@ -270,6 +270,144 @@ TEST(FaceRig, LidsSlideOverTheEyeballNeverThroughIt) {
     }
 }
 
+// The eyeball's outer radius (its cornea), measured on the mesh rather than taken from the rig.
+float eyeball_outer_radius(int eye) {
+    const auto& ball = rig().rest_positions[static_cast<std::size_t>(
+        part_index(eye == 0 ? PartKind::eye_left : PartKind::eye_right))];
+    float outer = 0.0f;
+    for (const glm::vec3& p : ball)
+        outer = std::max(outer, glm::length(p - rig().eyes[static_cast<std::size_t>(eye)].centre));
+    return outer;
+}
+
+// How far the deepest skin vertex that lies outside an eyeball at rest went into it (0: none),
+// in model units, and at which vertex.
+float deepest_into_eyeball(const Pose& pose, std::uint32_t& where) {
+    const auto skin = static_cast<std::size_t>(rig().skin_part);
+    float deepest = 0.0f;
+    for (int e = 0; e < 2; ++e) {
+        const float outer = eyeball_outer_radius(e);
+        const glm::vec3 c = rig().eyes[static_cast<std::size_t>(e)].centre;
+        for (std::uint32_t i = 0; i < pose.positions[skin].size(); ++i) {
+            if (glm::length(rig().rest_positions[skin][i] - c) < outer)
+                continue;  // the lid margin's tucked-in underside
+            const float depth = outer - glm::length(pose.positions[skin][i] - c);
+            if (depth > deepest) {
+                deepest = depth;
+                where = i;
+            }
+        }
+    }
+    return deepest;
+}
+
+// AU6's cheek term lifts the skin below the lower lid by ~12 mm, which over the lower half of
+// the eyeball points into it: at full intensity the iris showed through the skin below the lid.
+// No combination of AUs may push skin into an eyeball, on the fast or the naive path.
+TEST(FaceRig, NoAuCombinationPushesSkinIntoTheEyeball) {
+    std::vector<AuFrame> frames;
+    for (const std::vector<int>& aus : std::vector<std::vector<int>>{
+             {6}, {6, 7, 43}, {5, 7}, {6, 12, 45}, {6, 7}, {6, 9, 10}, {4, 6, 7, 44}}) {
+        AuFrame f;
+        for (int au : aus)
+            f.set(au, Side::both, 1.0f);
+        frames.push_back(f);
+    }
+    // Random frames without the head's motions, which carry the eyeballs with the skin (the
+    // depths are measured from the eye centres at rest).
+    std::mt19937 rng(12);
+    for (int trial = 0; trial < 4; ++trial) {
+        AuFrame f = random_frame(rng, true);
+        for (int au = 51; au <= 58; ++au)
+            f.set(au, Side::both, 0.0f);
+        frames.push_back(f);
+    }
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+        Pose fast = make_pose(rig()), naive = make_pose(rig());
+        deform_positions(rig(), frames[k], fast);
+        deform_positions_naive(rig(), frames[k], naive);
+        std::uint32_t where = 0;
+        EXPECT_EQ(deepest_into_eyeball(fast, where), 0.0f) << "frame " << k << ", vertex " << where;
+        EXPECT_EQ(deepest_into_eyeball(naive, where), 0.0f)
+            << "frame " << k << ", vertex " << where;
+    }
+}
+
+// The guard stops skin at the eyeball, it does not weaken the AU: AU6 still lifts the cheek
+// below the eye as far as before it was added (within a millimetre), and AU6 at 60 %, which never
+// reached the eyeball, is untouched except where the skin comes within the guard's knee.
+TEST(FaceRig, TheEyeballGuardKeepsTheCheeksLift) {
+    const FaceLandmarks& l = rig().landmarks;
+    const glm::vec3 below_eye = l[L::lid_lower_left] + glm::vec3(0.004f, -0.014f, 0.0f);
+    EXPECT_GT(moved(posed(single(6)), below_eye).y, 0.007f);
+    EXPECT_GT(moved(posed(single(6, 0.6f)), below_eye).y, 0.0045f);
+}
+
+// The top of the left iris at rest: the highest eyeball vertex of the iris's colour (darker than
+// the white, brighter than the pupil).
+glm::vec3 iris_top() {
+    const int part = part_index(PartKind::eye_left);
+    const MeshPart& eye = default_head().model.parts[static_cast<std::size_t>(part)];
+    glm::vec3 top(0.0f, -1.0f, 0.0f);
+    for (std::size_t i = 0; i < eye.positions.size(); ++i) {
+        const glm::vec3 c = eye.colours[i];
+        if (c.r < 0.5f && c.r > 0.1f && eye.positions[i].y > top.y)
+            top = eye.positions[i];
+    }
+    return top;
+}
+
+// A point of the eyeball `above` (model units, along its surface) over the top of the iris.
+glm::vec3 above_iris(float above) {
+    const glm::vec3 c = rig().eyes[0].centre, top = iris_top();
+    const float r = glm::length(top - c);
+    const float a = std::atan2(top.y - c.y, top.z - c.z) + above / r;
+    return {top.x, c.y + r * std::sin(a), c.z + r * std::cos(a)};
+}
+
+// FACS: AU5 raises the upper lid so that the white of the eye shows above the iris; at rest the
+// upper lid covers the top of the iris. (The blind viewer could not tell fear from surprise while
+// AU5 stopped at the iris's edge.)
+TEST(FaceRig, Au5BaresTheWhiteAboveTheIris) {
+    ASSERT_GT(iris_top().y, rig().eyes[0].centre.y + 0.004f);
+    EXPECT_TRUE(covered_by_skin(posed(AuFrame{}), above_iris(0.0f)));
+    EXPECT_FALSE(covered_by_skin(posed(single(5)), above_iris(0.0010f)));
+    EXPECT_FALSE(covered_by_skin(posed(single(5)), above_iris(0.0005f)));
+}
+
+// The brows as FACS describes them, in comparable amounts: AU2 raises the outer and middle brow
+// about as far as AU1 raises the inner brow; AU4 lowers the inner and middle brow markedly and
+// draws the inner ends together.
+TEST(FaceRig, BrowAusMoveTheBrowsInComparableAmounts) {
+    const FaceLandmarks& l = rig().landmarks;
+    const float au1 = moved(posed(single(1)), l[L::brow_inner_left]).y;
+    const Pose au2 = posed(single(2));
+    EXPECT_GT(moved(au2, l[L::brow_mid_left]).y, 0.8f * au1);
+    EXPECT_GT(moved(au2, l[L::brow_outer_left]).y, 0.6f * au1);
+    const Pose au4 = posed(single(4));
+    EXPECT_LT(moved(au4, l[L::brow_inner_left]).y, -0.008f);
+    EXPECT_LT(moved(au4, l[L::brow_mid_left]).y, -0.006f);
+    EXPECT_LT(moved(au4, l[L::brow_inner_left]).x, -0.004f);
+}
+
+// FACS: AU7 raises the lower lid and straightens it, more than the upper lid comes down.
+// Straighter: the lid's middle sags less below the line between the eye's corners.
+TEST(FaceRig, Au7RaisesAndStraightensTheLowerLid) {
+    const FaceLandmarks& l = rig().landmarks;
+    auto sag = [&](const Pose& pose) {
+        const glm::vec3 inner = l[L::eye_inner_left] + moved(pose, l[L::eye_inner_left]);
+        const glm::vec3 outer = l[L::eye_outer_left] + moved(pose, l[L::eye_outer_left]);
+        const glm::vec3 middle = l[L::lid_lower_left] + moved(pose, l[L::lid_lower_left]);
+        const float f = (middle.x - inner.x) / (outer.x - inner.x);
+        return inner.y + f * (outer.y - inner.y) - middle.y;
+    };
+    const Pose au7 = posed(single(7));
+    const float raised = moved(au7, l[L::lid_lower_left]).y;
+    EXPECT_GT(raised, 0.0025f);
+    EXPECT_GT(raised, -moved(au7, l[L::lid_upper_left]).y);
+    EXPECT_LT(sag(au7), sag(posed(AuFrame{})) - 0.002f);
+}
+
 float lip_gap(const Pose& pose) {
     return testing::lip_gap(rig(), pose);
 }
