@@ -26,6 +26,9 @@ struct InputLimit {
 namespace input_limits {
 inline constexpr std::size_t kMiB = std::size_t{1} << 20;
 inline constexpr InputLimit kScript{16 * kMiB, "a script"};
+// A BML file (docs/bml.md): the realisers' own files are a few KiB; a long dialogue is a few
+// hundred, and the script it becomes is smaller than the XML.
+inline constexpr InputLimit kBml{16 * kMiB, "a BML file"};
 inline constexpr InputLimit kDictionaryEntry{1 * kMiB, "a dictionary entry"};
 inline constexpr InputLimit kBlendRules{1 * kMiB, "blend rules"};
 inline constexpr InputLimit kVisemeTable{1 * kMiB, "a viseme table"};
@@ -49,5 +52,10 @@ inline constexpr InputLimit kModel{256 * kMiB, "a model file"};
 // All the files one model import reads together (the model and every file it refers to).
 inline constexpr std::size_t kModelTotalBytes = 512 * kMiB;
 }  // namespace input_limits
+
+// The deepest nesting of XML elements mien reads (a BML file nests four or five deep: a wrapper,
+// <bml>, <speech>, <text>, <sync>). The reader does not recurse, so this bounds the tree and the
+// realiser's walks, not the stack of the parser.
+inline constexpr std::size_t kXmlNestingDepth = 256;
 
 }  // namespace mien

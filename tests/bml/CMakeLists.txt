@@ -1,0 +1,4 @@
+mien_add_tests(mien_bml_tests
+  SOURCES
+    read_xml_test.cpp
+  LIBS mien_bml)
