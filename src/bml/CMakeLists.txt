@@ -4,6 +4,7 @@ find_package(pegtl REQUIRED)
 # realiser that turns a BML document into a mien script (docs/bml.md).
 add_library(mien_bml STATIC
   read_xml.cpp
+  realise_bml.cpp
 )
 target_include_directories(mien_bml PUBLIC ${MIEN_SOURCE_ROOT}/src
                                     PRIVATE ${MIEN_SOURCE_ROOT})

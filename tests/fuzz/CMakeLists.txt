@@ -10,9 +10,9 @@
 #   tests/fuzz/seeds/NAME/ are always added (inputs the tests write inline). SHARED names a folder
 #   of ../shared/data that run.sh adds at run time when it is there (never copied).
 #
-# A new reader gets its target here: when BML (issue 14), the glTF mapping files or any other
-# format arrive, add fuzz_<reader>.cpp calling the real reader on the bytes, its seeds and
-# dictionary, and a line below; docs/fuzzing.md lists the targets and their long-run figures.
+# A new reader gets its target here: when the glTF mapping files or any other format arrive,
+# add fuzz_<reader>.cpp calling the real reader on the bytes, its seeds and dictionary, and a
+# line below; docs/fuzzing.md lists the targets and their long-run figures.
 set(MIEN_FUZZ_SMOKE_SECONDS 20 CACHE STRING "Seconds each fuzz target runs in the smoke test")
 
 add_custom_target(mien_fuzzers)
@@ -87,3 +87,7 @@ mien_add_fuzzer(wav LIBS mien_speech SEEDS tests/*.wav DICT wav.dict MAX_LEN 409
 
 # Exports read back: mien's AU track CSV and OpenFace's.
 mien_add_fuzzer(csv_table LIBS mien_blend SHARED openface MAX_LEN 65536)
+
+# BML: the XML reader, and the realiser with the check of the script it makes.
+mien_add_fuzzer(xml_read LIBS mien_bml DICT xml.dict SHARED bml)
+mien_add_fuzzer(bml_realise LIBS mien_bml mien_lexicon DICT xml.dict SHARED bml)

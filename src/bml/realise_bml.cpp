@@ -1,0 +1,1429 @@
+#include "bml/realise_bml.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <set>
+
+#include "bml/xml_document.h"
+#include "facs/action_unit.h"
+#include "source/closest_names.h"
+
+namespace mien {
+namespace {
+
+// ---- small text helpers ------------------------------------------------------------------------
+
+std::string lower(std::string_view text) {
+    std::string out(text);
+    for (char& c : out) {
+        if (c >= 'A' && c <= 'Z')
+            c = static_cast<char>(c - 'A' + 'a');
+    }
+    return out;
+}
+
+std::string_view trim(std::string_view text) {
+    const std::size_t first = text.find_first_not_of(" \t\r\n");
+    if (first == std::string_view::npos)
+        return {};
+    const std::size_t last = text.find_last_not_of(" \t\r\n");
+    return text.substr(first, last - first + 1);
+}
+
+// A whole decimal number, signed, with an optional fraction: "-0.5639", "2", "+1.5".
+std::optional<double> parse_number(std::string_view text) {
+    text = trim(text);
+    if (!text.empty() && text.front() == '+')
+        text.remove_prefix(1);
+    if (text.empty())
+        return std::nullopt;
+    double value = 0.0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (error != std::errc{} || end != text.data() + text.size() || !std::isfinite(value))
+        return std::nullopt;
+    return value;
+}
+
+// "500ms", "0.5s", "1.2" (seconds): an SSML time.
+std::optional<double> parse_seconds(std::string_view text) {
+    text = trim(text);
+    double scale = 1.0;
+    if (text.size() > 2 && text.substr(text.size() - 2) == "ms") {
+        text.remove_suffix(2);
+        scale = 0.001;
+    } else if (text.size() > 1 && text.back() == 's') {
+        text.remove_suffix(1);
+    }
+    const auto value = parse_number(text);
+    if (!value || *value < 0)
+        return std::nullopt;
+    return *value * scale;
+}
+
+// "+250ms", "-564ms": a mien offset or duration in whole milliseconds.
+long long whole_ms(double seconds) {
+    return std::llround(seconds * 1000.0);
+}
+
+std::string signed_ms(double seconds) {
+    const long long ms = whole_ms(seconds);
+    return (ms < 0 ? "-" : "+") + std::to_string(ms < 0 ? -ms : ms) + "ms";
+}
+
+// A percentage for a FACS code or an intensity: "80", "33.3".
+std::string percent_text(double fraction) {
+    const double percent = std::round(fraction * 1000.0) / 10.0;
+    char buffer[32];
+    if (percent == std::floor(percent))
+        std::snprintf(buffer, sizeof buffer, "%.0f", percent);
+    else
+        std::snprintf(buffer, sizeof buffer, "%.1f", percent);
+    return buffer;
+}
+
+// ---- the behaviours, before they are written
+// ------------------------------------------------------
+
+// A moment of the performance as the script can say it: before the beat `at` (a word or pause
+// of the realised speech; beats.size() is after the last) and `offset` seconds later. A script
+// has no absolute time: a number in BML is an offset from its block's first beat.
+struct Moment {
+    std::size_t at = 0;
+    double offset = 0.0;
+};
+
+struct Beat {
+    bool pause = false;
+    std::string text;  // a word as the script writes it (escaped), or a pause's emblem
+    Span bml;          // where it is in the BML
+    double pause_seconds = 0.0;
+    std::size_t block = 0;
+    bool unused = false;  // a speechless block's pause that no behaviour needs: not written
+};
+
+// One emblem to write: a point, or a span's opening and its close.
+struct Emblem {
+    std::string head;                 // an entry's name or a FACS code
+    std::optional<double> intensity;  // a fraction; none: as the entry is
+    Moment start;
+    std::optional<Moment> close;     // a span: closed before this beat, with this offset
+    std::optional<double> duration;  // a point: its length in seconds
+    Span bml;
+    std::string id;
+    std::string element;
+};
+
+// What the realiser knows of one behaviour once its sync references are resolved.
+struct Timing {
+    Moment start;
+    std::optional<Moment> end;
+};
+
+struct Block {
+    const XmlElement* element = nullptr;
+    std::string id;
+    std::size_t first_beat = 0;            // where its numbers count from
+    std::size_t end_beat = 0;              // one past its last beat
+    std::optional<std::size_t> own_pause;  // a pause beat that gives a speechless block its time
+    std::map<std::string, Moment> syncs;   // "s1:tm3" -> the beat after the sync point
+    std::map<std::string, const XmlElement*> behaviours;  // id -> element
+    std::map<std::string, Timing> resolved;               // id -> its timing, once known
+    std::set<std::string> resolving;                      // cycle guard
+};
+
+class Realiser {
+  public:
+    Realiser(const XmlDocument& document, const Lexicon& lexicon, BmlRealisation& out)
+        : doc_(document), lexicon_(lexicon), out_(out), file_(document.file) {}
+
+    void run() {
+        const XmlElement& root = doc_.root();
+        std::vector<const XmlElement*> blocks;
+        if (root.local() == "bml") {
+            blocks.push_back(&root);
+        } else {
+            for (const XmlElement* child : doc_.child_elements(root)) {
+                if (child->local() == "bml")
+                    blocks.push_back(child);
+                else
+                    not_realised(*child, "is not BML");
+            }
+            if (blocks.empty()) {
+                out_.diagnostics.push_back(make_error(
+                    file_, root.name_span,
+                    "not a BML file: <" + root.name + "> holds no <bml> block",
+                    "a BML file is a <bml> element, or a wrapper such as SmartBody's <act> or "
+                    "Greta's <fml-apml> around <bml> elements"));
+                return;
+            }
+        }
+        for (const XmlElement* block : blocks)
+            realise_block(*block);
+        finish_not_realised();
+        write_script();
+    }
+
+  private:
+    // ---- diagnostics
+    // -----------------------------------------------------------------------------
+
+    void warn(Span span, std::string message, std::string hint = {}) {
+        out_.diagnostics.push_back(make_warning(file_, span, std::move(message), std::move(hint)));
+    }
+    void note(Span span, std::string message) {
+        out_.diagnostics.push_back(
+            Diagnostic{Severity::note, std::move(message), file_, span, {}, {}});
+    }
+
+    // One warning per kind of element not realised: at its first occurrence, with the others as
+    // related locations, so that nine <pitchaccent>s are one warning, not nine.
+    void not_realised(const XmlElement& element, const std::string& why) {
+        const std::string key = element.name;
+        auto found = not_realised_.find(key);
+        if (found == not_realised_.end()) {
+            not_realised_order_.push_back(key);
+            not_realised_[key] = {&element, why, {}};
+        } else {
+            found->second.others.push_back(&element);
+        }
+    }
+
+    void finish_not_realised() {
+        for (const std::string& key : not_realised_order_) {
+            const NotRealised& n = not_realised_[key];
+            std::string also;
+            for (std::size_t i = 0; i < n.others.size() && i < 12; ++i) {
+                also += (i == 0 ? "" : ", ") +
+                        std::to_string(file_->line_column(n.others[i]->span.begin).line);
+            }
+            if (n.others.size() > 12)
+                also += " and " + std::to_string(n.others.size() - 12) + " more";
+            out_.diagnostics.push_back(make_warning(
+                file_, n.first->name_span,
+                "<" + n.first->name + "> " + n.why + ": not realised" +
+                    (n.others.empty() ? std::string()
+                                      : " (nor the " + std::to_string(n.others.size()) +
+                                            " more, at lines " + also + ")"),
+                hint_for(n.first->local())));
+        }
+    }
+
+    static std::string hint_for(std::string_view local) {
+        if (local == "gesture" || local == "pointing" || local == "posture" ||
+            local == "postureShift" || local == "locomotion" || local == "gestureShift")
+            return "mien animates a face and head; a body behaviour has nothing to move";
+        if (local == "pitchaccent" || local == "boundary" || local == "prosody" ||
+            local == "emphasis")
+            return "the speech's prosody is espeak-ng's own";
+        if (local == "lips")
+            return "the mouth follows mien's lip sync of the speech";
+        if (local == "constraint" || local == "synchronize" || local == "before" ||
+            local == "after")
+            return "write the sync references on the behaviours themselves";
+        return "docs/bml.md lists the behaviours mien realises";
+    }
+
+    // ---- blocks --------------------------------------------------------------------------------
+
+    void realise_block(const XmlElement& element) {
+        Block block;
+        block.element = &element;
+        if (const XmlAttribute* id = element.attribute("id"))
+            block.id = id->value;
+        const bool append = composes_after(element);
+        block.first_beat = append ? beats_.size() : 0;
+        const std::size_t speech_begin = beats_.size();
+
+        // Collect the behaviours first, so that references between them resolve in any order.
+        std::vector<const XmlElement*> children;
+        collect_behaviours(element, children);
+        for (const XmlElement* child : children) {
+            if (const XmlAttribute* id = child->attribute("id"))
+                block.behaviours.emplace(id->value, child);
+        }
+        bool has_speech = false;
+        for (const XmlElement* child : children) {
+            if (child->local() == "speech") {
+                if (!append && speech_begin > 0 && !has_speech && !warned_merge_speech_) {
+                    warn(child->name_span,
+                         "this speech would overlap the speech of an earlier block (" +
+                             composition_name(element) + "): it follows it instead",
+                         "one voice says one thing at a time; give the block "
+                         "composition=\"append\" to say so");
+                    warned_merge_speech_ = true;
+                }
+                realise_speech(*child, block, blocks_.size());
+                has_speech = true;
+            }
+        }
+        if (!has_speech && (append || beats_.empty())) {
+            // A block without speech still takes time: a pause as long as its behaviours.
+            block.own_pause = beats_.size();
+            block.first_beat = beats_.size();
+            Beat pause;
+            pause.pause = true;
+            pause.bml = element.name_span;
+            pause.block = blocks_.size();
+            beats_.push_back(pause);
+        }
+        block.end_beat = beats_.size();
+        blocks_.push_back(std::move(block));
+        Block& b = blocks_.back();
+
+        for (const XmlElement* child : children)
+            realise_behaviour(*child, b);
+
+        if (b.own_pause) {
+            double longest = 0.0;
+            bool used = false;
+            for (const Emblem& e : emblems_) {
+                if (e.start.at != *b.own_pause)
+                    continue;
+                used = true;
+                if (!e.close)
+                    longest = std::max(longest, e.start.offset + length_of(e));
+            }
+            // A block that realised nothing (an interrupt, emitters) takes no time.
+            beats_[*b.own_pause].unused = !used;
+            beats_[*b.own_pause].pause_seconds = std::clamp(longest, 0.1, 3600.0);
+        }
+    }
+
+    // The elements of a block that are behaviours: its children, and those of SmartBody's
+    // <act> or any wrapper the block nests them in.
+    void collect_behaviours(const XmlElement& element, std::vector<const XmlElement*>& into) {
+        for (const XmlElement* child : doc_.child_elements(element)) {
+            if (child->local() == "act" || child->local() == "required")
+                collect_behaviours(*child, into);
+            else
+                into.push_back(child);
+        }
+    }
+
+    std::string composition_name(const XmlElement& element) const {
+        if (const XmlAttribute* c = element.attribute("composition"))
+            return "composition=\"" + c->value + "\"";
+        return "merged, BML's default";
+    }
+
+    // Whether the block starts after the blocks before it (append, ASAP's appendAfter and
+    // chunkAfter, and replace, which in a file played whole means the same), or with them.
+    bool composes_after(const XmlElement& element) {
+        bool after = false;
+        if (const XmlAttribute* c = element.attribute("composition")) {
+            const std::string value = lower(trim(c->value));
+            if (value == "append" || value == "append-after") {
+                after = true;
+            } else if (value == "replace") {
+                warn(c->span,
+                     "composition=\"replace\" stops what plays before; a file is played whole, so "
+                     "this block follows the blocks before it");
+                after = true;
+            } else if (value != "merge" && value != "blend") {
+                warn(c->value_span, "unknown composition '" + c->value + "': read as merge",
+                     "BML's compositions are merge, append and replace");
+            }
+        }
+        for (const char* name : {"appendAfter", "chunkAfter"}) {
+            if (const XmlAttribute* a = element.attribute(name)) {
+                after = true;
+                for (const std::string& id : split_ids(a->value)) {
+                    if (std::none_of(blocks_.begin(), blocks_.end(),
+                                     [&](const Block& b) { return b.id == id; }))
+                        warn(a->value_span,
+                             "no block '" + id + "' before this one: it follows the last block",
+                             "in a file, blocks play in order; " + std::string(name) +
+                                 " names an earlier block's id");
+                }
+            }
+        }
+        if (const XmlAttribute* a = element.attribute("interrupt")) {
+            warn(a->span,
+                 "interrupt is not realised: mien plays every block of a file, none is stopped",
+                 "interrupting belongs to a realiser that runs blocks live; leave the interrupted "
+                 "block out of the file instead");
+        }
+        return after;
+    }
+
+    static std::vector<std::string> split_ids(std::string_view text) {
+        std::vector<std::string> ids;
+        std::string current;
+        for (char c : text) {
+            if (c == ',' || c == ' ' || c == '\t') {
+                if (!current.empty())
+                    ids.push_back(current);
+                current.clear();
+            } else {
+                current += c;
+            }
+        }
+        if (!current.empty())
+            ids.push_back(current);
+        return ids;
+    }
+
+    // ---- speech --------------------------------------------------------------------------------
+
+    void realise_speech(const XmlElement& speech, Block& block, std::size_t block_index) {
+        std::string id;
+        if (const XmlAttribute* a = speech.attribute("id"))
+            id = a->value;
+        language(speech);
+        const std::size_t first = beats_.size();
+        speech_content(speech, id, block, block_index);
+        if (beats_.size() == first)
+            warn(speech.name_span, "this speech says nothing");
+        if (!id.empty()) {
+            block.syncs[id + ":start"] = {first, 0.0};
+            block.syncs[id + ":end"] = {beats_.size(), 0.0};
+        }
+    }
+
+    void language(const XmlElement& speech) {
+        const XmlAttribute* a = speech.attribute("language");
+        if (!a)
+            a = speech.attribute("lang");
+        if (!a || trim(a->value).empty())
+            return;
+        static const std::map<std::string, std::string> kNames = {
+            {"english", "en"}, {"french", "fr"},  {"german", "de"}, {"dutch", "nl"},
+            {"italian", "it"}, {"spanish", "es"}, {"polish", "pl"}, {"portuguese", "pt"},
+            {"swedish", "sv"}, {"russian", "ru"}, {"greek", "el"},  {"japanese", "ja"},
+            {"chinese", "cmn"}};
+        std::string value = lower(trim(a->value));
+        std::string voice;
+        if (const auto found = kNames.find(value); found != kNames.end()) {
+            voice = found->second;
+        } else if ((value.size() == 2 || (value.size() == 5 && value[2] == '-')) &&
+                   std::all_of(value.begin(), value.end(),
+                               [](char c) { return (c >= 'a' && c <= 'z') || c == '-'; })) {
+            voice = value;
+        } else {
+            warn(a->value_span, "unknown language '" + a->value + "': the voice is mien's default",
+                 "give a language as 'english' or a code such as 'en-us'");
+            return;
+        }
+        if (voice_.empty())
+            voice_ = voice;
+        else if (voice_ != voice)
+            warn(a->value_span, "a second language '" + a->value +
+                                    "': the whole file is spoken as '" + voice_ + "'");
+    }
+
+    void speech_content(const XmlElement& element, const std::string& speech_id, Block& block,
+                        std::size_t block_index) {
+        for (const XmlNode& node : element.children) {
+            if (node.kind == XmlNodeKind::text) {
+                add_words(node, block_index);
+                continue;
+            }
+            const XmlElement& child = doc_.elements[node.element];
+            const std::string_view local = child.local();
+            if (local == "text" || local == "s" || local == "p" || local == "speak" ||
+                local == "sentence") {
+                speech_content(child, speech_id, block, block_index);
+            } else if (local == "sync" || local == "tm" || local == "mark") {
+                const XmlAttribute* a = child.attribute(local == "mark" ? "name" : "id");
+                if (!a && local == "mark")
+                    a = child.attribute("id");
+                if (!a) {
+                    warn(child.name_span, "<" + child.name + "> without an id marks nothing");
+                    continue;
+                }
+                block.syncs[speech_id + ":" + a->value] = {beats_.size(), 0.0};
+            } else if (local == "break") {
+                realise_break(child, block_index);
+            } else if (local == "description") {
+                // Greta's and BML's descriptions are for other realisers.
+            } else {
+                not_realised(child, local == "pitchaccent" || local == "boundary"
+                                        ? "sets prosody"
+                                        : "inside speech is not known to mien; its text is spoken");
+                speech_content(child, speech_id, block, block_index);
+            }
+        }
+    }
+
+    void realise_break(const XmlElement& element, std::size_t block_index) {
+        double seconds = 0.5;
+        if (const XmlAttribute* time = element.attribute("time")) {
+            const auto value = parse_seconds(time->value);
+            if (!value) {
+                warn(time->value_span, "break time '" + time->value + "' is not a time: 500 ms",
+                     "write time=\"500ms\" or time=\"1.5s\"");
+            } else {
+                seconds = *value;
+            }
+        } else if (const XmlAttribute* strength = element.attribute("strength")) {
+            static const std::map<std::string, double> kStrengths = {
+                {"none", 0.0},   {"x-weak", 0.1},  {"weak", 0.25},
+                {"medium", 0.5}, {"strong", 0.75}, {"x-strong", 1.0}};
+            const auto found = kStrengths.find(lower(trim(strength->value)));
+            if (found == kStrengths.end())
+                warn(strength->value_span, "unknown break strength '" + strength->value + "'");
+            else
+                seconds = found->second;
+        }
+        if (seconds <= 0.0)
+            return;
+        seconds = std::min(seconds, 3600.0);
+        Beat pause;
+        pause.pause = true;
+        pause.pause_seconds = seconds;
+        pause.bml = element.name_span;
+        pause.block = block_index;
+        beats_.push_back(pause);
+    }
+
+    // A word as a script writes it: braces, backslashes, '#' and '@' escaped, and a word that
+    // is a dictionary symbol ("<3") escaped so that it is said, not shown.
+    std::string script_word(std::string_view word) const {
+        std::string out;
+        if (lexicon_.find_symbol(word))
+            out += '\\';
+        for (char c : word) {
+            if (c == '{' || c == '}' || c == '\\' || c == '#' || c == '@')
+                out += '\\';
+            out += c;
+        }
+        return out;
+    }
+
+    void add_words(const XmlNode& node, std::size_t block_index) {
+        const std::string_view text = node.text;
+        // Where the decoded text is the text as written (no references, no "\r"), a word's
+        // offset in it is its offset in the file.
+        const std::string_view raw = file_->text().substr(node.span.begin, node.span.size());
+        const bool exact = raw == text;
+        std::size_t i = 0;
+        while (i < text.size()) {
+            while (i < text.size() &&
+                   (text[i] == ' ' || text[i] == '\t' || text[i] == '\n' || text[i] == '\r'))
+                ++i;
+            const std::size_t begin = i;
+            while (i < text.size() && text[i] != ' ' && text[i] != '\t' && text[i] != '\n' &&
+                   text[i] != '\r')
+                ++i;
+            if (i == begin)
+                continue;
+            Beat word;
+            word.text = script_word(text.substr(begin, i - begin));
+            word.bml = exact ? Span{node.span.begin + begin, node.span.begin + i} : node.span;
+            word.block = block_index;
+            beats_.push_back(std::move(word));
+        }
+    }
+
+    // ---- sync references
+    // -------------------------------------------------------------------------
+
+    // Resolves "s1:tm3", "s1:tm3+0.5", "h1:end-0.2", "2.5" or "-0.56" in `block`. Null (with a
+    // warning) when it names nothing.
+    std::optional<Moment> resolve_reference(const XmlAttribute& attribute, Block& block) {
+        const std::string_view text = trim(attribute.value);
+        if (const auto number = parse_number(text))
+            return Moment{block.first_beat, *number};
+        // A trailing offset: the last '+' or '-' after which a number follows.
+        std::string_view reference = text;
+        double offset = 0.0;
+        for (std::size_t i = text.size(); i-- > 1;) {
+            if (text[i] != '+' && text[i] != '-')
+                continue;
+            if (const auto value = parse_number(text.substr(i))) {
+                reference = trim(text.substr(0, i));
+                offset = *value;
+            }
+            break;
+        }
+        const std::size_t colon = reference.rfind(':');
+        if (colon == std::string_view::npos || colon == 0 || colon + 1 == reference.size()) {
+            warn(attribute.value_span,
+                 "'" + attribute.value + "' is neither a time nor a sync reference",
+                 "write a time in seconds (1.5), or behaviour:syncpoint (s1:start, h1:end), "
+                 "with an optional +/- offset in seconds (s1:tm2+0.3)");
+            return std::nullopt;
+        }
+        std::string target(reference.substr(0, colon));
+        const std::string point(reference.substr(colon + 1));
+        Block* in = &block;
+        // "bml1:s1:tm2": a sync point of another block.
+        if (const std::size_t first = target.find(':'); first != std::string::npos) {
+            const std::string block_id = target.substr(0, first);
+            target = target.substr(first + 1);
+            in = nullptr;
+            for (Block& b : blocks_) {
+                if (b.id == block_id)
+                    in = &b;
+            }
+            if (!in) {
+                warn(attribute.value_span, "no block '" + block_id + "' before this one");
+                return std::nullopt;
+            }
+        }
+        if (const auto sync = in->syncs.find(target + ":" + point); sync != in->syncs.end())
+            return Moment{sync->second.at, sync->second.offset + offset};
+        if (const auto behaviour = in->behaviours.find(target); behaviour != in->behaviours.end()) {
+            if (behaviour->second->local() == "speech") {
+                warn(attribute.value_span,
+                     "the speech '" + target + "' has no sync point '" + point + "'",
+                     did_you_mean(closest_names(point, sync_names(*in, target))));
+                return std::nullopt;
+            }
+            const std::optional<Timing> timing = timing_of(target, *in);
+            if (!timing)
+                return std::nullopt;
+            const bool at_end =
+                point == "stroke_end" || point == "strokeEnd" || point == "relax" || point == "end";
+            if (!at_end && point != "start" && point != "ready" && point != "stroke_start" &&
+                point != "strokeStart" && point != "stroke") {
+                warn(attribute.value_span, "'" + point + "' is not a BML sync point",
+                     "BML's sync points are start, ready, stroke_start, stroke, stroke_end, "
+                     "relax and end");
+                return std::nullopt;
+            }
+            Moment moment = at_end && timing->end ? *timing->end : timing->start;
+            if (at_end && !timing->end)
+                moment.offset += duration_of(*behaviour->second);
+            moment.offset += offset;
+            return moment;
+        }
+        std::vector<std::string> names;
+        for (const auto& [id, element] : in->behaviours)
+            names.push_back(id);
+        warn(attribute.value_span, "no behaviour '" + target + "' in this block",
+             did_you_mean(closest_names(target, names)));
+        return std::nullopt;
+    }
+
+    std::vector<std::string> sync_names(const Block& block, const std::string& speech) const {
+        std::vector<std::string> names;
+        for (const auto& [key, moment] : block.syncs) {
+            if (key.compare(0, speech.size() + 1, speech + ":") == 0)
+                names.push_back(key.substr(speech.size() + 1));
+        }
+        return names;
+    }
+
+    // The own length of a behaviour without an end: its entry's duration, else a second.
+    double duration_of(const XmlElement& element) const {
+        if (const XmlAttribute* lexeme = element.attribute("lexeme")) {
+            if (const LexiconEntry* entry = lexicon_.find_name(bml_name(lexeme->value)))
+                return std::chrono::duration<double>(entry->duration).count();
+        }
+        return 1.0;
+    }
+
+    // A behaviour's timing, from its sync attributes: it starts at `start`, else at `ready` or
+    // `stroke_start` or `stroke` less the rise (`rise` seconds), and ends at `end`, else at
+    // `relax` or `stroke_end`.
+    std::optional<Timing> timing_of(const std::string& id, Block& block) {
+        if (const auto found = block.resolved.find(id); found != block.resolved.end())
+            return found->second;
+        const auto behaviour = block.behaviours.find(id);
+        if (behaviour == block.behaviours.end())
+            return std::nullopt;
+        if (!block.resolving.insert(id).second) {
+            warn(behaviour->second->name_span,
+                 "the sync references of '" + id + "' lead back to itself");
+            return std::nullopt;
+        }
+        std::optional<Timing> timing = read_timing(*behaviour->second, block, 0.0);
+        block.resolving.erase(id);
+        if (timing)
+            block.resolved[id] = *timing;
+        return timing;
+    }
+
+    std::optional<Timing> read_timing(const XmlElement& element, Block& block, double rise) {
+        Timing timing;
+        timing.start = {block.first_beat, 0.0};
+        bool started = false;
+        if (const XmlAttribute* start = element.attribute("start")) {
+            const auto moment = resolve_reference(*start, block);
+            if (!moment)
+                return std::nullopt;
+            timing.start = *moment;
+            started = true;
+        }
+        if (!started) {
+            for (const char* name : {"ready", "stroke_start", "strokeStart", "stroke"}) {
+                if (const XmlAttribute* a = element.attribute(name)) {
+                    const auto moment = resolve_reference(*a, block);
+                    if (!moment)
+                        return std::nullopt;
+                    timing.start = *moment;
+                    timing.start.offset -= rise;
+                    break;
+                }
+            }
+        }
+        for (const char* name : {"end", "relax", "stroke_end", "strokeEnd"}) {
+            if (const XmlAttribute* a = element.attribute(name)) {
+                const auto moment = resolve_reference(*a, block);
+                if (!moment)
+                    return std::nullopt;
+                timing.end = *moment;
+                break;
+            }
+        }
+        return timing;
+    }
+
+    // ---- behaviours
+    // ------------------------------------------------------------------------------
+
+    void realise_behaviour(const XmlElement& element, Block& block) {
+        const std::string_view local = element.local();
+        if (local == "speech")
+            return;
+        if (local == "faceLexeme" || local == "faceShift") {
+            realise_face_lexeme(element, block, element.attribute("lexeme"),
+                                element.attribute("amount"));
+        } else if (local == "face") {
+            realise_face(element, block);
+        } else if (local == "faceFacs") {
+            realise_face_facs(element, block, element.attribute("au"), element.attribute("side"),
+                              element.attribute("amount"));
+        } else if (local == "head" || local == "headDirectionShift") {
+            realise_head(element, block);
+        } else if (local == "gaze" || local == "gazeShift") {
+            realise_gaze(element, block);
+        } else if (local == "blink") {
+            realise_entry(element, block, "blink", element.attribute("amount"));
+        } else if (local == "blinkemitter" || local == "breathingemitter") {
+            idle_ = true;
+            note(element.name_span,
+                 "<" + element.name +
+                     "> becomes mien's idle life (blinks and breathing at its own rates; "
+                     "range and avgwaitingtime are not used)");
+        } else if (local == "description" || local == "participant") {
+            // Greta's descriptions and SmartBody's participant name things mien has no use for.
+        } else {
+            not_realised(element, "is not a face, head, gaze or speech behaviour");
+        }
+    }
+
+    // "Eyebrows_Raise", "RAISE_BROWS", "joy": as the dictionary finds them (it ignores case,
+    // '-', '_' and blanks). BML's own head lexemes are the dictionary's entries.
+    static std::string bml_name(std::string_view lexeme) {
+        const std::string name = lower(trim(lexeme));
+        if (name == "tilt" || name == "tilt_left")
+            return "tilt_left";
+        return name;
+    }
+
+    // The entry a lexeme names: by name or alias, else the entry whose meaning says the word.
+    const LexiconEntry* find_lexeme(const XmlAttribute& lexeme) {
+        const std::string name = bml_name(lexeme.value);
+        if (const LexiconEntry* entry = lexicon_.find_name(name))
+            return entry;
+        const LexiconEntry* by_meaning = nullptr;
+        for (const LexiconEntry& entry : lexicon_.entries()) {
+            if (contains_word(lower(entry.meaning), name)) {
+                by_meaning = &entry;
+                break;
+            }
+        }
+        if (by_meaning) {
+            note(lexeme.value_span, "lexeme '" + lexeme.value + "' is '" + by_meaning->name +
+                                        "', whose meaning is \"" + by_meaning->meaning + "\"");
+            return by_meaning;
+        }
+        warn(lexeme.value_span,
+             "unknown lexeme '" + lexeme.value +
+                 "': no dictionary entry has this name, an alias "
+                 "or a meaning with the word",
+             [&] {
+                 const std::string suggestion = did_you_mean(closest_names(name, lexicon_.names()));
+                 return suggestion.empty() ? std::string("'mien lexicon list' shows the entries")
+                                           : suggestion;
+             }());
+        return nullptr;
+    }
+
+    static bool contains_word(const std::string& text, const std::string& word) {
+        if (word.empty())
+            return false;
+        for (std::size_t at = text.find(word); at != std::string::npos;
+             at = text.find(word, at + 1)) {
+            const auto letter = [&](std::size_t i) {
+                return i < text.size() && ((text[i] >= 'a' && text[i] <= 'z') || text[i] == '_');
+            };
+            if ((at == 0 || !letter(at - 1)) && !letter(at + word.size()))
+                return true;
+        }
+        return false;
+    }
+
+    // amount="0.8" as an intensity fraction; none when absent; nullopt-with-flag when unusable.
+    std::optional<double> amount_of(const XmlAttribute* amount, bool& usable) {
+        usable = true;
+        if (!amount)
+            return std::nullopt;
+        const auto value = parse_number(amount->value);
+        if (!value || *value <= 0.0) {
+            warn(amount->value_span,
+                 "amount '" + amount->value + "' is not a positive number: not realised",
+                 "an amount is a number from 0 to 1 (1: the most)");
+            usable = false;
+            return std::nullopt;
+        }
+        if (*value > 10.0) {
+            warn(amount->value_span, "amount " + amount->value + " is more than 10: read as 10");
+            return 10.0;
+        }
+        return *value;
+    }
+
+    void realise_face_lexeme(const XmlElement& element, Block& block, const XmlAttribute* lexeme,
+                             const XmlAttribute* amount) {
+        if (!lexeme) {
+            warn(element.name_span, "<" + element.name + "> without a lexeme shows nothing");
+            return;
+        }
+        const LexiconEntry* entry = find_lexeme(*lexeme);
+        if (!entry)
+            return;
+        realise_entry(element, block, entry->name, amount);
+    }
+
+    void realise_entry(const XmlElement& element, Block& block, const std::string& entry_name,
+                       const XmlAttribute* amount) {
+        bool usable = true;
+        const std::optional<double> intensity = amount_of(amount, usable);
+        if (!usable)
+            return;
+        const LexiconEntry* entry = lexicon_.find_name(entry_name);
+        const double rise =
+            entry ? std::chrono::duration<double>(entry->onset_time()).count() : 0.25;
+        place(element, block, entry_name, intensity, rise, default_end(element, block));
+    }
+
+    // Greta's <face> holds <lexeme lexeme=...>; BML 0.9's and SmartBody's a lexeme or a FACS AU.
+    void realise_face(const XmlElement& element, Block& block) {
+        const XmlAttribute* type = element.attribute("type");
+        if (type && lower(trim(type->value)) == "facs") {
+            realise_face_facs(element, block, element.attribute("au"), element.attribute("side"),
+                              element.attribute("amount"));
+            return;
+        }
+        bool any = false;
+        for (const XmlElement* child : doc_.child_elements(element)) {
+            if (child->local() == "lexeme") {
+                const XmlAttribute* amount = child->attribute("amount");
+                realise_face_lexeme(element, block, child->attribute("lexeme"),
+                                    amount ? amount : element.attribute("amount"));
+                any = true;
+            } else if (child->local() != "description") {
+                not_realised(*child, "inside <face> is not known to mien");
+            }
+        }
+        if (!any && element.attribute("lexeme")) {
+            realise_face_lexeme(element, block, element.attribute("lexeme"),
+                                element.attribute("amount"));
+            any = true;
+        }
+        if (!any)
+            warn(element.name_span, "<" + element.name + "> names no lexeme or AU: nothing shown");
+    }
+
+    void realise_face_facs(const XmlElement& element, Block& block, const XmlAttribute* au,
+                           const XmlAttribute* side, const XmlAttribute* amount) {
+        if (!au) {
+            warn(element.name_span, "<" + element.name + "> without an au shows nothing");
+            return;
+        }
+        const auto number = parse_number(au->value);
+        const ActionUnit* unit =
+            number && *number == std::floor(*number) && *number > 0 && *number < 1000
+                ? find_au(static_cast<int>(*number))
+                : nullptr;
+        if (!unit) {
+            warn(au->value_span, "'" + au->value + "' is not an action unit mien knows",
+                 "'mien aus' lists them");
+            return;
+        }
+        std::string prefix;
+        if (side) {
+            const std::string value = lower(trim(side->value));
+            if (value == "left" || value == "right") {
+                if (unit->can_be_unilateral)
+                    prefix = value == "left" ? "L" : "R";
+                else
+                    warn(side->value_span, "AU" + std::to_string(unit->number) +
+                                               " cannot be one-sided: both sides move");
+            } else if (value != "both") {
+                warn(side->value_span, "unknown side '" + side->value + "': both sides move",
+                     "a side is LEFT, RIGHT or BOTH");
+            }
+        }
+        bool usable = true;
+        std::optional<double> intensity = amount_of(amount, usable);
+        if (!usable)
+            return;
+        double fraction = intensity.value_or(1.0);
+        if (fraction > 1.0) {
+            warn(amount->value_span, "amount " + amount->value + " is more than 1: AU" +
+                                         std::to_string(unit->number) + " at its most");
+            fraction = 1.0;
+        }
+        const std::string code =
+            prefix + std::to_string(unit->number) + "@" + percent_text(fraction);
+        place(element, block, code, std::nullopt, 0.25, default_end(element, block));
+    }
+
+    // Where a behaviour without an end ends: a shift holds to the end of its block, a gaze
+    // until the next gaze of the block; the rest play for their own duration.
+    std::optional<Moment> default_end(const XmlElement& element, const Block& block) const {
+        const std::string_view local = element.local();
+        if (local == "faceShift" || local == "gazeShift" || local == "headDirectionShift")
+            return Moment{std::max(block.end_beat, block.first_beat + 1), 0.0};
+        return std::nullopt;
+    }
+
+    void realise_head(const XmlElement& element, Block& block) {
+        const XmlAttribute* lexeme = element.attribute("lexeme");
+        if (!lexeme) {
+            if (element.attribute("target"))
+                warn(element.attribute("target")->span,
+                     "head targets are not realised: mien has no scene to turn toward");
+            else
+                warn(element.name_span, "<" + element.name + "> without a lexeme moves nothing");
+            return;
+        }
+        bool usable = true;
+        const std::optional<double> amount = amount_of(element.attribute("amount"), usable);
+        if (!usable)
+            return;
+        int repetition = 1;
+        if (const XmlAttribute* r = element.attribute("repetition")) {
+            const auto value = parse_number(r->value);
+            if (!value || *value < 1 || *value != std::floor(*value)) {
+                warn(r->value_span, "repetition '" + r->value + "' is not a whole number from 1");
+            } else if (*value > 20) {
+                warn(r->value_span, "repetition " + r->value + " is more than 20: read as 20");
+                repetition = 20;
+            } else {
+                repetition = static_cast<int>(*value);
+            }
+        }
+        const std::string name = bml_name(lexeme->value);
+        std::vector<std::string> strokes;
+        const LexiconEntry* entry = lexicon_.find_name(name);
+        if (name == "shake") {
+            // A shake turns one way and then the other; the entry holds the first turn.
+            for (int i = 0; i < repetition; ++i) {
+                strokes.push_back("shake");
+                strokes.push_back(shake_back());
+            }
+        } else if (entry) {
+            for (int i = 0; i < repetition; ++i)
+                strokes.push_back(entry->name);
+        } else if (const std::string code = head_direction(lexeme->value); !code.empty()) {
+            strokes.push_back(code);
+            if (repetition > 1)
+                warn(element.attribute("repetition")->span, "a direction is held, not repeated");
+        } else {
+            find_lexeme(*lexeme);  // warns, with the closest names
+            return;
+        }
+        const double rise =
+            entry ? std::chrono::duration<double>(entry->onset_time()).count() : 0.25;
+        auto timing = read_timing(element, block, rise);
+        if (!timing)
+            return;
+        if (!timing->end)
+            timing->end = default_end(element, block);
+        if (strokes.size() == 1) {
+            emit(element, strokes.front(), amount, *timing);
+            return;
+        }
+        // Repeated strokes share the behaviour's time: each its part of the whole.
+        double total = 0.0;
+        if (timing->end && timing->end->at == timing->start.at) {
+            total = timing->end->offset - timing->start.offset;
+        } else {
+            if (timing->end)
+                warn(element.name_span,
+                     "the strokes of a repeated head movement that spans words play for "
+                     "their own duration each");
+            for (const std::string& stroke : strokes) {
+                const LexiconEntry* e = lexicon_.find_name(stroke);
+                total += e ? std::chrono::duration<double>(e->duration).count() : 0.7;
+            }
+        }
+        if (total <= 0.0) {
+            warn(element.name_span, "this head movement ends before it starts: not realised");
+            return;
+        }
+        const double each = total / static_cast<double>(strokes.size());
+        for (std::size_t i = 0; i < strokes.size(); ++i) {
+            Timing stroke;
+            stroke.start = {timing->start.at, timing->start.offset + each * static_cast<double>(i)};
+            stroke.end = Moment{stroke.start.at, stroke.start.offset + each};
+            emit(element, strokes[i], amount, stroke);
+        }
+    }
+
+    // The turn back of a shake: the other side of the shake entry's turn.
+    std::string shake_back() const {
+        double intensity = 0.3;
+        if (const LexiconEntry* shake = lexicon_.find_name("shake")) {
+            for (const AuActivation& a : shake->aus) {
+                if (a.au == 51 || a.au == 52)
+                    intensity = a.intensity;
+            }
+        }
+        return "52@" + percent_text(intensity);
+    }
+
+    // Greta's directional head lexemes: "Down_Aside_Right", "UP", "Aside_Left" (aside: tilted).
+    static std::string head_direction(std::string_view lexeme) {
+        std::vector<std::string> words;
+        std::string current;
+        for (char c : lower(lexeme)) {
+            if (c == '_' || c == '-' || c == ' ') {
+                if (!current.empty())
+                    words.push_back(current);
+                current.clear();
+            } else {
+                current += c;
+            }
+        }
+        if (!current.empty())
+            words.push_back(current);
+        const auto has = [&](const char* w) {
+            return std::find(words.begin(), words.end(), w) != words.end();
+        };
+        for (const std::string& w : words) {
+            if (w != "up" && w != "down" && w != "left" && w != "right" && w != "aside" &&
+                w != "forward" && w != "backward" && w != "back")
+                return {};
+        }
+        std::vector<std::string> terms;
+        if (has("down"))
+            terms.push_back("54@30");
+        if (has("up"))
+            terms.push_back("53@30");
+        const bool aside = has("aside");
+        if (has("left"))
+            terms.push_back(aside ? "55@30" : "51@30");
+        if (has("right"))
+            terms.push_back(aside ? "56@30" : "52@30");
+        if (has("forward"))
+            terms.push_back("57@30");
+        if (has("backward") || has("back"))
+            terms.push_back("58@30");
+        std::string code;
+        for (const std::string& t : terms)
+            code += (code.empty() ? "" : "+") + t;
+        return code;
+    }
+
+    void realise_gaze(const XmlElement& element, Block& block) {
+        const XmlAttribute* target = element.attribute("target");
+        if (target) {
+            const std::string value = lower(trim(target->value));
+            if (value != "camera")
+                warn(target->span,
+                     "gaze target '" + target->value +
+                         "' is read as straight ahead (mien has no scene to look at), then the "
+                         "offset",
+                     "give offsetDirection and offsetAngle for where the eyes should go");
+        }
+        double yaw = 0.0, pitch = 0.0;  // degrees; yaw + to the subject's right, pitch + up
+        if (const XmlAttribute* direction = element.attribute("offsetDirection")) {
+            double angle = 0.0;
+            if (const XmlAttribute* a = element.attribute("offsetAngle")) {
+                const auto value = parse_number(a->value);
+                if (!value) {
+                    warn(a->value_span, "offsetAngle '" + a->value + "' is not a number");
+                    return;
+                }
+                angle = *value;
+            }
+            const std::string d = lower(trim(direction->value));
+            const double diagonal = angle / std::sqrt(2.0);
+            if (d == "right")
+                yaw = angle;
+            else if (d == "left")
+                yaw = -angle;
+            else if (d == "up")
+                pitch = angle;
+            else if (d == "down")
+                pitch = -angle;
+            else if (d == "upright")
+                yaw = diagonal, pitch = diagonal;
+            else if (d == "upleft")
+                yaw = -diagonal, pitch = diagonal;
+            else if (d == "downright")
+                yaw = diagonal, pitch = -diagonal;
+            else if (d == "downleft")
+                yaw = -diagonal, pitch = -diagonal;
+            else {
+                warn(direction->value_span,
+                     "offsetDirection '" + direction->value + "' is not realised: no offset",
+                     "mien realises RIGHT, LEFT, UP, DOWN, UPRIGHT, UPLEFT, DOWNRIGHT and "
+                     "DOWNLEFT");
+            }
+        }
+        if (yaw == 0.0 && pitch == 0.0) {
+            if (!target)
+                warn(element.name_span, "<" + element.name + "> without a target or offset");
+            return;  // straight ahead is where the eyes rest anyway
+        }
+        // The eyes turn up to 15 degrees; a gaze that involves more than the eyes turns the head
+        // for the rest. mien's rig turns the eyes 30 degrees yaw and 25 pitch at full intensity,
+        // the head 30 and 20.
+        std::string influence = "eyes";
+        const XmlAttribute* a = element.attribute("influence");
+        if (!a)
+            a = element.attribute("modality");  // Greta's name for it
+        if (a)
+            influence = lower(trim(a->value));
+        const bool eyes_only = influence == "eyes";
+        const auto split = [&](double angle, double& eyes, double& head) {
+            eyes = eyes_only ? angle : std::clamp(angle, -15.0, 15.0);
+            head = eyes_only ? 0.0 : angle - eyes;
+        };
+        double eye_yaw = 0, head_yaw = 0, eye_pitch = 0, head_pitch = 0;
+        split(yaw, eye_yaw, head_yaw);
+        split(pitch, eye_pitch, head_pitch);
+        std::vector<std::string> terms;
+        bool capped = false;
+        const auto term = [&](int au, double degrees, double full) {
+            if (degrees <= 0.0)
+                return;
+            double fraction = degrees / full;
+            if (fraction > 1.0) {
+                fraction = 1.0;
+                capped = true;
+            }
+            terms.push_back(std::to_string(au) + "@" + percent_text(fraction));
+        };
+        term(62, eye_yaw, 30.0);
+        term(61, -eye_yaw, 30.0);
+        term(63, eye_pitch, 25.0);
+        term(64, -eye_pitch, 25.0);
+        term(52, head_yaw, 30.0);
+        term(51, -head_yaw, 30.0);
+        term(53, head_pitch, 20.0);
+        term(54, -head_pitch, 20.0);
+        if (capped)
+            warn(element.attribute("offsetAngle")->value_span,
+                 "the angle is past what the eyes (30 degrees sideways, 25 up or down) or the "
+                 "head turn: they turn as far as they go",
+                 "influence=\"HEAD\" lets the head take part");
+        std::string code;
+        for (const std::string& t : terms)
+            code += (code.empty() ? "" : "+") + t;
+        auto timing = read_timing(element, block, 0.25);
+        if (!timing)
+            return;
+        if (!timing->end)
+            timing->end = gaze_end(element, block, *timing);
+        emit(element, code, std::nullopt, *timing);
+    }
+
+    // A gaze without an end holds until the next gaze of its block begins, else to the block's
+    // end.
+    std::optional<Moment> gaze_end(const XmlElement& element, Block& block, const Timing& timing) {
+        bool after = false;
+        std::optional<Moment> best;
+        for (const XmlElement* other : block_children(block)) {
+            if (other == &element) {
+                after = true;
+                continue;
+            }
+            if (!after || (other->local() != "gaze" && other->local() != "gazeShift"))
+                continue;
+            const XmlAttribute* id = other->attribute("id");
+            std::optional<Timing> next;
+            if (id && block.behaviours.count(id->value) && block.behaviours[id->value] == other) {
+                next = timing_of(id->value, block);
+            }
+            if (next &&
+                (next->start.at > timing.start.at ||
+                 (next->start.at == timing.start.at && next->start.offset > timing.start.offset))) {
+                best = next->start;
+                break;
+            }
+        }
+        if (best)
+            return best;
+        return Moment{std::max(block.end_beat, block.first_beat + 1), 0.0};
+    }
+
+    std::vector<const XmlElement*> block_children(const Block& block) {
+        std::vector<const XmlElement*> children;
+        collect_behaviours(*block.element, children);
+        return children;
+    }
+
+    void place(const XmlElement& element, Block& block, const std::string& head,
+               std::optional<double> intensity, double rise, std::optional<Moment> fallback_end) {
+        auto timing = read_timing(element, block, rise);
+        if (!timing)
+            return;
+        if (!timing->end)
+            timing->end = fallback_end;
+        emit(element, head, intensity, *timing);
+    }
+
+    // Writes a behaviour's emblem: a point when it starts and ends at the same beat (its
+    // duration the difference) or has no end, a span when it ends at a later beat.
+    void emit(const XmlElement& element, const std::string& head, std::optional<double> intensity,
+              const Timing& timing) {
+        Emblem e;
+        e.head = head;
+        e.intensity = intensity;
+        e.start = timing.start;
+        e.bml = element.name_span;
+        if (const XmlAttribute* id = element.attribute("id"))
+            e.id = id->value;
+        e.element = std::string(element.local());
+        if (timing.end) {
+            const Moment& end = *timing.end;
+            if (end.at == e.start.at) {
+                const double length = end.offset - e.start.offset;
+                if (length <= 0.0) {
+                    warn(element.name_span,
+                         "this behaviour ends before it starts: it plays for its own duration");
+                } else {
+                    e.duration = length;
+                }
+            } else if (end.at > e.start.at) {
+                e.close = end;
+            } else {
+                warn(element.name_span,
+                     "this behaviour ends at an earlier word than it starts: it plays for its own "
+                     "duration");
+            }
+        }
+        if (e.start.at >= beats_.size() && !e.close)
+            trailing_ = std::max(trailing_, e.start.offset + length_of(e));
+        emblems_.push_back(std::move(e));
+    }
+
+    // How long a point emblem plays: its duration, else its entry's, else a FACS code's second.
+    double length_of(const Emblem& e) const {
+        if (e.duration)
+            return *e.duration;
+        if (const LexiconEntry* entry = lexicon_.find_name(e.head))
+            return std::chrono::duration<double>(entry->duration).count();
+        return 1.0;
+    }
+
+    // ---- writing the script ---------------------------------------------------------------------
+
+    struct Piece {
+        std::string text;
+        Span bml;
+        std::string id;
+        std::string element;
+    };
+
+    void write_script() {
+        const std::size_t slash = file_->path().find_last_of('/');
+        const std::string name =
+            slash == std::string::npos ? file_->path() : file_->path().substr(slash + 1);
+        std::string text = "# Realised from " + name +
+                           " by mien (docs/bml.md); edit it and go on in mien's language.\n";
+        if (!voice_.empty())
+            text += "@voice " + voice_ + "\n";
+        if (idle_)
+            text += "@idle on\n";
+
+        // What goes before each beat: closes first (a span ends after the word before), then
+        // the openings and points, in the order the behaviours were written.
+        const std::size_t count = beats_.size();
+        std::vector<std::vector<Piece>> before(count + 1);
+        for (const Emblem& e : emblems_) {
+            std::string open = "{" + e.head;
+            if (e.intensity && std::abs(*e.intensity - 1.0) > 1e-9)
+                open += " " + percent_text(*e.intensity) + "%";
+            if (e.duration)
+                open += " ~" + std::to_string(std::max<long long>(1, whole_ms(*e.duration))) + "ms";
+            if (whole_ms(e.start.offset) != 0)
+                open += " " + signed_ms(e.start.offset);
+            open += "}";
+            before[std::min(e.start.at, count)].push_back({open, e.bml, e.id, e.element});
+        }
+        std::vector<std::vector<Piece>> closes(count + 1);
+        for (const Emblem& e : emblems_) {
+            if (!e.close)
+                continue;
+            std::string close = "{/" + e.head;
+            if (whole_ms(e.close->offset) != 0)
+                close += " " + signed_ms(e.close->offset);
+            close += "}";
+            closes[std::min(e.close->at, count)].push_back({close, e.bml, e.id, e.element});
+        }
+
+        std::size_t line_start = text.size();
+        std::size_t block = SIZE_MAX;
+        const auto add = [&](const Piece& piece) {
+            if (text.size() > line_start && text.size() - line_start + piece.text.size() > 96) {
+                text += '\n';
+                line_start = text.size();
+            } else if (text.size() > line_start) {
+                text += ' ';
+            }
+            const std::size_t begin = text.size();
+            text += piece.text;
+            out_.origins.push_back({{begin, text.size()}, piece.bml, piece.id, piece.element});
+        };
+        for (std::size_t i = 0; i <= count; ++i) {
+            if (i < count && !beats_[i].unused && beats_[i].block != block) {
+                block = beats_[i].block;
+                if (text.size() > line_start)
+                    text += '\n';
+                const Block& b = blocks_[block];
+                text += "# <bml" + (b.id.empty() ? std::string() : " id=\"" + b.id + "\"") +
+                        "> at " + std::to_string(file_->line_column(b.element->span.begin).line) +
+                        "\n";
+                line_start = text.size();
+            }
+            for (const Piece& piece : closes[i])
+                add(piece);
+            for (const Piece& piece : before[i])
+                add(piece);
+            if (i < count && beats_[i].unused) {
+                continue;
+            } else if (i < count) {
+                const Beat& beat = beats_[i];
+                if (beat.pause)
+                    add({"{pause " +
+                             std::to_string(std::max<long long>(1, whole_ms(beat.pause_seconds))) +
+                             "ms}",
+                         beat.bml,
+                         {},
+                         "pause"});
+                else
+                    add({beat.text, beat.bml, {}, "word"});
+            } else if (!before[i].empty()) {
+                // Something starts after the last word: a pause gives it a moment to start at.
+                add({"{pause " + std::to_string(std::max<long long>(100, whole_ms(trailing_))) +
+                         "ms}",
+                     doc_.root().name_span,
+                     {},
+                     "pause"});
+            }
+        }
+        text += '\n';
+        out_.script_file = make_source(file_->path() + ".mien", std::move(text));
+        out_.parse = parse_script(out_.script_file);
+    }
+
+    struct NotRealised {
+        const XmlElement* first = nullptr;
+        std::string why;
+        std::vector<const XmlElement*> others;
+    };
+
+    const XmlDocument& doc_;
+    const Lexicon& lexicon_;
+    BmlRealisation& out_;
+    SourceFilePtr file_;
+    std::vector<Beat> beats_;
+    std::vector<Block> blocks_;
+    std::vector<Emblem> emblems_;
+    std::map<std::string, NotRealised> not_realised_;
+    std::vector<std::string> not_realised_order_;
+    std::string voice_;
+    bool idle_ = false;
+    bool warned_merge_speech_ = false;
+    double trailing_ = 0.0;
+};
+
+bool ends_with_ignoring_case(std::string_view text, std::string_view suffix) {
+    return text.size() >= suffix.size() &&
+           lower(text.substr(text.size() - suffix.size())) == suffix;
+}
+
+}  // namespace
+
+const BmlOrigin* BmlRealisation::origin_of(Span script_span) const {
+    for (const BmlOrigin& origin : origins) {
+        if (origin.script.begin <= script_span.begin && script_span.begin < origin.script.end)
+            return &origin;
+    }
+    return nullptr;
+}
+
+std::vector<Diagnostic> BmlRealisation::located_in_bml(
+    std::vector<Diagnostic> script_diagnostics) const {
+    for (Diagnostic& d : script_diagnostics) {
+        if (!d.file || d.file != script_file)
+            continue;
+        const BmlOrigin* origin = origin_of(d.span);
+        d.message += " (in the realised script: '" +
+                     std::string(script_file->line_containing(d.span.begin)) + "')";
+        d.file = bml_file;
+        d.span = origin ? origin->bml : Span{0, 0};
+        for (RelatedLocation& related : d.related) {
+            if (related.file == script_file) {
+                const BmlOrigin* o = origin_of(related.span);
+                related.file = bml_file;
+                related.span = o ? o->bml : Span{0, 0};
+            }
+        }
+    }
+    return script_diagnostics;
+}
+
+BmlRealisation realise_bml(const SourceFilePtr& file, const Lexicon& lexicon) {
+    BmlRealisation result;
+    result.bml_file = file;
+    XmlRead read = read_xml(file);
+    result.diagnostics = std::move(read.diagnostics);
+    if (!read.document) {
+        result.script_file = make_source(file ? file->path() + ".mien" : ".mien", "");
+        result.parse = parse_script(result.script_file);
+        return result;
+    }
+    result.well_formed = true;
+    Realiser(*read.document, lexicon, result).run();
+    if (!result.script_file) {
+        result.script_file = make_source(file->path() + ".mien", "");
+        result.parse = parse_script(result.script_file);
+    }
+    sort_diagnostics(result.diagnostics);
+    return result;
+}
+
+bool has_bml_extension(std::string_view path) {
+    return ends_with_ignoring_case(path, ".xml") || ends_with_ignoring_case(path, ".bml");
+}
+
+bool is_bml_file(std::string_view path, std::string_view text) {
+    if (has_bml_extension(path))
+        return true;
+    if (text.substr(0, 3) == "\xEF\xBB\xBF")
+        text.remove_prefix(3);
+    for (;;) {
+        text = trim(text);
+        if (text.substr(0, 4) != "<!--")
+            break;
+        const std::size_t end = text.find("-->");
+        if (end == std::string_view::npos)
+            return false;
+        text.remove_prefix(end + 3);
+    }
+    for (std::string_view start : {"<?xml", "<bml", "<act", "<fml-apml"}) {
+        if (text.substr(0, start.size()) != start)
+            continue;
+        const char next = text.size() > start.size() ? text[start.size()] : '\0';
+        if (next == ' ' || next == '>' || next == '/' || next == '\t' || next == '\n' ||
+            next == '\r')
+            return true;
+    }
+    return false;
+}
+
+}  // namespace mien

@@ -1,0 +1,61 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "lexicon/lexicon.h"
+#include "script/parse_script.h"
+#include "source/diagnostic.h"
+#include "source/source_file.h"
+#include "source/span.h"
+
+namespace mien {
+
+// BML (Behavior Markup Language 1.0, and the dialects of AsapRealizer, Greta and SmartBody) turned
+// into a mien script: the speech becomes the script's words, and every face, head and gaze
+// behaviour an emblem anchored to the word its sync reference lands on. The result is the script
+// text (what `mien convert FILE.xml -o OUT.mien` writes) and its parse, the same value the .mien
+// parser yields, so checking, timing and scheduling need nothing of their own for BML.
+// docs/bml.md lists what is realised, what is warned about, and how each behaviour is mapped.
+
+// Where one piece of the realised script came from: an emblem from a behaviour element, a word
+// from the speech text. Diagnostics of the realised script are moved back through these.
+struct BmlOrigin {
+    Span script;          // in BmlRealisation::script_file
+    Span bml;             // in the BML file: the behaviour's start tag, or the word in the text
+    std::string id;       // the behaviour's id (empty for words)
+    std::string element;  // its local name: "faceLexeme", "head", "gaze", ... ("word" for words)
+};
+
+struct BmlRealisation {
+    SourceFilePtr bml_file;
+    // The realised script; its path is the BML file's with ".mien" appended, which names no
+    // file on disk: check diagnostics are moved back into the BML (located_in_bml).
+    SourceFilePtr script_file;
+    ScriptParse parse;                    // of script_file; valid when the XML was well-formed
+    std::vector<Diagnostic> diagnostics;  // malformed XML, and what was not realised, in the BML
+    std::vector<BmlOrigin> origins;       // in the order of the script
+
+    bool well_formed = false;
+
+    // Diagnostics of the realised script (its parse and check) located in the BML file instead:
+    // at the behaviour that made the emblem, or the word. The message names the emblem.
+    std::vector<Diagnostic> located_in_bml(std::vector<Diagnostic> script_diagnostics) const;
+    // The origin of the emblem or word at `script_span`, or null.
+    const BmlOrigin* origin_of(Span script_span) const;
+};
+
+// Realises the BML in `file` against `lexicon` (face lexemes are looked up by name, alias and
+// meaning). Never throws; malformed XML is an error diagnostic with its location, everything that
+// cannot be realised a warning naming the element with its line and column.
+BmlRealisation realise_bml(const SourceFilePtr& file, const Lexicon& lexicon);
+
+// True for names ending in .xml or .bml (any case).
+bool has_bml_extension(std::string_view path);
+// True when the file is to be read as BML: by its name (has_bml_extension), or by its text,
+// which begins (after a byte order mark, blanks and XML comments) with "<?xml", "<bml", "<act"
+// or "<fml-apml". A script cannot begin so: it would be spoken as markup.
+bool is_bml_file(std::string_view path, std::string_view text);
+
+}  // namespace mien

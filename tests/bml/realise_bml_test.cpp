@@ -1,0 +1,418 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "bml/realise_bml.h"
+#include "schedule/script_performance.h"
+#include "script/check_script.h"
+
+namespace mien {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kShared = MIEN_SHARED_DIR "/data/bml/";
+
+const Lexicon& dictionary() {
+    static const LexiconLoad load = load_lexicon_directory(MIEN_SOURCE_DIR "/lexicon");
+    return load.lexicon;
+}
+
+// A BML text realised, its script checked and performed with the rate model: what each
+// behaviour became and when it plays.
+struct Realised {
+    BmlRealisation bml;
+    CheckedScript checked;
+    PerformanceDraft draft;
+    std::vector<Diagnostic> script_diagnostics;  // located in the BML
+
+    // The checked emblems that behaviour `id` became, in order.
+    std::vector<const ResolvedEmblem*> emblems(const std::string& id) const {
+        std::vector<const ResolvedEmblem*> found;
+        for (const ResolvedEmblem& e : checked.emblems) {
+            const BmlOrigin* origin = bml.origin_of(e.span);
+            if (origin && origin->id == id)
+                found.push_back(&e);
+        }
+        return found;
+    }
+    const ResolvedEmblem& emblem(const std::string& id) const {
+        const auto found = emblems(id);
+        EXPECT_EQ(found.size(), 1u) << id << " in\n" << bml.script_file->text();
+        static const ResolvedEmblem none;
+        return found.empty() ? none : *found.front();
+    }
+    std::string head(const ResolvedEmblem& e) const {
+        return std::string(bml.script_file->text().substr(e.head_span.begin, e.head_span.size()));
+    }
+    // The word a beat is (or "" for a pause, a paragraph or the end).
+    std::string word_at(std::size_t beat) const {
+        if (beat >= checked.beats.size() || checked.beats[beat].kind != BeatKind::word)
+            return {};
+        return std::string(
+            bml.parse.script.text(bml.parse.script.words[checked.beats[beat].index]));
+    }
+    std::string anchor_word(const std::string& id) const { return word_at(emblem(id).anchor); }
+    // The last word a span encloses.
+    std::string last_word(const std::string& id) const { return word_at(emblem(id).end_beat - 1); }
+    // The scheduled instance of the emblem (its start, its words in the timeline).
+    const ExpressionInstance* instance(const ResolvedEmblem& e) const {
+        for (const ExpressionInstance& i : draft.instances) {
+            if (i.source == e.span)
+                return &i;
+        }
+        return nullptr;
+    }
+    int count(Severity severity) const { return count_severity(bml.diagnostics, severity); }
+    const Diagnostic* warning_containing(const std::string& text) const {
+        for (const Diagnostic& d : bml.diagnostics) {
+            if (d.message.find(text) != std::string::npos)
+                return &d;
+        }
+        return nullptr;
+    }
+};
+
+Realised realise(const SourceFilePtr& file) {
+    Realised r;
+    r.bml = realise_bml(file, dictionary());
+    r.checked = check_script(r.bml.parse.script, dictionary());
+    r.script_diagnostics = r.bml.located_in_bml(script_diagnostics(r.bml.parse, r.checked));
+    ScriptPerformanceOptions options;
+    options.idle.enabled = false;
+    r.draft = draft_from_script(r.checked, script_timeline(r.checked, options), options);
+    return r;
+}
+
+Realised realise_text(const std::string& text) {
+    return realise(make_source("inline.xml", text));
+}
+
+std::optional<Realised> realise_shared(const std::string& name) {
+    std::string error;
+    const SourceFilePtr file = read_source_file(kShared + name, input_limits::kBml, error);
+    if (!file)
+        return std::nullopt;
+    return realise(file);
+}
+
+#define SHARED_OR_SKIP(var, name)                                    \
+    const std::optional<Realised> var##_read = realise_shared(name); \
+    if (!var##_read)                                                 \
+        GTEST_SKIP() << "../shared/data/bml/" << name << " absent";  \
+    const Realised& var = *var##_read
+
+LineColumn at(const Realised& r, const Diagnostic& d) {
+    return r.bml.bml_file->line_column(d.span.begin);
+}
+
+// The start a point emblem is scheduled at, against the start of its word: the scheduler's
+// anticipation less the emblem's offset apart, within a frame at 30 fps.
+void expect_starts_on_its_word(const Realised& r, const ResolvedEmblem& e) {
+    const ExpressionInstance* i = r.instance(e);
+    ASSERT_NE(i, nullptr);
+    ASSERT_LT(i->first_word, r.draft.timeline.words.size());
+    EXPECT_EQ(r.draft.timeline.words[i->first_word].text, r.word_at(e.anchor));
+    const double word_start = r.draft.timeline.words[i->first_word].start.count();
+    const double expected = word_start - ScheduleOptions{}.anticipation.count() +
+                            std::chrono::duration<double>(e.offset).count();
+    const double start =
+        e.shape == EmblemShape::span ? i->envelope.apex_start.count() : i->envelope.start.count();
+    EXPECT_NEAR(start, expected, 1.0 / 30.0);
+}
+
+// ---- the files in ../shared/data/bml -----------------------------------------------------------
+
+TEST(RealiseBmlShared, AsapSummerSchoolLandsEverySyncReferenceOnItsWord) {
+    SHARED_OR_SKIP(r, "asap_bmlscripts__bml1.xml");
+    EXPECT_EQ(r.count(Severity::error), 0);
+    EXPECT_TRUE(r.checked.ok()) << format_diagnostics(r.script_diagnostics);
+    EXPECT_EQ(count_severity(r.script_diagnostics, Severity::warning), 0)
+        << format_diagnostics(r.script_diagnostics) << r.bml.script_file->text();
+
+    // ext:faceFacs au=1 amount=0.8 from s1:starstart to s1:starend: AU1 at 80 % over the word.
+    const ResolvedEmblem& f1 = r.emblem("f1");
+    EXPECT_EQ(r.head(f1), "1@80");
+    EXPECT_EQ(f1.shape, EmblemShape::span);
+    EXPECT_EQ(r.anchor_word("f1"), "state-of-the-art");
+    EXPECT_EQ(r.last_word("f1"), "state-of-the-art");
+    expect_starts_on_its_word(r, f1);
+    EXPECT_EQ(r.anchor_word("f2"), "this");
+    EXPECT_EQ(r.last_word("f2"), "school");
+    EXPECT_EQ(r.anchor_word("f4"), "novel");
+
+    // head NOD from starstart-0.5 to starstart+0.25 at amount 0.05: a point of 750 ms.
+    const ResolvedEmblem& h3 = r.emblem("h3");
+    EXPECT_EQ(h3.entry ? h3.entry->name : "", "nod");
+    EXPECT_EQ(h3.shape, EmblemShape::point);
+    EXPECT_EQ(h3.offset, std::chrono::milliseconds(-500));
+    EXPECT_EQ(h3.duration, std::chrono::milliseconds(750));
+    EXPECT_NEAR(h3.intensity, 0.05, 1e-9);
+    EXPECT_EQ(r.anchor_word("h3"), "state-of-the-art");
+    expect_starts_on_its_word(r, h3);
+
+    // head TILT from and1start-0.25 to and1end+0.25: a span over "and".
+    const ResolvedEmblem& h1 = r.emblem("h1");
+    EXPECT_EQ(h1.entry ? h1.entry->name : "", "tilt_left");
+    EXPECT_EQ(h1.shape, EmblemShape::span);
+    EXPECT_EQ(h1.offset, std::chrono::milliseconds(-250));
+    EXPECT_EQ(h1.close_offset, std::chrono::milliseconds(250));
+    EXPECT_EQ(r.anchor_word("h1"), "and");
+    EXPECT_EQ(r.last_word("h1"), "and");
+    EXPECT_EQ(r.anchor_word("h2"), "and");
+
+    // gaze RIGHT 30 degrees, eyes only, ready at s1:start, held until the next gaze.
+    const ResolvedEmblem& gaze1 = r.emblem("gaze1");
+    EXPECT_EQ(r.head(gaze1), "62@100");
+    EXPECT_EQ(r.anchor_word("gaze1"), "If");
+    EXPECT_EQ(gaze1.shape, EmblemShape::span);
+    EXPECT_EQ(r.word_at(gaze1.end_beat), "We");
+    EXPECT_EQ(r.anchor_word("g2"), "We");
+    EXPECT_EQ(r.anchor_word("g3"), "The");
+    expect_starts_on_its_word(r, r.emblem("g2"));
+
+    // The gestures are one warning at the first, naming the others.
+    const Diagnostic* gestures = r.warning_containing("<gesture>");
+    ASSERT_NE(gestures, nullptr);
+    EXPECT_EQ(gestures->severity, Severity::warning);
+    EXPECT_EQ(at(r, *gestures), (LineColumn{21, 2}));
+    EXPECT_NE(gestures->message.find("nor the 7 more, at lines 22, 23, 24, 25, 26, 27, 28)"),
+              std::string::npos)
+        << gestures->message;
+    EXPECT_EQ(r.count(Severity::warning), 1) << format_diagnostics(r.bml.diagnostics);
+}
+
+TEST(RealiseBmlShared, GretaWelcomePlacesAbsoluteTimesFromTheFirstWord) {
+    SHARED_OR_SKIP(r, "BML-1-Welcome_490.xml");
+    EXPECT_EQ(r.count(Severity::error), 0);
+    EXPECT_TRUE(r.checked.ok()) << format_diagnostics(r.script_diagnostics);
+    EXPECT_EQ(r.checked.settings.voice ? r.checked.settings.voice->value : "", "en");
+    ASSERT_GE(r.bml.parse.script.words.size(), 15u);
+    EXPECT_EQ(r.bml.parse.script.text(r.bml.parse.script.words[0]), "Hello,");
+
+    // <face start=-0.6 end=2.125146><lexeme lexeme="joy"/>: happy (joy is its alias) from 600 ms
+    // before the first word, for 2725 ms.
+    const auto faces = r.emblems("b1_1");
+    ASSERT_EQ(faces.size(), 1u);
+    EXPECT_EQ(faces[0]->entry ? faces[0]->entry->name : "", "happy");
+    EXPECT_EQ(faces[0]->offset, std::chrono::milliseconds(-600));
+    EXPECT_EQ(faces[0]->duration, std::chrono::milliseconds(2725));
+    EXPECT_EQ(r.word_at(faces[0]->anchor), "Hello,");
+
+    // The head's directional lexeme Down_Aside_Right: down and tilted to the right.
+    const auto heads = r.emblems("pa2_0");
+    ASSERT_EQ(heads.size(), 1u);
+    EXPECT_EQ(r.head(*heads[0]), "54@30+56@30");
+    EXPECT_EQ(heads[0]->offset, std::chrono::milliseconds(-564));
+    EXPECT_EQ(heads[0]->duration, std::chrono::milliseconds(2247));
+
+    // "Hstar" is a pitch accent, not a face: warned at its lexeme, not realised.
+    const Diagnostic* hstar = r.warning_containing("unknown lexeme 'Hstar'");
+    ASSERT_NE(hstar, nullptr);
+    EXPECT_EQ(at(r, *hstar), (LineColumn{39, 25}));
+    EXPECT_NE(r.warning_containing("<gesture>"), nullptr);
+    EXPECT_NE(r.warning_containing("<pitchaccent>"), nullptr);
+    EXPECT_NE(r.warning_containing("<boundary>"), nullptr);
+}
+
+TEST(RealiseBmlShared, MeaningMinerGazeShiftTurnsEyesAndHeadDown) {
+    SHARED_OR_SKIP(r, "MeaningMiner_BML_Example.xml");
+    EXPECT_EQ(r.count(Severity::error), 0);
+    EXPECT_TRUE(r.checked.ok()) << format_diagnostics(r.script_diagnostics);
+    EXPECT_EQ(r.bml.parse.script.words.size(), 16u);  // "That" ... "organized" "."
+    // DOWN 30 degrees with modality TORSO: the eyes take 15 (60 % of their 25), the head 15
+    // (75 % of its 20), from 1 s after the first word for 9 s.
+    const ResolvedEmblem& gaze = r.emblem("gaze1");
+    EXPECT_EQ(r.head(gaze), "64@60+54@75");
+    EXPECT_EQ(gaze.offset, std::chrono::milliseconds(1000));
+    EXPECT_EQ(gaze.duration, std::chrono::milliseconds(9000));
+    EXPECT_EQ(r.anchor_word("gaze1"), "That");
+    expect_starts_on_its_word(r, gaze);
+    EXPECT_NE(r.warning_containing("<fml>"), nullptr);
+}
+
+TEST(RealiseBmlShared, AsapEmittersBecomeIdleLife) {
+    SHARED_OR_SKIP(r, "asap_bmlscripts__blink_and_breathe.xml");
+    EXPECT_EQ(r.count(Severity::error), 0);
+    EXPECT_EQ(r.count(Severity::warning), 0);
+    EXPECT_EQ(r.count(Severity::note), 2);
+    EXPECT_TRUE(r.checked.ok());
+    ASSERT_TRUE(r.checked.settings.idle);
+    EXPECT_TRUE(r.checked.settings.idle->value);
+}
+
+TEST(RealiseBmlShared, AsapInterruptIsAWarning) {
+    SHARED_OR_SKIP(r, "asap_bmlscripts__bml2.xml");
+    EXPECT_EQ(r.count(Severity::error), 0);
+    const Diagnostic* interrupt = r.warning_containing("interrupt is not realised");
+    ASSERT_NE(interrupt, nullptr);
+    EXPECT_EQ(at(r, *interrupt), (LineColumn{1, 112}));
+    EXPECT_TRUE(r.checked.emblems.empty());
+}
+
+TEST(RealiseBmlShared, AsapNodWithoutSpeechPlaysOnAPauseOfItsLength) {
+    SHARED_OR_SKIP(r, "asap_bmlscripts__bml3.xml");
+    EXPECT_EQ(r.count(Severity::error) + r.count(Severity::warning), 0);
+    const ResolvedEmblem& nod = r.emblem("h1");
+    EXPECT_EQ(nod.entry ? nod.entry->name : "", "nod");
+    EXPECT_NEAR(nod.intensity, 0.2, 1e-9);
+    ASSERT_LT(nod.anchor, r.checked.beats.size());
+    EXPECT_EQ(r.checked.beats[nod.anchor].kind, BeatKind::pause);
+    EXPECT_EQ(r.checked.pauses[r.checked.beats[nod.anchor].index].length,
+              std::chrono::milliseconds(600))
+        << r.bml.script_file->text();
+}
+
+// Every file in the folder realises without an error, and its script checks clean.
+TEST(RealiseBmlShared, EveryFileRealisesAndChecks) {
+    if (!fs::is_directory(kShared))
+        GTEST_SKIP() << "../shared/data/bml absent";
+    int files = 0;
+    for (const auto& entry : fs::directory_iterator(kShared)) {
+        const auto r = realise_shared(entry.path().filename().string());
+        ASSERT_TRUE(r) << entry.path();
+        EXPECT_EQ(r->count(Severity::error), 0) << entry.path();
+        EXPECT_TRUE(r->checked.ok()) << entry.path() << format_diagnostics(r->script_diagnostics);
+        ++files;
+    }
+    EXPECT_GE(files, 6);
+}
+
+// ---- dialects and features, inline ------------------------------------------------------------
+
+TEST(RealiseBml, SmartBodyActWrapperAndFacsFace) {
+    const Realised r = realise_text(
+        "<act><participant id=\"brad\"/><bml>\n"
+        "<speech id=\"sp1\" type=\"application/ssml+xml\">Hello <mark name=\"T1\"/>there "
+        "<break time=\"300ms\"/> friend</speech>\n"
+        "<face id=\"f\" type=\"facs\" au=\"12\" amount=\"0.5\" side=\"LEFT\" start=\"sp1:T1\"/>\n"
+        "<sbm:event xmlns:sbm=\"urn:sbm\" stroke=\"sp1:T1\"/>\n"
+        "</bml></act>");
+    EXPECT_EQ(r.count(Severity::error), 0);
+    EXPECT_EQ(r.head(r.emblem("f")), "L12@50");
+    EXPECT_EQ(r.anchor_word("f"), "there");
+    EXPECT_EQ(r.checked.pauses.size(), 1u);
+    EXPECT_EQ(r.checked.pauses[0].length, std::chrono::milliseconds(300));
+    const Diagnostic* event = r.warning_containing("<sbm:event>");
+    ASSERT_NE(event, nullptr);
+    EXPECT_EQ(at(r, *event), (LineColumn{4, 2}));
+}
+
+TEST(RealiseBml, FaceLexemesByBmlNameAliasAndMeaning) {
+    const Realised r = realise_text(
+        "<bml id=\"b\"><speech id=\"s\"><text>one <sync id=\"a\"/>two three</text></speech>"
+        "<faceLexeme id=\"x\" lexeme=\"RAISE_LEFT_BROW\" start=\"s:a\" end=\"s:end\"/>"
+        "<faceLexeme id=\"y\" lexeme=\"Eyebrows_Frown\" amount=\"0.5\" start=\"s:a+0.2\"/>"
+        "<faceLexeme id=\"z\" lexeme=\"sulking\" start=\"x:end\"/>"
+        "<faceLexeme id=\"q\" lexeme=\"smiel\"/></bml>");
+    EXPECT_EQ(r.emblem("x").entry->name, "raise_left_brow");
+    EXPECT_EQ(r.last_word("x"), "three");
+    EXPECT_EQ(r.emblem("y").entry->name, "frown");
+    EXPECT_NEAR(r.emblem("y").intensity, 0.5, 1e-9);
+    EXPECT_EQ(r.emblem("y").offset, std::chrono::milliseconds(200));
+    EXPECT_EQ(r.emblem("z").entry->name, "pout");  // its meaning: "sulking or mock displeasure"
+    EXPECT_NE(r.warning_containing("'pout'"), nullptr);
+    const Diagnostic* unknown = r.warning_containing("unknown lexeme 'smiel'");
+    ASSERT_NE(unknown, nullptr);
+    EXPECT_NE(unknown->hint.find("smile"), std::string::npos);
+    EXPECT_TRUE(r.emblems("q").empty());
+}
+
+TEST(RealiseBml, AppendedBlocksFollowAndCountTheirTimesFromTheirOwnStart) {
+    const Realised r = realise_text(
+        "<bmls><bml id=\"a\"><speech id=\"s\"><text>first block</text></speech></bml>"
+        "<bml id=\"b\" xmlns:bmla=\"http://www.asap-project.org/bmla\" bmla:chunkAfter=\"a\">"
+        "<speech id=\"s\"><text>second <sync id=\"m\"/>block</text></speech>"
+        "<head id=\"n\" lexeme=\"SHAKE\" repetition=\"2\" start=\"s:m\" end=\"s:m+1.2\"/>"
+        "<faceLexeme id=\"t\" lexeme=\"smile\" start=\"0.5\"/></bml>"
+        "<bml id=\"c\" composition=\"APPEND\"><head id=\"k\" lexeme=\"NOD\" start=\"0.2\" "
+        "end=\"0.8\"/></bml></bmls>");
+    EXPECT_EQ(r.count(Severity::error), 0);
+    EXPECT_EQ(r.anchor_word("t"), "second");
+    EXPECT_EQ(r.emblem("t").offset, std::chrono::milliseconds(500));
+    // SHAKE twice in 1.2 s: four strokes of 300 ms, turning one way and back.
+    const auto strokes = r.emblems("n");
+    ASSERT_EQ(strokes.size(), 4u);
+    EXPECT_EQ(strokes[0]->entry ? strokes[0]->entry->name : "", "shake");
+    EXPECT_EQ(r.head(*strokes[1]), "52@30");
+    EXPECT_EQ(strokes[3]->offset, std::chrono::milliseconds(900));
+    EXPECT_EQ(strokes[3]->duration, std::chrono::milliseconds(300));
+    EXPECT_EQ(r.word_at(strokes[0]->anchor), "block");
+    // The last block has no speech: it plays on a pause after the second block.
+    const ResolvedEmblem& k = r.emblem("k");
+    EXPECT_EQ(r.checked.beats[k.anchor].kind, BeatKind::pause);
+    EXPECT_EQ(k.anchor, r.checked.beats.size() - 1);
+    EXPECT_EQ(k.duration, std::chrono::milliseconds(600));
+}
+
+TEST(RealiseBml, BadReferencesAreWarningsAtTheAttribute) {
+    const Realised r = realise_text(
+        "<bml><speech id=\"s\"><text>a <sync id=\"one\"/>b</text></speech>\n"
+        "<faceLexeme id=\"x\" lexeme=\"smile\" start=\"s:onw\"/>\n"
+        "<faceLexeme id=\"y\" lexeme=\"smile\" start=\"nobody:start\"/>\n"
+        "<faceLexeme id=\"z\" lexeme=\"smile\" start=\"soon\"/>\n"
+        "<constraint id=\"c\"/></bml>");
+    EXPECT_EQ(r.count(Severity::error), 0);
+    const Diagnostic* sync = r.warning_containing("no sync point 'onw'");
+    ASSERT_NE(sync, nullptr);
+    EXPECT_EQ(at(r, *sync), (LineColumn{2, 42}));
+    EXPECT_NE(sync->hint.find("one"), std::string::npos);
+    EXPECT_NE(r.warning_containing("no behaviour 'nobody'"), nullptr);
+    EXPECT_NE(r.warning_containing("neither a time nor a sync reference"), nullptr);
+    EXPECT_NE(r.warning_containing("<constraint>"), nullptr);
+    EXPECT_TRUE(r.checked.emblems.empty());
+}
+
+TEST(RealiseBml, WordsAreEscapedSoThatTheScriptSaysThem) {
+    const Realised r =
+        realise_text("<bml><speech id=\"s\"><text>{smile} #1 @home :-) a\\b</text></speech></bml>");
+    EXPECT_TRUE(r.checked.ok()) << r.bml.script_file->text();
+    EXPECT_TRUE(r.checked.emblems.empty()) << r.bml.script_file->text();
+    ASSERT_EQ(r.bml.parse.script.words.size(), 5u);
+    EXPECT_EQ(r.bml.parse.script.spoken_text(r.bml.parse.script.words[0]), "{smile}");
+    EXPECT_EQ(r.bml.parse.script.text(r.bml.parse.script.words[3]), "\\:-)");
+}
+
+TEST(RealiseBml, ScriptProblemsAreLocatedAtTheBehaviour) {
+    // Two spans of the same AU that overlap: the check's warning comes back to the second one.
+    const Realised r = realise_text(
+        "<bml><speech id=\"s\"><text><sync id=\"a\"/>one <sync id=\"b\"/>two "
+        "<sync id=\"c\"/>three</text></speech>\n"
+        "<faceFacs id=\"f\" au=\"1\" start=\"s:a\" end=\"s:c\"/>\n"
+        "<faceFacs id=\"g\" au=\"1\" start=\"s:b\" end=\"s:end\"/></bml>");
+    ASSERT_FALSE(r.script_diagnostics.empty()) << r.bml.script_file->text();
+    const Diagnostic& d = r.script_diagnostics.front();
+    EXPECT_EQ(d.file, r.bml.bml_file);
+    EXPECT_EQ(at(r, d).line, 3);
+    EXPECT_NE(d.message.find("in the realised script"), std::string::npos);
+}
+
+TEST(RealiseBml, MalformedXmlIsAnErrorAndRealisesNothing) {
+    const Realised r = realise_text("<bml>\n<speech id=\"s\">hi</bml>");
+    ASSERT_EQ(r.count(Severity::error), 1);
+    EXPECT_EQ(at(r, r.bml.diagnostics[0]), (LineColumn{2, 18}));
+    EXPECT_TRUE(r.bml.parse.script.words.empty());
+}
+
+TEST(RealiseBml, ARootThatIsNotBmlIsAnError) {
+    const Realised r = realise_text("<svg><rect/></svg>");
+    ASSERT_EQ(r.count(Severity::error), 1);
+    EXPECT_NE(r.bml.diagnostics[0].message.find("not a BML file"), std::string::npos);
+}
+
+TEST(BmlFileKind, ByExtensionOrContent) {
+    EXPECT_TRUE(is_bml_file("a.xml", "hello"));
+    EXPECT_TRUE(is_bml_file("a.BML", ""));
+    EXPECT_TRUE(is_bml_file("a.mien", "\xEF\xBB\xBF  <?xml version=\"1.0\"?><bml/>"));
+    EXPECT_TRUE(is_bml_file("a.txt", "<!-- note -->\n<bml id=\"x\">"));
+    EXPECT_TRUE(is_bml_file("a", "<act>"));
+    EXPECT_FALSE(is_bml_file("a.mien", "<bmlx> is a word"));
+    EXPECT_FALSE(is_bml_file("a.mien", "Hello {smile} there"));
+    EXPECT_FALSE(is_bml_file("a.mien", "<!-- unterminated"));
+}
+
+}  // namespace
+}  // namespace mien
