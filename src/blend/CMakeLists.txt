@@ -10,6 +10,6 @@ add_library(mien_blend STATIC
   tracks_svg.cpp
 )
 target_include_directories(mien_blend PUBLIC ${MIEN_SOURCE_ROOT}/src)
-target_link_libraries(mien_blend PUBLIC mien_schedule mien_script mien_lexicon mien_facs mien_source
+target_link_libraries(mien_blend PUBLIC mien_schedule mien_bml mien_script mien_lexicon mien_facs mien_source
                       mien_timing mien_speech
                       PRIVATE mien_warnings)

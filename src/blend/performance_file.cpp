@@ -5,6 +5,7 @@
 #include <charconv>
 #include <filesystem>
 
+#include "bml/realise_bml.h"
 #include "schedule/animation_file.h"
 #include "schedule/animation_performance.h"
 #include "script/check_directives.h"
@@ -190,8 +191,11 @@ bool is_animation_path(const std::string& path) {
 PerformanceFile load_performance_file(const std::string& path,
                                       const PerformanceFileOptions& options) {
     std::string reason;
-    const SourceFilePtr file = read_source_file(
-        path, is_animation_path(path) ? input_limits::kAnimation : input_limits::kScript, reason);
+    const SourceFilePtr file = read_source_file(path,
+                                                is_animation_path(path)   ? input_limits::kAnimation
+                                                : has_bml_extension(path) ? input_limits::kBml
+                                                                          : input_limits::kScript,
+                                                reason);
     if (!file) {
         PerformanceFile result;
         result.readable = false;
@@ -222,8 +226,9 @@ PerformanceFile load_performance_source(const SourceFilePtr& file,
     idle.blink_suppressors = result.rules.blink_suppressors();
 
     const bool animation = is_animation_path(path);
+    const bool bml = !animation && is_bml_file(path, file->text());  // never read as a script
     std::optional<ScriptParse> parse;
-    if (!animation)
+    if (!animation && !bml)
         parse = parse_script(file);
 
     std::string directory = default_lexicon_directory();
@@ -243,6 +248,13 @@ PerformanceFile load_performance_source(const SourceFilePtr& file,
     // simply not there, and names that need them are reported where they are used.
     result.lexicon = std::make_shared<LexiconLoad>(load_lexicon_directory(directory));
     const Lexicon& lexicon = result.lexicon->lexicon;
+    std::optional<BmlRealisation> realised;
+    if (bml) {
+        realised = realise_bml(file, lexicon);
+        result.diagnostics.insert(result.diagnostics.end(), realised->diagnostics.begin(),
+                                  realised->diagnostics.end());
+        parse = realised->parse;
+    }
 
     if (animation) {
         AnimationRead read = read_animation(file);
@@ -267,7 +279,9 @@ PerformanceFile load_performance_source(const SourceFilePtr& file,
     check.directives.dictionary_directory = directory;
     check.directives.allowed_paths = options.allowed_paths;
     const CheckedScript checked = check_script(parse->script, lexicon, check);
-    const std::vector<Diagnostic> script = script_diagnostics(*parse, checked);
+    std::vector<Diagnostic> script = script_diagnostics(*parse, checked);
+    if (realised)
+        script = realised->located_in_bml(std::move(script));
     result.diagnostics.insert(result.diagnostics.end(), script.begin(), script.end());
     if (has_errors(result.diagnostics))
         return result;

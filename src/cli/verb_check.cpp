@@ -1,8 +1,10 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <ostream>
 
+#include "bml/realise_bml.h"
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/verb_list.h"
@@ -96,15 +98,19 @@ class CheckRun {
 
     void check_file(const std::string& path) {
         std::string reason;
-        SourceFilePtr file = read_source_file(path, input_limits::kScript, reason);
+        SourceFilePtr file = read_source_file(
+            path, has_bml_extension(path) ? input_limits::kBml : input_limits::kScript, reason);
         if (!file) {
             unreadable("cannot read '" + path + "': " + reason);
             return;
         }
-        const ScriptParse parse = parse_script(file);
+        const bool bml = is_bml_file(path, file->text());  // BML is never read as a script
+        ScriptParse parse = bml ? ScriptParse{} : parse_script(file);
         std::string directory;
         if (const auto option = args_.value("--lexicon")) {
             directory = *option;
+        } else if (bml) {
+            directory = default_lexicon_directory();
         } else if (const auto directive = usable_lexicon_directive(parse.script, allowed_paths_)) {
             directory = *directive;
         } else {
@@ -121,11 +127,22 @@ class CheckRun {
             }
             return;
         }
+        std::optional<BmlRealisation> realised;
+        if (bml) {
+            realised = realise_bml(file, *dictionary);
+            parse = realised->parse;
+        }
         CheckOptions options;
         options.directives.dictionary_directory = directory;
         options.directives.allowed_paths = allowed_paths_;
         const CheckedScript checked = check_script(parse.script, *dictionary, options);
-        const std::vector<Diagnostic> diagnostics = script_diagnostics(parse, checked);
+        std::vector<Diagnostic> diagnostics = script_diagnostics(parse, checked);
+        if (realised) {
+            diagnostics = realised->located_in_bml(std::move(diagnostics));
+            diagnostics.insert(diagnostics.begin(), realised->diagnostics.begin(),
+                               realised->diagnostics.end());
+            sort_diagnostics(diagnostics);
+        }
         errors_ += count_severity(diagnostics, Severity::error);
         warnings_ += count_severity(diagnostics, Severity::warning);
         if (args_.has("--dump-ast")) {

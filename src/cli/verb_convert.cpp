@@ -1,6 +1,7 @@
 #include <ostream>
 
 #include "blend/performance_file.h"
+#include "bml/realise_bml.h"
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/output_option.h"
@@ -13,10 +14,13 @@ namespace mien::cli {
 namespace {
 
 constexpr std::string_view kUsage =
-    "usage: mien convert FILE -o OUT.anim [options]\n\n"
+    "usage: mien convert FILE -o OUT.anim [options]\n"
+    "       mien convert FILE.xml -o OUT.mien [--lexicon DIR]\n\n"
     "Writes the performance of a script (.mien) as the seed's expression-track animation: one\n"
     "TRACKnn per sequence of expressions that do not overlap, gaps as 'EXP Neutral'. Idle life\n"
     "is not written (a player adds its own). An .anim FILE is rewritten in the canonical layout.\n"
+    "A BML FILE (.xml) with OUT.mien is written as the mien script it is realised as\n"
+    "(docs/bml.md), so that you can go on in mien's language.\n"
     "docs/animation-formats.md says what is kept and what the format cannot hold.\n\n"
     "  -o, --output FILE  the .anim to write ('-' for standard output)\n"
     "  --lexicon DIR      the dictionary (default: the script's @lexicon, else mien's own)\n"
@@ -28,6 +32,32 @@ constexpr std::string_view kUsage =
     "  --no-clobber       refuse to replace an existing OUT\n\n"
     "OUT is written beside itself and renamed when complete; it is never one of the files the\n"
     "command reads (FILE, its @lexicon entries, @audio, @timing, --rules).\n";
+
+// BML to the mien script it is realised as: the script is the result, not a performance.
+int convert_bml_to_script(VerbContext& context, const Arguments& args, const std::string& input,
+                          const std::string& output) {
+    std::string reason;
+    const SourceFilePtr file = read_source_file(input, input_limits::kBml, reason);
+    if (!file) {
+        context.err << "mien convert: cannot read '" << input << "': " << reason << '\n';
+        return kExitIo;
+    }
+    if (!is_bml_file(input, file->text())) {
+        context.err << "mien convert: '" << input
+                    << "' is not BML; only a BML file (.xml) is written as a .mien script\n";
+        return kExitUsage;
+    }
+    const LexiconLoad lexicon =
+        load_lexicon_directory(args.value("--lexicon").value_or(default_lexicon_directory()));
+    const BmlRealisation realised = realise_bml(file, lexicon.lexicon);
+    context.err << format_diagnostics(realised.diagnostics, {context.colour, true});
+    if (has_errors(realised.diagnostics))
+        return kExitInputErrors;
+    if (!write_output(context, "convert", output, read_output_options(args),
+                      [&](std::ostream& out) { out << realised.script_file->text(); }))
+        return kExitIo;
+    return kExitOk;
+}
 
 int run_convert(VerbContext& context) {
     static const OptionSpec specs[] = {
@@ -61,6 +91,8 @@ int run_convert(VerbContext& context) {
 
     AnimationFile animation;
     const std::string& input = args->positional[0];
+    if (output->size() > 5 && output->substr(output->size() - 5) == ".mien")
+        return convert_bml_to_script(context, *args, input, *output);
     if (is_animation_path(input)) {
         std::string reason;
         const SourceFilePtr file = read_source_file(input, input_limits::kAnimation, reason);

@@ -3,3 +3,9 @@ mien_add_tests(mien_bml_tests
     read_xml_test.cpp
     realise_bml_test.cpp
   LIBS mien_bml mien_schedule)
+
+# The verbs that read BML (check, convert, tracks), run in-process.
+mien_add_tests(mien_bml_verb_tests
+  SOURCES
+    bml_verbs_test.cpp
+  LIBS mien_cli)

@@ -1,0 +1,93 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "support/verb_run.h"
+
+namespace mien::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A scratch folder with BML files, removed afterwards.
+class BmlVerbs : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        dir_ =
+            fs::temp_directory_path() /
+            ("mien-bml-test-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+             "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    std::string write(const std::string& name, const std::string& text) {
+        const fs::path path = dir_ / name;
+        std::ofstream(path, std::ios::binary) << text;
+        return path.string();
+    }
+    static std::string read(const std::string& path) {
+        std::ifstream in(path, std::ios::binary);
+        std::stringstream text;
+        text << in.rdbuf();
+        return text.str();
+    }
+
+    fs::path dir_;
+};
+
+constexpr const char* kBml =
+    "<bml id=\"b\" xmlns=\"http://www.bml-initiative.org/bml/bml-1.0\">\n"
+    "  <speech id=\"s\"><text>Hello <sync id=\"w\"/>world, how are you?</text></speech>\n"
+    "  <faceLexeme id=\"f\" lexeme=\"smile\" start=\"s:w\" end=\"s:end\"/>\n"
+    "  <gesture id=\"g\" lexeme=\"BEAT\" stroke=\"s:w\"/>\n"
+    "</bml>\n";
+
+TEST_F(BmlVerbs, CheckReportsWhatIsNotRealisedAtItsLocation) {
+    const std::string path = write("turn.xml", kBml);
+    const VerbRun r = run({"check", path});
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find(path + ":4:4: warning: <gesture>"), std::string::npos) << r.err;
+    EXPECT_NE(r.out.find("0 errors, 1 warning"), std::string::npos) << r.out;
+}
+
+TEST_F(BmlVerbs, CheckReportsMalformedXmlAsAnError) {
+    const std::string path = write("bad.xml", "<bml>\n  <speech>hi</bml>\n");
+    const VerbRun r = run({"check", path});
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find(path + ":2:13: error: the end tag </bml> does not match <speech>"),
+              std::string::npos)
+        << r.err;
+}
+
+TEST_F(BmlVerbs, ContentMakesAnXmlFileBmlWhateverItsName) {
+    // Never read as a script: the markup would be spoken.
+    const std::string path = write("turn.mien", kBml);
+    const VerbRun r = run({"check", path});
+    EXPECT_NE(r.err.find(":4:4: warning: <gesture>"), std::string::npos) << r.err;
+}
+
+TEST_F(BmlVerbs, ConvertWritesTheScriptThatChecksClean) {
+    const std::string path = write("turn.xml", kBml);
+    const std::string out = (dir_ / "turn.mien").string();
+    const VerbRun r = run({"convert", path, "-o", out});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string script = read(out);
+    EXPECT_NE(script.find("Hello {smile} world, how are you? {/smile}"), std::string::npos)
+        << script;
+    const VerbRun check = run({"check", out});
+    EXPECT_EQ(check.code, 0) << check.err;
+    EXPECT_NE(check.out.find("0 errors, 0 warnings"), std::string::npos) << check.out;
+}
+
+TEST_F(BmlVerbs, TracksPerformsBml) {
+    const std::string path = write("turn.xml", kBml);
+    const VerbRun r = run({"tracks", path, "--no-speech"});
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("smile"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace mien::cli
