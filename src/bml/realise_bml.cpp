@@ -130,7 +130,8 @@ struct Block {
     std::size_t end_beat = 0;              // one past its last beat
     std::optional<std::size_t> own_pause;  // a pause beat that gives a speechless block its time
     std::map<std::string, Moment> syncs;   // "s1:tm3" -> the beat after the sync point
-    std::map<std::string, const XmlElement*> behaviours;  // id -> element
+    std::map<std::string, const XmlElement*> behaviours;  // id -> element (the first of an id)
+    std::vector<const XmlElement*> gazes;                 // <gaze> and <gazeShift>, in order
     std::map<std::string, Timing> resolved;               // id -> its timing, once known
     std::set<std::string> resolving;                      // cycle guard
 };
@@ -244,6 +245,8 @@ class Realiser {
         for (const XmlElement* child : children) {
             if (const XmlAttribute* id = child->attribute("id"))
                 block.behaviours.emplace(id->value, child);
+            if (child->local() == "gaze" || child->local() == "gazeShift")
+                block.gazes.push_back(child);
         }
         bool has_speech = false;
         for (const XmlElement* child : children) {
@@ -571,7 +574,7 @@ class Realiser {
             if (behaviour->second->local() == "speech") {
                 warn(attribute.value_span,
                      "the speech '" + target + "' has no sync point '" + point + "'",
-                     did_you_mean(closest_names(point, sync_names(*in, target))));
+                     suggest(point, [&] { return sync_names(*in, target); }));
                 return std::nullopt;
             }
             const std::optional<Timing> timing = timing_of(target, *in);
@@ -592,12 +595,24 @@ class Realiser {
             moment.offset += offset;
             return moment;
         }
-        std::vector<std::string> names;
-        for (const auto& [id, element] : in->behaviours)
-            names.push_back(id);
         warn(attribute.value_span, "no behaviour '" + target + "' in this block",
-             did_you_mean(closest_names(target, names)));
+             suggest(target, [&] {
+                 std::vector<std::string> names;
+                 for (const auto& [id, element] : in->behaviours)
+                     names.push_back(id);
+                 return names;
+             }));
         return std::nullopt;
+    }
+
+    // "did you mean ..." for the first few unknown names only: each costs a pass over every
+    // name of the block, and a file of thousands of bad references must stay linear.
+    template <typename Names>
+    std::string suggest(std::string_view name, Names&& names) {
+        if (suggestions_ >= 20)
+            return {};
+        ++suggestions_;
+        return did_you_mean(closest_names(name, names()));
     }
 
     std::vector<std::string> sync_names(const Block& block, const std::string& speech) const {
@@ -1133,36 +1148,23 @@ class Realiser {
     // A gaze without an end holds until the next gaze of its block begins, else to the block's
     // end.
     std::optional<Moment> gaze_end(const XmlElement& element, Block& block, const Timing& timing) {
-        bool after = false;
-        std::optional<Moment> best;
-        for (const XmlElement* other : block_children(block)) {
-            if (other == &element) {
-                after = true;
+        const auto found = std::find(block.gazes.begin(), block.gazes.end(), &element);
+        // The next few gazes are enough: a gaze that starts no later than this one does not end
+        // it, and looking further would make a file of thousands of gazes quadratic.
+        constexpr std::ptrdiff_t kLookAhead = 16;
+        for (auto next = found == block.gazes.end() ? found : found + 1;
+             next != block.gazes.end() && next - found <= kLookAhead; ++next) {
+            const XmlAttribute* id = (*next)->attribute("id");
+            const auto named = id ? block.behaviours.find(id->value) : block.behaviours.end();
+            if (named == block.behaviours.end() || named->second != *next)
                 continue;
-            }
-            if (!after || (other->local() != "gaze" && other->local() != "gazeShift"))
-                continue;
-            const XmlAttribute* id = other->attribute("id");
-            std::optional<Timing> next;
-            if (id && block.behaviours.count(id->value) && block.behaviours[id->value] == other) {
-                next = timing_of(id->value, block);
-            }
-            if (next &&
-                (next->start.at > timing.start.at ||
-                 (next->start.at == timing.start.at && next->start.offset > timing.start.offset))) {
-                best = next->start;
-                break;
-            }
+            const std::optional<Timing> other = timing_of(id->value, block);
+            if (other &&
+                (other->start.at > timing.start.at ||
+                 (other->start.at == timing.start.at && other->start.offset > timing.start.offset)))
+                return other->start;
         }
-        if (best)
-            return best;
         return Moment{std::max(block.end_beat, block.first_beat + 1), 0.0};
-    }
-
-    std::vector<const XmlElement*> block_children(const Block& block) {
-        std::vector<const XmlElement*> children;
-        collect_behaviours(*block.element, children);
-        return children;
     }
 
     void place(const XmlElement& element, Block& block, const std::string& head,
@@ -1338,6 +1340,7 @@ class Realiser {
     std::string voice_;
     bool idle_ = false;
     bool warned_merge_speech_ = false;
+    int suggestions_ = 0;
     double trailing_ = 0.0;
 };
 
@@ -1349,11 +1352,14 @@ bool ends_with_ignoring_case(std::string_view text, std::string_view suffix) {
 }  // namespace
 
 const BmlOrigin* BmlRealisation::origin_of(Span script_span) const {
-    for (const BmlOrigin& origin : origins) {
-        if (origin.script.begin <= script_span.begin && script_span.begin < origin.script.end)
-            return &origin;
-    }
-    return nullptr;
+    // Origins are in the order of the script and do not overlap.
+    const auto after = std::upper_bound(
+        origins.begin(), origins.end(), script_span.begin,
+        [](std::size_t offset, const BmlOrigin& origin) { return offset < origin.script.begin; });
+    if (after == origins.begin())
+        return nullptr;
+    const BmlOrigin& origin = *(after - 1);
+    return script_span.begin < origin.script.end ? &origin : nullptr;
 }
 
 std::vector<Diagnostic> BmlRealisation::located_in_bml(
