@@ -7,6 +7,7 @@
 #include "bml/realise_bml.h"
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
+#include "cli/option_table.h"
 #include "cli/verb_list.h"
 #include "lexicon/lexicon.h"
 #include "script/ast_dump.h"
@@ -18,21 +19,29 @@
 namespace mien::cli {
 namespace {
 
-constexpr std::string_view kUsage =
-    "usage: mien check [--json] [--werror] [--dump-ast] [--lexicon DIR] [--allow-path DIR]\n"
-    "                  FILE...\n\n"
-    "Checks mien scripts: syntax, dictionary names and symbols, FACS codes, spans, modifiers\n"
-    "and directives. Prints every problem with its location and a hint, then a summary.\n\n"
-    "  --lexicon DIR  check names against the dictionary in DIR (default: the script's\n"
-    "                 @lexicon, else mien's own dictionary)\n"
-    "  --json         print the diagnostics of all files as one JSON array on stdout\n"
-    "  --werror       treat warnings as errors\n"
-    "  --dump-ast     print each script's syntax tree and checked form on stdout\n"
-    "  --allow-path DIR  let the scripts read under DIR too (repeatable; by default a script\n"
-    "                 reads only under its own folder, its dictionary and mien's data)\n\n"
-    "Exit codes: 0 no errors (warnings allowed), 1 errors (or warnings with --werror),\n"
-    "2 bad command line, 3 a script or the dictionary could not be read.\n"
-    "docs/language.md describes the language.\n";
+const VerbOptions& verb_options() {
+    static const VerbOptions verb{
+        "check",
+        "FILE...",
+        {"--json", "--werror", "--dump-ast", "--lexicon", "--allow-path"},
+        "Checks mien scripts: syntax, dictionary names and symbols, FACS codes, spans, modifiers\n"
+        "and directives. Prints every problem with its location and a hint, then a summary.\n",
+        "Exit codes: 0 no errors (warnings allowed), 1 errors (or warnings with --werror),\n"
+        "2 bad command line, 3 a script or the dictionary could not be read.\n"
+        "docs/language.md describes the language.\n",
+    };
+    return verb;
+}
+
+std::string_view usage() {
+    static const std::string text = verb_help(verb_options());
+    return text;
+}
+
+const std::vector<OptionSpec>& options() {
+    static const std::vector<OptionSpec> specs = option_specs(verb_options());
+    return specs;
+}
 
 std::string plural(int n, const char* word) {
     return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
@@ -43,7 +52,7 @@ class CheckRun {
     CheckRun(VerbContext& context, const Arguments& args) : context_(context), args_(args) {}
 
     int run() {
-        if (!read_allowed_paths(args_, context_.err, "check", allowed_paths_))
+        if (!read_allowed_paths(args_, context_, allowed_paths_))
             return kExitUsage;
         const bool json = args_.has("--json");
         for (const std::string& path : args_.positional)
@@ -75,21 +84,22 @@ class CheckRun {
             return found->second ? &found->second->lexicon : nullptr;
         }
         if (const PathStatus status = path_status(directory); status.kind != PathKind::folder) {
-            context_.err << "mien check: cannot read the dictionary '" << directory << "': "
-                         << (status.kind == PathKind::missing      ? "no such folder"
-                             : status.kind == PathKind::unresolved ? status.problem
-                                                                   : std::string("not a folder"))
-                         << '\n';
+            context_.report() << "cannot read the dictionary '" << directory << "': "
+                              << (status.kind == PathKind::missing ? "no such folder"
+                                  : status.kind == PathKind::unresolved
+                                      ? status.problem
+                                      : std::string("not a folder"))
+                              << '\n';
             lexicons_[directory] = nullptr;
             return nullptr;
         }
         auto load = std::make_unique<LexiconLoad>(load_lexicon_directory(directory));
         const int broken = count_severity(load->diagnostics, Severity::error);
         if (broken > 0) {
-            context_.err << "mien check: note: the dictionary '" << directory << "' has "
-                         << plural(broken, "error")
-                         << "; its broken entries are left out ('mien lexicon check' shows "
-                            "them)\n";
+            context_.report() << "note: the dictionary '" << directory << "' has "
+                              << plural(broken, "error")
+                              << "; its broken entries are left out ('mien lexicon check' shows "
+                                 "them)\n";
         }
         const Lexicon* result = &load->lexicon;
         lexicons_[directory] = std::move(load);
@@ -162,7 +172,7 @@ class CheckRun {
         if (args_.has("--json")) {
             all_.push_back(make_error(nullptr, {}, message));
         } else {
-            context_.err << "mien check: " << message << '\n';
+            context_.report() << message << '\n';
         }
     }
 
@@ -177,16 +187,14 @@ class CheckRun {
 };
 
 int run_check(VerbContext& context) {
-    static constexpr OptionSpec kOptions[] = {
-        {"--json"}, {"--werror"}, {"--dump-ast"}, {"--lexicon", true}, kAllowPathOption};
     std::string error;
-    const auto args = parse_arguments(context.args, kOptions, error);
+    const auto args = parse_arguments(context.args, options(), error);
     if (!args) {
-        context.err << "mien check: " << error << '\n';
+        context.report() << error << '\n';
         return kExitUsage;
     }
     if (args->positional.empty()) {
-        context.err << "mien check: no script given\n" << kUsage;
+        context.report() << "no script given\n" << usage();
         return kExitUsage;
     }
     return CheckRun(context, *args).run();
@@ -195,8 +203,8 @@ int run_check(VerbContext& context) {
 }  // namespace
 
 const Verb& check_verb() {
-    static const Verb verb{"check", "check scripts for errors, with located diagnostics", kUsage,
-                           run_check};
+    static const Verb verb{"check", "check scripts for errors, with located diagnostics", usage(),
+                           run_check, &verb_options()};
     return verb;
 }
 

@@ -1,11 +1,13 @@
 #include <ostream>
 
-#include "blend/performance_file.h"
 #include "bml/realise_bml.h"
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
+#include "cli/option_table.h"
 #include "cli/output_option.h"
+#include "cli/performance_options.h"
 #include "cli/verb_list.h"
+#include "perform/perform.h"
 #include "schedule/animation_file.h"
 #include "schedule/animation_performance.h"
 
@@ -13,25 +15,32 @@ namespace mien::cli {
 
 namespace {
 
-constexpr std::string_view kUsage =
-    "usage: mien convert FILE -o OUT.anim [options]\n"
-    "       mien convert FILE.xml -o OUT.mien [--lexicon DIR]\n\n"
-    "Writes the performance of a script (.mien) as the seed's expression-track animation: one\n"
-    "TRACKnn per sequence of expressions that do not overlap, gaps as 'EXP Neutral'. Idle life\n"
-    "is not written (a player adds its own). An .anim FILE is rewritten in the canonical layout.\n"
-    "A BML FILE (.xml) with OUT.mien is written as the mien script it is realised as\n"
-    "(docs/bml.md), so that you can go on in mien's language.\n"
-    "docs/animation-formats.md says what is kept and what the format cannot hold.\n\n"
-    "  -o, --output FILE  the .anim to write ('-' for standard output)\n"
-    "  --lexicon DIR      the dictionary (default: the script's @lexicon, else mien's own)\n"
-    "  --rules FILE       the blend rules (default: lexicon/rules/blend.rules)\n"
-    "  --rate WPM         speaking rate in words per minute; wins over the script's @rate\n"
-    "  --no-speech        time the script with the rate model instead of espeak-ng's speech\n"
-    "  --allow-path DIR   let the script read under DIR too (repeatable; by default only under\n"
-    "                     its own folder, its dictionary and mien's data)\n"
-    "  --no-clobber       refuse to replace an existing OUT\n\n"
-    "OUT is written beside itself and renamed when complete; it is never one of the files the\n"
-    "command reads (FILE, its @lexicon entries, @audio, @timing, --rules).\n";
+const VerbOptions& verb_options() {
+    static const VerbOptions verb{
+        "convert",
+        "FILE",
+        option_names({"--output"}, {OptionGroup::performance, OptionGroup::output}),
+        "Writes the performance of a script (.mien) as the seed's expression-track animation: one\n"
+        "TRACKnn per sequence of expressions that do not overlap, gaps as 'EXP Neutral'. Idle "
+        "life\n"
+        "is not written (a player adds its own), so --idle and --seed change nothing in it. An\n"
+        ".anim FILE is rewritten in the canonical layout. docs/animation-formats.md says what is\n"
+        "kept and what the format cannot hold.\n",
+        "OUT is written beside itself and renamed when complete; it is never one of the files the\n"
+        "command reads (FILE, its @lexicon entries, @audio, @timing, --rules).\n",
+    };
+    return verb;
+}
+
+std::string_view usage() {
+    static const std::string text = verb_help(verb_options());
+    return text;
+}
+
+const std::vector<OptionSpec>& options() {
+    static const std::vector<OptionSpec> specs = option_specs(verb_options());
+    return specs;
+}
 
 // BML to the mien script it is realised as: the script is the result, not a performance.
 int convert_bml_to_script(VerbContext& context, const Arguments& args, const std::string& input,
@@ -39,12 +48,12 @@ int convert_bml_to_script(VerbContext& context, const Arguments& args, const std
     std::string reason;
     const SourceFilePtr file = read_source_file(input, input_limits::kBml, reason);
     if (!file) {
-        context.err << "mien convert: cannot read '" << input << "': " << reason << '\n';
+        context.report() << "cannot read '" << input << "': " << reason << '\n';
         return kExitIo;
     }
     if (!is_bml_file(input, file->text())) {
-        context.err << "mien convert: '" << input
-                    << "' is not BML; only a BML file (.xml) is written as a .mien script\n";
+        context.report() << "'" << input
+                         << "' is not BML; only a BML file (.xml) is written as a .mien script\n";
         return kExitUsage;
     }
     const LexiconLoad lexicon =
@@ -53,51 +62,40 @@ int convert_bml_to_script(VerbContext& context, const Arguments& args, const std
     context.err << format_diagnostics(realised.diagnostics, {context.colour, true});
     if (has_errors(realised.diagnostics))
         return kExitInputErrors;
-    if (!write_output(context, "convert", output, read_output_options(args),
+    if (!write_output(context, output, read_output_options(args),
                       [&](std::ostream& out) { out << realised.script_file->text(); }))
         return kExitIo;
     return kExitOk;
 }
 
 int run_convert(VerbContext& context) {
-    static const OptionSpec specs[] = {
-        {"--output", true, "-o"}, {"--lexicon", true}, {"--rules", true}, {"--rate", true},
-        {"--no-speech"},          kAllowPathOption,    kNoClobberOption};
     std::string error;
-    const auto args = parse_arguments(context.args, specs, error);
+    const auto args = parse_arguments(context.args, options(), error);
     if (!args) {
-        context.err << "mien convert: " << error << '\n';
+        context.report() << error << '\n';
         return kExitUsage;
     }
     const auto output = args->value("--output");
     if (args->positional.size() != 1 || !output) {
-        context.err << "mien convert: give one input FILE and -o OUT.anim\n"
-                    << "Run 'mien help convert' for the options.\n";
+        context.report() << "give one input FILE and -o OUT.anim\n"
+                         << "Run 'mien help convert' for the options.\n";
         return kExitUsage;
     }
-    PerformanceFileOptions options;
-    if (!read_allowed_paths(*args, context.err, "convert", options.allowed_paths))
+    PerformRequest options;
+    if (!read_performance_options(*args, context, options))
         return kExitUsage;
-    for (std::string_view name : {"lexicon", "rules", "rate"}) {
-        const auto value = args->value("--" + std::string(name));
-        if (!value)
-            continue;
-        const std::string problem = set_performance_option(name, *value, options);
-        if (!problem.empty()) {
-            context.err << "mien convert: --" << name << ": " << problem << '\n';
-            return kExitUsage;
-        }
-    }
 
     AnimationFile animation;
     const std::string& input = args->positional[0];
-    if (output->size() > 5 && output->substr(output->size() - 5) == ".mien")
+    // A BML file written as the script it is realised as; any other input makes an .anim.
+    if (has_bml_extension(input) && output->size() > 5 &&
+        output->substr(output->size() - 5) == ".mien")
         return convert_bml_to_script(context, *args, input, *output);
     if (is_animation_path(input)) {
         std::string reason;
         const SourceFilePtr file = read_source_file(input, input_limits::kAnimation, reason);
         if (!file) {
-            context.err << "mien convert: cannot read '" << input << "': " << reason << '\n';
+            context.report() << "cannot read '" << input << "': " << reason << '\n';
             return kExitIo;
         }
         AnimationRead read = read_animation(file);
@@ -107,8 +105,7 @@ int run_convert(VerbContext& context) {
         animation = std::move(*read.animation);
     } else {
         options.idle = false;
-        options.speech = !args->has("--no-speech");
-        const PerformanceFile loaded = load_performance_file(input, options);
+        const PerformResult loaded = perform_file(input, options);
         context.err << format_diagnostics(loaded.diagnostics, {context.colour, true});
         if (!loaded.readable)
             return kExitIo;
@@ -116,7 +113,7 @@ int run_convert(VerbContext& context) {
             return kExitInputErrors;
         animation = animation_from_performance(loaded.performance, loaded.lexicon->lexicon);
     }
-    if (!write_output(context, "convert", *output, read_output_options(*args),
+    if (!write_output(context, *output, read_output_options(*args),
                       [&](std::ostream& out) { write_animation(animation, out); }))
         return kExitIo;
     return kExitOk;
@@ -125,8 +122,8 @@ int run_convert(VerbContext& context) {
 }  // namespace
 
 const Verb& convert_verb() {
-    static const Verb verb{"convert", "write a script's performance as a seed .anim file", kUsage,
-                           run_convert};
+    static const Verb verb{"convert", "write a script's performance as a seed .anim file", usage(),
+                           run_convert, &verb_options()};
     return verb;
 }
 

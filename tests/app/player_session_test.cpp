@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "cli/verb.h"
+#include "support/file_text.h"
 
 namespace mien {
 namespace {
@@ -108,10 +109,7 @@ TEST(PlayerSession, FollowsEditsOnDiskAndInTheEditor) {
     session.reload(std::string("@idle off\nHi.\n"));
     settle(session);
     EXPECT_LT(session.duration().count(), short_length + 0.5);
-    std::ifstream in(script);
-    std::stringstream text;
-    text << in.rdbuf();
-    EXPECT_NE(text.str().find("after all this time"), std::string::npos);
+    EXPECT_NE(file_text(script).find("after all this time"), std::string::npos);
 }
 
 // Takes results as the player's frames do until the worker has loaded something, for at most
@@ -290,7 +288,7 @@ TEST(PlayerSession, SavedEntryPassesLexiconCheckAndAppearsAtOnce) {
     }
     const fs::path script = dir.path / "d.mien";
     write(script, "@idle off\nHello.\n");
-    PerformanceFileOptions options;
+    PerformRequest options;
     options.lexicon_directory = lexicon.string();
     PlayerSession session({script.string(), options});
     settle(session);
@@ -315,6 +313,41 @@ TEST(PlayerSession, SavedEntryPassesLexiconCheckAndAppearsAtOnce) {
     // The same name again is refused, and nothing is overwritten.
     EXPECT_FALSE(session.save_entry_from_frame(frame, "my_wonder", "").error.empty());
     EXPECT_FALSE(session.save_entry_from_frame(AuFrame{}, "empty", "").error.empty());
+}
+
+// The player performs its script again on every edit: the dictionary, the rules and the viseme
+// table are read once while unchanged, and again when they change.
+TEST(PlayerSession, AReloadReadsTheDictionaryAgainOnlyWhenItChanged) {
+    TempDir dir("session_inputs");
+    const fs::path lexicon = dir.path / "lexicon";
+    fs::create_directories(lexicon);
+    fs::copy_file(fs::path(MIEN_SOURCE_DIR) / "lexicon" / "smile.exp", lexicon / "smile.exp");
+    const fs::path script = dir.path / "f.mien";
+    write(script, "@idle off\n{smile} Hello.\n");
+    std::this_thread::sleep_for(PerformCache::kSettle + std::chrono::milliseconds(20));
+    PerformRequest options;
+    options.lexicon_directory = lexicon.string();
+    PlayerSession session({script.string(), options});
+    settle(session);
+    ASSERT_NE(session.performance(), nullptr) << format_diagnostics(session.diagnostics());
+    EXPECT_EQ(session.input_reads().dictionaries, 1);
+    const auto first = session.performance()->lexicon;
+
+    session.reload("@idle off\n{smile} Hello, and hello again.\n");
+    settle(session);
+    EXPECT_EQ(session.load_count(), 2);
+    EXPECT_EQ(session.input_reads().dictionaries, 1);
+    EXPECT_EQ(session.input_reads().rules, 1);
+    EXPECT_EQ(session.performance()->lexicon, first);
+
+    write(lexicon / "grin.exp",
+          "FEM Expression File\nNAME grin\nDURATION 2000\nONSET 20\nOFFSET 80\nAU12 70\n");
+    session.reload("@idle off\n{grin} Hello.\n");
+    settle(session);
+    ASSERT_NE(session.performance(), nullptr);
+    EXPECT_TRUE(session.diagnostics().empty()) << format_diagnostics(session.diagnostics());
+    EXPECT_EQ(session.input_reads().dictionaries, 2);
+    EXPECT_NE(session.performance()->lexicon->lexicon.find("grin"), nullptr);
 }
 
 // Two overrides that contradict each other: whichever applies first silences the other channel's
@@ -343,7 +376,7 @@ TEST(PlayerSession, MixerOrderChangesTheFaceLiveWhereChannelsConflict) {
     const std::string text =
         "@idle on\n{look_left} Hello there, it is good to see you again after so long.\n";
     write(script, text);
-    PerformanceFileOptions options;
+    PerformRequest options;
     options.rules_path = rules.string();
     options.speech = false;
     PlayerSession session({script.string(), options});
@@ -372,10 +405,7 @@ TEST(PlayerSession, MixerOrderChangesTheFaceLiveWhereChannelsConflict) {
     EXPECT_LT(edited.find("override idle"), edited.find("override expression"));
     EXPECT_EQ(edited.size(), std::string(kConflictingRules).size());
     EXPECT_EQ(edited.substr(0, edited.find('\n')), "# who owns the gaze");
-    std::ifstream in(rules);
-    std::stringstream on_disk;
-    on_disk << in.rdbuf();
-    EXPECT_EQ(on_disk.str(), kConflictingRules);
+    EXPECT_EQ(file_text(rules), kConflictingRules);
 
     // Not a permutation: refused, and the order stays.
     EXPECT_FALSE(session.set_mixer_order({{1, 1}, {0}}));

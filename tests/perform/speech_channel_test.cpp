@@ -1,27 +1,20 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 
-#include "blend/performance_file.h"
 #include "face/default_head.h"
 #include "face/face_rig.h"
+#include "perform/perform.h"
 #include "speech/espeak_synthesizer.h"
+#include "support/default_rig.h"
+#include "support/espeak.h"
 
 namespace mien {
 namespace {
 
-namespace fs = std::filesystem;
-
-#define REQUIRE_ESPEAK()                 \
-    if (!EspeakSynthesizer::available()) \
-    GTEST_SKIP() << "espeak-ng data not installed"
-
-PerformanceFile load(const std::string& name, const std::string& text) {
-    const fs::path path = fs::path(testing::TempDir()) / name;
-    std::ofstream(path) << text;
-    return load_performance_file(path.string());
+// TEXT performed as the script NAME, from memory: it names no file of its own.
+PerformResult load(const std::string& name, const std::string& text) {
+    return perform_source(make_source(name, text));
 }
 
 bool bilabial(const std::string& label) {
@@ -51,48 +44,55 @@ struct LipProbe {
     }
 };
 
-TEST(SpeechChannel, BilabialsCloseTheLipsEvenInsideAnOpenMouthExpression) {
-    REQUIRE_ESPEAK();
-    const PerformanceFile file =
-        load("bilabial.mien", "@idle off\n{grin} Papa, Bob bought my map, maybe. {/grin}\n");
-    ASSERT_TRUE(file.ok()) << format_diagnostics(file.diagnostics);
-    ASSERT_NE(file.speech, nullptr);
+// The middle of each of FILE's phonemes on the default head: LOOK(phoneme, its middle, the
+// frame sampled there, how far the lips stand apart beyond their gap at rest, in metres).
+template <typename Look>
+void at_each_phoneme(const PerformResult& file, Look look) {
     const PerformanceSampler sampler = file.sampler();
-
-    const DefaultHead& head = default_head();
-    const FaceRig rig = FaceRig::build(head.model, head.landmarks, default_rig_data().data);
+    const FaceRig& rig = test::default_head_rig();
     Pose pose = make_pose(rig);
-    const LipProbe probe(head);
+    const LipProbe probe(default_head());
     deform(rig, AuFrame{}, pose);
     const float rest_gap = probe.gap(pose);
-
-    int bilabials = 0;
-    float widest_open = 0.0f;
     for (const PhonemeSegment& p : file.speech->phonemes) {
         const Seconds mid = (p.start + p.end) / 2.0;
         const AuFrame frame = sampler.sample(mid);
         deform(rig, frame, pose);
-        if (bilabial(p.label)) {
-            ++bilabials;
-            EXPECT_LT(frame.get(25, Side::both), 0.05f) << p.label << " at " << mid.count();
-            EXPECT_LT(frame.get(26, Side::both), 0.05f) << p.label << " at " << mid.count();
-            EXPECT_LT(frame.get(27, Side::both), 0.05f) << p.label << " at " << mid.count();
-            EXPECT_LT(probe.gap(pose), rest_gap + 0.001f) << p.label << " at " << mid.count();
-        } else if (!p.label.empty()) {
-            widest_open = std::max(widest_open, probe.gap(pose) - rest_gap);
-        }
-        // The grin still shows at the corners while the mouth talks.
-        if (mid > Seconds(0.4) && mid < file.speech->timeline.words.back().start) {
-            EXPECT_GT(frame.get(12, Side::both), 0.3f) << "at " << mid.count();
-        }
+        look(p, mid, frame, probe.gap(pose) - rest_gap);
     }
+}
+
+TEST(SpeechChannel, BilabialsCloseTheLipsEvenInsideAnOpenMouthExpression) {
+    REQUIRE_ESPEAK();
+    const PerformResult file =
+        load("bilabial.mien", "@idle off\n{grin} Papa, Bob bought my map, maybe. {/grin}\n");
+    ASSERT_TRUE(file.ok()) << format_diagnostics(file.diagnostics);
+    ASSERT_NE(file.speech, nullptr);
+    int bilabials = 0;
+    float widest_open = 0.0f;
+    at_each_phoneme(
+        file, [&](const PhonemeSegment& p, Seconds mid, const AuFrame& frame, float opening) {
+            if (bilabial(p.label)) {
+                ++bilabials;
+                EXPECT_LT(frame.get(25, Side::both), 0.05f) << p.label << " at " << mid.count();
+                EXPECT_LT(frame.get(26, Side::both), 0.05f) << p.label << " at " << mid.count();
+                EXPECT_LT(frame.get(27, Side::both), 0.05f) << p.label << " at " << mid.count();
+                EXPECT_LT(opening, 0.001f) << p.label << " at " << mid.count();
+            } else if (!p.label.empty()) {
+                widest_open = std::max(widest_open, opening);
+            }
+            // The grin still shows at the corners while the mouth talks.
+            if (mid > Seconds(0.4) && mid < file.speech->timeline.words.back().start) {
+                EXPECT_GT(frame.get(12, Side::both), 0.3f) << "at " << mid.count();
+            }
+        });
     EXPECT_GE(bilabials, 8);
     EXPECT_GT(widest_open, 0.004f);  // vowels open the mouth by millimetres
 }
 
 TEST(SpeechChannel, SpeechNeverPopsBetweenFrames) {
     REQUIRE_ESPEAK();
-    const PerformanceFile file =
+    const PerformResult file =
         load("smooth.mien", "@idle off\n{smile} Peter picked a peck of peppers. {/smile}\n");
     ASSERT_TRUE(file.ok()) << format_diagnostics(file.diagnostics);
     const PerformanceSampler sampler = file.sampler();
@@ -119,9 +119,9 @@ TEST(SpeechChannel, SpeechNeverPopsBetweenFrames) {
 
 TEST(SpeechChannel, TheScriptIsTimedByItsSpeech) {
     REQUIRE_ESPEAK();
-    const PerformanceFile slow =
+    const PerformResult slow =
         load("slow.mien", "@idle off\n@rate 110wpm\nWe will see you all tomorrow morning, then.\n");
-    const PerformanceFile fast =
+    const PerformResult fast =
         load("fast.mien", "@idle off\n@rate 220wpm\nWe will see you all tomorrow morning, then.\n");
     ASSERT_TRUE(slow.ok() && fast.ok());
     ASSERT_TRUE(slow.speech && fast.speech);
@@ -133,38 +133,29 @@ TEST(SpeechChannel, TheScriptIsTimedByItsSpeech) {
     EXPECT_EQ(slow.performance.timeline().words[0].start, slow.speech->timeline.words[0].start);
 }
 
-// The same for a recorded voice: the phone tier of tests/blend/recorded/take.TextGrid, and no
+// The same for a recorded voice: the phone tier of tests/perform/recorded/take.TextGrid, and no
 // espeak-ng needed.
 TEST(SpeechChannel, BilabialsOfARecordingCloseTheLipsInThePose) {
-    const PerformanceFile file = load_performance_file(MIEN_TEST_DIR "/recorded/take.mien");
+    const PerformResult file = perform_file(MIEN_TEST_DIR "/recorded/take.mien");
     ASSERT_TRUE(file.ok()) << format_diagnostics(file.diagnostics);
     ASSERT_TRUE(file.speech && file.lip_sync);
-    const PerformanceSampler sampler = file.sampler();
-    const DefaultHead& head = default_head();
-    const FaceRig rig = FaceRig::build(head.model, head.landmarks, default_rig_data().data);
-    Pose pose = make_pose(rig);
-    const LipProbe probe(head);
-    deform(rig, AuFrame{}, pose);
-    const float rest_gap = probe.gap(pose);
     int bilabials = 0;
     float widest_open = 0.0f;
-    for (const PhonemeSegment& p : file.speech->phonemes) {
-        const Seconds mid = (p.start + p.end) / 2.0;
-        deform(rig, sampler.sample(mid), pose);
+    at_each_phoneme(file, [&](const PhonemeSegment& p, Seconds mid, const AuFrame&, float opening) {
         if (bilabial(p.label)) {
             ++bilabials;
-            EXPECT_LT(probe.gap(pose), rest_gap + 0.001f) << p.label << " at " << mid.count();
+            EXPECT_LT(opening, 0.001f) << p.label << " at " << mid.count();
         } else if (!p.label.empty()) {
-            widest_open = std::max(widest_open, probe.gap(pose) - rest_gap);
+            widest_open = std::max(widest_open, opening);
         }
-    }
+    });
     EXPECT_GE(bilabials, 6);
     EXPECT_GT(widest_open, 0.004f);
 }
 
 TEST(SpeechChannel, UnknownVoiceListsTheInstalledOnes) {
     REQUIRE_ESPEAK();
-    const PerformanceFile file = load("voice.mien", "@voice zz-nowhere\nHello.\n");
+    const PerformResult file = load("voice.mien", "@voice zz-nowhere\nHello.\n");
     ASSERT_FALSE(file.ok());
     const Diagnostic& d = file.diagnostics.back();
     EXPECT_EQ(d.message, "unknown voice 'zz-nowhere'");

@@ -7,9 +7,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "blend/performance_file.h"
+#include "perform/perform.h"
 #include "speech/espeak_synthesizer.h"
 #include "speech/wav_file.h"
+#include "support/espeak.h"
 
 namespace mien {
 namespace {
@@ -32,16 +33,15 @@ std::string word_times(const Timeline& timeline) {
 }
 
 TEST(SpeechDeterminism, TheSameScriptSpeaksTheSameInThisProcessAndAnother) {
-    if (!EspeakSynthesizer::available())
-        GTEST_SKIP() << "espeak-ng data not installed";
+    REQUIRE_ESPEAK();
     const fs::path dir = fs::path(testing::TempDir()) / "determinism";
     fs::create_directories(dir);
     const fs::path script = dir / "same.mien";
     std::ofstream(script) << kScript;
 
-    std::vector<PerformanceFile> runs;
+    std::vector<PerformResult> runs;
     for (int i = 0; i < 3; ++i) {
-        runs.push_back(load_performance_file(script.string()));
+        runs.push_back(perform_file(script.string()));
         ASSERT_TRUE(runs.back().ok() && runs.back().speech)
             << format_diagnostics(runs.back().diagnostics);
     }

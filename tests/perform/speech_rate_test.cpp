@@ -2,31 +2,25 @@
 // words and moves with them (docs/scheduling.md: emblems are anchored to words, not to times).
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-
-#include "blend/performance_file.h"
+#include "perform/perform.h"
 #include "speech/espeak_synthesizer.h"
+#include "support/espeak.h"
 
 namespace mien {
 namespace {
 
-namespace fs = std::filesystem;
-
-PerformanceFile load(const std::string& name, const std::string& text) {
-    const fs::path path = fs::path(testing::TempDir()) / name;
-    std::ofstream(path) << text;
-    return load_performance_file(path.string());
+// TEXT performed as the script NAME, from memory: it names no file of its own.
+PerformResult load(const std::string& name, const std::string& text) {
+    return perform_source(make_source(name, text));
 }
 
 TEST(SpeechRate, TwoRatesScaleTheSchedule) {
-    if (!EspeakSynthesizer::available())
-        GTEST_SKIP() << "espeak-ng data not installed";
+    REQUIRE_ESPEAK();
     const std::string body =
         "{smile} We will see you all tomorrow morning, {surprise} then we can talk about "
         "{happy} everything that happened {/happy} at the river. {frown} Not now.\n";
-    const PerformanceFile slow = load("slow_rate.mien", "@idle off\n@rate 110wpm\n" + body);
-    const PerformanceFile fast = load("fast_rate.mien", "@idle off\n@rate 220wpm\n" + body);
+    const PerformResult slow = load("slow_rate.mien", "@idle off\n@rate 110wpm\n" + body);
+    const PerformResult fast = load("fast_rate.mien", "@idle off\n@rate 220wpm\n" + body);
     ASSERT_TRUE(slow.ok()) << format_diagnostics(slow.diagnostics);
     ASSERT_TRUE(fast.ok()) << format_diagnostics(fast.diagnostics);
     ASSERT_TRUE(slow.speech && fast.speech);
