@@ -1,5 +1,6 @@
 #include <ostream>
 
+#include "bml/realise_bml.h"
 #include "cli/allow_path_option.h"
 #include "cli/arguments.h"
 #include "cli/option_table.h"
@@ -41,6 +42,32 @@ const std::vector<OptionSpec>& options() {
     return specs;
 }
 
+// BML to the mien script it is realised as: the script is the result, not a performance.
+int convert_bml_to_script(VerbContext& context, const Arguments& args, const std::string& input,
+                          const std::string& output) {
+    std::string reason;
+    const SourceFilePtr file = read_source_file(input, input_limits::kBml, reason);
+    if (!file) {
+        context.report() << "cannot read '" << input << "': " << reason << '\n';
+        return kExitIo;
+    }
+    if (!is_bml_file(input, file->text())) {
+        context.report() << "'" << input
+                         << "' is not BML; only a BML file (.xml) is written as a .mien script\n";
+        return kExitUsage;
+    }
+    const LexiconLoad lexicon =
+        load_lexicon_directory(args.value("--lexicon").value_or(default_lexicon_directory()));
+    const BmlRealisation realised = realise_bml(file, lexicon.lexicon);
+    context.err << format_diagnostics(realised.diagnostics, {context.colour, true});
+    if (has_errors(realised.diagnostics))
+        return kExitInputErrors;
+    if (!write_output(context, output, read_output_options(args),
+                      [&](std::ostream& out) { out << realised.script_file->text(); }))
+        return kExitIo;
+    return kExitOk;
+}
+
 int run_convert(VerbContext& context) {
     std::string error;
     const auto args = parse_arguments(context.args, options(), error);
@@ -60,6 +87,10 @@ int run_convert(VerbContext& context) {
 
     AnimationFile animation;
     const std::string& input = args->positional[0];
+    // A BML file written as the script it is realised as; any other input makes an .anim.
+    if (has_bml_extension(input) && output->size() > 5 &&
+        output->substr(output->size() - 5) == ".mien")
+        return convert_bml_to_script(context, *args, input, *output);
     if (is_animation_path(input)) {
         std::string reason;
         const SourceFilePtr file = read_source_file(input, input_limits::kAnimation, reason);

@@ -1,4 +1,5 @@
 // A script (.mien): parse -> dictionary -> check -> time -> place and schedule.
+#include "bml/realise_bml.h"
 #include "perform/source_kinds.h"
 #include "perform/speech_channel.h"
 #include "schedule/script_performance.h"
@@ -87,18 +88,15 @@ std::optional<Timeline> time_script(const CheckedScript& checked, const SourceFi
 
 }  // namespace
 
-Staged draft_script(Staged staged, const SourceFilePtr& file, const PerformRequest& request,
-                    PerformCache& inputs) {
-    const ScriptParse parse = parse_script(file);
-    const std::string directory = script_dictionary(parse, request);
-    if (!read_dictionary(staged, directory, inputs))
-        return staged;
-
+Staged draft_checked_script(Staged staged, const SourceFilePtr& file, const ScriptParse& parse,
+                            const std::string& directory, const PerformRequest& request,
+                            PerformCache& inputs, const LocateDiagnostics& locate) {
     CheckOptions check;
     check.directives.dictionary_directory = directory;
     check.directives.allowed_paths = request.allowed_paths;
     const CheckedScript checked = check_script(parse.script, staged.result.lexicon->lexicon, check);
-    staged.add(script_diagnostics(parse, checked));
+    std::vector<Diagnostic> diagnostics = script_diagnostics(parse, checked);
+    staged.add(locate ? locate(std::move(diagnostics)) : std::move(diagnostics));
     if (staged.has_errors())
         return staged;
 
@@ -112,6 +110,18 @@ Staged draft_script(Staged staged, const SourceFilePtr& file, const PerformReque
     if (checked.settings.idle)
         staged.idle = checked.settings.idle->value;
     return staged;
+}
+
+Staged draft_script(Staged staged, const SourceFilePtr& file, const PerformRequest& request,
+                    PerformCache& inputs) {
+    // BML whatever its name: markup is never spoken as a script's words.
+    if (is_bml_file(file->path(), file->text()))
+        return draft_bml(std::move(staged), file, request, inputs);
+    const ScriptParse parse = parse_script(file);
+    const std::string directory = script_dictionary(parse, request);
+    if (!read_dictionary(staged, directory, inputs))
+        return staged;
+    return draft_checked_script(std::move(staged), file, parse, directory, request, inputs, {});
 }
 
 }  // namespace mien

@@ -7,6 +7,8 @@ namespace mien {
 std::span<const SourceKind> source_kinds() {
     static constexpr SourceKind kinds[] = {
         {"animation", ".anim", input_limits::kAnimation, draft_animation},
+        {"BML", ".xml", input_limits::kBml, draft_bml},
+        {"BML", ".bml", input_limits::kBml, draft_bml},
         {"script", "", input_limits::kScript, draft_script},
     };
     return kinds;

@@ -1,11 +1,14 @@
 #pragma once
 
+#include <functional>
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "perform/perform.h"
 #include "perform/staged.h"
+#include "script/parse_script.h"
 #include "source/limits.h"
 
 namespace mien {
@@ -26,10 +29,20 @@ std::span<const SourceKind> source_kinds();
 // The kind of the file at `path`, by its extension.
 const SourceKind& source_kind_for(const std::string& path);
 
-// The kinds' passes (script_source.cpp, animation_source.cpp).
+// The kinds' passes (script_source.cpp, animation_source.cpp, bml_source.cpp).
 Staged draft_script(Staged staged, const SourceFilePtr& file, const PerformRequest& request,
                     PerformCache& inputs);
 Staged draft_animation(Staged staged, const SourceFilePtr& file, const PerformRequest& request,
                        PerformCache& inputs);
+Staged draft_bml(Staged staged, const SourceFilePtr& file, const PerformRequest& request,
+                 PerformCache& inputs);
+
+// What a front-end that realises its file as a script (BML) shares with the script's own pass:
+// the check against the dictionary already read into `staged`, the timing and the placing.
+// `locate`, when set, moves the check's diagnostics back into the front-end's file.
+using LocateDiagnostics = std::function<std::vector<Diagnostic>(std::vector<Diagnostic>)>;
+Staged draft_checked_script(Staged staged, const SourceFilePtr& file, const ScriptParse& parse,
+                            const std::string& directory, const PerformRequest& request,
+                            PerformCache& inputs, const LocateDiagnostics& locate);
 
 }  // namespace mien
