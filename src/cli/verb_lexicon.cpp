@@ -191,7 +191,9 @@ void print_table(const std::vector<const LexiconEntry*>& entries, int width, std
                            fit(meaning, meaning_width);
         while (!line.empty() && line.back() == ' ')
             line.pop_back();
-        out << line << '\n';
+        // The columns before the meaning may already be wider than the terminal (a long name, a
+        // long FACS code): the whole line is cut then, never wrapped.
+        out << fit(line, width) << '\n';
     };
     row("name", "symbols", "region", "FACS", "meaning");
     for (const LexiconEntry* e : entries) {
