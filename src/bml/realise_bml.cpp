@@ -11,6 +11,7 @@
 #include "bml/xml_document.h"
 #include "facs/action_unit.h"
 #include "source/closest_names.h"
+#include "source/limits.h"
 
 namespace mien {
 namespace {
@@ -64,9 +65,12 @@ std::optional<double> parse_seconds(std::string_view text) {
     return *value * scale;
 }
 
-// "+250ms", "-564ms": a mien offset or duration in whole milliseconds.
+// "+250ms", "-564ms": a mien offset or duration in whole milliseconds. A BML time past the
+// longest performance (start="1e300") is held just past it, so that the script's length check
+// refuses it at its place instead of the conversion overflowing.
 long long whole_ms(double seconds) {
-    return std::llround(seconds * 1000.0);
+    constexpr double kBeyond = 2.0 * kLongestPerformanceSeconds;
+    return std::llround(std::clamp(seconds, -kBeyond, kBeyond) * 1000.0);
 }
 
 std::string signed_ms(double seconds) {

@@ -4,6 +4,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "cli/arguments.h"
@@ -67,6 +68,17 @@ std::vector<OptionSpec> option_specs(const VerbOptions& verb);
 
 // The verb's `--help`: usage line, description, the options by group, notes.
 std::string verb_help(const VerbOptions& verb);
+
+// A verb's options with what is made of them, each made once: what every verb file would
+// otherwise cache by hand. A verb keeps one of these in a function-local static.
+struct VerbCommandLine {
+    VerbOptions options;
+    std::string help;               // verb_help(options)
+    std::vector<OptionSpec> specs;  // option_specs(options)
+
+    explicit VerbCommandLine(VerbOptions verb)
+        : options(std::move(verb)), help(verb_help(options)), specs(option_specs(options)) {}
+};
 
 // The option lists of docs/manual.md: each group once, with the verbs that take it, then each
 // verb's usage line and own options (Markdown).

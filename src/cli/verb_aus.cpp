@@ -24,8 +24,8 @@
 namespace mien::cli {
 namespace {
 
-const VerbOptions& verb_options() {
-    static const VerbOptions verb{
+const VerbCommandLine& command_line() {
+    static const VerbCommandLine verb{VerbOptions{
         "aus",
         "[CODE]",
         {"--gallery", "--size", "--face", "--landmarks", "--save-landmarks", "--markdown",
@@ -37,18 +37,8 @@ const VerbOptions& verb_options() {
         {{"[CODE]", {}},
          {"--gallery DIR", {"--size", "--face", "--landmarks", "--save-landmarks", "--no-clobber"}},
          {"--markdown", {}}},
-    };
+    }};
     return verb;
-}
-
-std::string_view usage() {
-    static const std::string text = verb_help(verb_options());
-    return text;
-}
-
-const std::vector<OptionSpec>& options() {
-    static const std::vector<OptionSpec> specs = option_specs(verb_options());
-    return specs;
 }
 
 // The part of the face a gallery picture is a close-up of.
@@ -376,13 +366,13 @@ int render_gallery(const Arguments& args, VerbContext& context) {
 
 int run_aus(VerbContext& context) {
     std::string error;
-    const auto args = parse_arguments(context.args, options(), error);
+    const auto args = parse_arguments(context.args, command_line().specs, error);
     if (!args) {
         context.report() << error << '\n';
         return kExitUsage;
     }
     if ((args->has("--gallery") || args->has("--markdown")) && !args->positional.empty()) {
-        context.report() << "--gallery and --markdown take no CODE\n" << usage();
+        context.report() << "--gallery and --markdown take no CODE\n" << command_line().help;
         return kExitUsage;
     }
     if (args->has("--markdown")) {
@@ -420,8 +410,8 @@ int run_aus(VerbContext& context) {
 }  // namespace
 
 const Verb& aus_verb() {
-    static const Verb verb{"aus", "list the FACS action units, or decode a FACS code", usage(),
-                           run_aus, &verb_options()};
+    static const Verb verb{"aus", "list the FACS action units, or decode a FACS code",
+                           command_line().help, run_aus, &command_line().options};
     return verb;
 }
 

@@ -19,8 +19,8 @@
 namespace mien::cli {
 namespace {
 
-const VerbOptions& verb_options() {
-    static const VerbOptions verb{
+const VerbCommandLine& command_line() {
+    static const VerbCommandLine verb{VerbOptions{
         "check",
         "FILE...",
         {"--json", "--werror", "--dump-ast", "--lexicon", "--allow-path"},
@@ -29,18 +29,8 @@ const VerbOptions& verb_options() {
         "Exit codes: 0 no errors (warnings allowed), 1 errors (or warnings with --werror),\n"
         "2 bad command line, 3 a script or the dictionary could not be read.\n"
         "docs/language.md describes the language.\n",
-    };
+    }};
     return verb;
-}
-
-std::string_view usage() {
-    static const std::string text = verb_help(verb_options());
-    return text;
-}
-
-const std::vector<OptionSpec>& options() {
-    static const std::vector<OptionSpec> specs = option_specs(verb_options());
-    return specs;
 }
 
 std::string plural(int n, const char* word) {
@@ -188,13 +178,13 @@ class CheckRun {
 
 int run_check(VerbContext& context) {
     std::string error;
-    const auto args = parse_arguments(context.args, options(), error);
+    const auto args = parse_arguments(context.args, command_line().specs, error);
     if (!args) {
         context.report() << error << '\n';
         return kExitUsage;
     }
     if (args->positional.empty()) {
-        context.report() << "no script given\n" << usage();
+        context.report() << "no script given\n" << command_line().help;
         return kExitUsage;
     }
     return CheckRun(context, *args).run();
@@ -203,8 +193,8 @@ int run_check(VerbContext& context) {
 }  // namespace
 
 const Verb& check_verb() {
-    static const Verb verb{"check", "check scripts for errors, with located diagnostics", usage(),
-                           run_check, &verb_options()};
+    static const Verb verb{"check", "check scripts for errors, with located diagnostics",
+                           command_line().help, run_check, &command_line().options};
     return verb;
 }
 

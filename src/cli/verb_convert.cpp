@@ -15,8 +15,8 @@ namespace mien::cli {
 
 namespace {
 
-const VerbOptions& verb_options() {
-    static const VerbOptions verb{
+const VerbCommandLine& command_line() {
+    static const VerbCommandLine verb{VerbOptions{
         "convert",
         "FILE",
         option_names({"--output"}, {OptionGroup::performance, OptionGroup::output}),
@@ -28,18 +28,8 @@ const VerbOptions& verb_options() {
         "kept and what the format cannot hold.\n",
         "OUT is written beside itself and renamed when complete; it is never one of the files the\n"
         "command reads (FILE, its @lexicon entries, @audio, @timing, --rules).\n",
-    };
+    }};
     return verb;
-}
-
-std::string_view usage() {
-    static const std::string text = verb_help(verb_options());
-    return text;
-}
-
-const std::vector<OptionSpec>& options() {
-    static const std::vector<OptionSpec> specs = option_specs(verb_options());
-    return specs;
 }
 
 // BML to the mien script it is realised as: the script is the result, not a performance.
@@ -70,7 +60,7 @@ int convert_bml_to_script(VerbContext& context, const Arguments& args, const std
 
 int run_convert(VerbContext& context) {
     std::string error;
-    const auto args = parse_arguments(context.args, options(), error);
+    const auto args = parse_arguments(context.args, command_line().specs, error);
     if (!args) {
         context.report() << error << '\n';
         return kExitUsage;
@@ -122,8 +112,8 @@ int run_convert(VerbContext& context) {
 }  // namespace
 
 const Verb& convert_verb() {
-    static const Verb verb{"convert", "write a script's performance as a seed .anim file", usage(),
-                           run_convert, &verb_options()};
+    static const Verb verb{"convert", "write a script's performance as a seed .anim file",
+                           command_line().help, run_convert, &command_line().options};
     return verb;
 }
 

@@ -27,8 +27,8 @@
 namespace mien::cli {
 namespace {
 
-const VerbOptions& verb_options() {
-    static const VerbOptions verb{
+const VerbCommandLine& command_line() {
+    static const VerbCommandLine verb{VerbOptions{
         "export",
         "SCRIPT",
         option_names({"--output", "--fps", "--tolerance", "--no-audio"},
@@ -40,18 +40,8 @@ const VerbOptions& verb_options() {
         "the\n"
         "same name (OUT.wav): glTF has no sound. docs/export.md says what the file holds.\n",
         "--no-clobber refuses to replace an existing OUT or OUT.wav.\n",
-    };
+    }};
     return verb;
-}
-
-std::string_view usage() {
-    static const std::string text = verb_help(verb_options());
-    return text;
-}
-
-const std::vector<OptionSpec>& options() {
-    static const std::vector<OptionSpec> specs = option_specs(verb_options());
-    return specs;
 }
 
 bool parse_weight(std::string_view text, double& value) {
@@ -86,7 +76,7 @@ std::string megabytes(std::size_t bytes) {
 
 int run_export(VerbContext& context) {
     std::string error;
-    const auto args = parse_arguments(context.args, options(), error);
+    const auto args = parse_arguments(context.args, command_line().specs, error);
     if (!args) {
         context.report() << error << '\n';
         return kExitUsage;
@@ -230,7 +220,7 @@ const Verb& export_verb() {
     static const Verb verb{"export",
                            "write the performance as a glTF binary (head, AU morph targets, "
                            "animation) and its speech as WAV",
-                           usage(), run_export, &verb_options()};
+                           command_line().help, run_export, &command_line().options};
     return verb;
 }
 

@@ -16,8 +16,8 @@
 namespace mien::cli {
 namespace {
 
-const VerbOptions& verb_options() {
-    static const VerbOptions verb{
+const VerbCommandLine& command_line() {
+    static const VerbCommandLine verb{VerbOptions{
         "play",
         "SCRIPT",
         option_names({"--size", "--screenshot", "--at", "--after-change", "--frames", "--stats",
@@ -27,29 +27,19 @@ const VerbOptions& verb_options() {
         "Edit the script in the window or on disk: the face follows within a fraction of a "
         "second.\n"
         "Press H in the window for the keys.\n",
-    };
+    }};
     return verb;
-}
-
-std::string_view usage() {
-    static const std::string text = verb_help(verb_options());
-    return text;
-}
-
-const std::vector<OptionSpec>& options() {
-    static const std::vector<OptionSpec> specs = option_specs(verb_options());
-    return specs;
 }
 
 int run_play(VerbContext& context) {
     std::string error;
-    const auto args = parse_arguments(context.args, options(), error);
+    const auto args = parse_arguments(context.args, command_line().specs, error);
     if (!args) {
         context.report() << error << '\n';
         return kExitUsage;
     }
     if (args->positional.size() != 1) {
-        context.report() << "give one script to play\n" << usage();
+        context.report() << "give one script to play\n" << command_line().help;
         return kExitUsage;
     }
 #if MIEN_HAVE_PLAYER
@@ -109,8 +99,8 @@ int run_play(VerbContext& context) {
 }  // namespace
 
 const Verb& play_verb() {
-    static const Verb verb{"play", "perform a script live in a window", usage(), run_play,
-                           &verb_options()};
+    static const Verb verb{"play", "perform a script live in a window", command_line().help,
+                           run_play, &command_line().options};
     return verb;
 }
 

@@ -32,8 +32,8 @@
 namespace mien::cli {
 namespace {
 
-const VerbOptions& verb_options() {
-    static const VerbOptions verb{
+const VerbCommandLine& command_line() {
+    static const VerbCommandLine verb{VerbOptions{
         "pose",
         "CODE|NAME",
         option_names({"--output", "--size", "--samples", "--supersample"},
@@ -42,18 +42,8 @@ const VerbOptions& verb_options() {
         "CODE is a FACS code (6+12, 1+2+5B+26, R12A); NAME is a dictionary entry (smile) or one "
         "of\n"
         "its symbols. 'neutral' shows the face at rest.\n",
-    };
+    }};
     return verb;
-}
-
-std::string_view usage() {
-    static const std::string text = verb_help(verb_options());
-    return text;
-}
-
-const std::vector<OptionSpec>& options() {
-    static const std::vector<OptionSpec> specs = option_specs(verb_options());
-    return specs;
 }
 
 // The AU frame the words ask for: a FACS code, "neutral", or a dictionary entry's AUs.
@@ -94,13 +84,14 @@ bool frame_for(const std::string& text, VerbContext& context, AuFrame& frame,
 
 int run_pose(VerbContext& context) {
     std::string error;
-    const auto args = parse_arguments(context.args, options(), error);
+    const auto args = parse_arguments(context.args, command_line().specs, error);
     if (!args) {
         context.report() << error << '\n';
         return kExitUsage;
     }
     if (args->positional.empty()) {
-        context.report() << "give a FACS code or a dictionary name (or 'neutral')\n" << usage();
+        context.report() << "give a FACS code or a dictionary name (or 'neutral')\n"
+                         << command_line().help;
         return kExitUsage;
     }
     std::string text;
@@ -185,8 +176,8 @@ int run_pose(VerbContext& context) {
 }  // namespace
 
 const Verb& pose_verb() {
-    static const Verb verb{"pose", "render a still of the face showing an expression", usage(),
-                           run_pose, &verb_options()};
+    static const Verb verb{"pose", "render a still of the face showing an expression",
+                           command_line().help, run_pose, &command_line().options};
     return verb;
 }
 

@@ -37,8 +37,8 @@
 namespace mien::cli {
 namespace {
 
-const VerbOptions& verb_options() {
-    static const VerbOptions verb{
+const VerbCommandLine& command_line() {
+    static const VerbCommandLine verb{VerbOptions{
         "render",
         "SCRIPT",
         option_names(
@@ -50,18 +50,8 @@ const VerbOptions& verb_options() {
         "Ctrl-C stops early and keeps what is rendered so far as a complete video, its sound cut\n"
         "to the same length. The video is written beside OUT and renamed when complete, so a\n"
         "failed or killed render leaves an old OUT as it was.\n",
-    };
+    }};
     return verb;
-}
-
-std::string_view usage() {
-    static const std::string text = verb_help(verb_options());
-    return text;
-}
-
-const std::vector<OptionSpec>& options() {
-    static const std::vector<OptionSpec> specs = option_specs(verb_options());
-    return specs;
 }
 
 bool is_image_pattern(const std::string& path) {
@@ -496,13 +486,13 @@ int render_performance(const RenderRequest& request, const Arguments& args, View
 
 int run_render(VerbContext& context) {
     std::string error;
-    const auto args = parse_arguments(context.args, options(), error);
+    const auto args = parse_arguments(context.args, command_line().specs, error);
     if (!args) {
         context.report() << error << '\n';
         return kExitUsage;
     }
     if (args->positional.size() != 1) {
-        context.report() << "give one script to render\n" << usage();
+        context.report() << "give one script to render\n" << command_line().help;
         return kExitUsage;
     }
     RenderRequest request;
@@ -524,7 +514,7 @@ int run_render(VerbContext& context) {
 
 const Verb& render_verb() {
     static const Verb verb{"render", "render a performance to a video or images, without a display",
-                           usage(), run_render, &verb_options()};
+                           command_line().help, run_render, &command_line().options};
     return verb;
 }
 

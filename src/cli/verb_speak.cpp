@@ -15,8 +15,8 @@
 namespace mien::cli {
 namespace {
 
-const VerbOptions& verb_options() {
-    static const VerbOptions verb{
+const VerbCommandLine& command_line() {
+    static const VerbCommandLine verb{VerbOptions{
         "speak",
         "SCRIPT",
         option_names({"--output", "--voices"}, {OptionGroup::performance, OptionGroup::output}),
@@ -29,23 +29,13 @@ const VerbOptions& verb_options() {
         {},
         {{"SCRIPT", option_names({"--output"}, {OptionGroup::performance, OptionGroup::output})},
          {"--voices", {}}},
-    };
+    }};
     return verb;
-}
-
-std::string_view usage() {
-    static const std::string text = verb_help(verb_options());
-    return text;
-}
-
-const std::vector<OptionSpec>& options() {
-    static const std::vector<OptionSpec> specs = option_specs(verb_options());
-    return specs;
 }
 
 int run_speak(VerbContext& context) {
     std::string error;
-    const auto args = parse_arguments(context.args, options(), error);
+    const auto args = parse_arguments(context.args, command_line().specs, error);
     if (!args) {
         context.report() << error << '\n';
         return kExitUsage;
@@ -73,7 +63,7 @@ int run_speak(VerbContext& context) {
         return kExitOk;
     }
     if (args->positional.size() != 1) {
-        context.report() << "give one script\n" << usage();
+        context.report() << "give one script\n" << command_line().help;
         return kExitUsage;
     }
     const PerformResult file = perform_file(args->positional[0], performance);
@@ -111,8 +101,8 @@ int run_speak(VerbContext& context) {
 }  // namespace
 
 const Verb& speak_verb() {
-    static const Verb verb{"speak", "speak a script with espeak-ng into a WAVE file", usage(),
-                           run_speak, &verb_options()};
+    static const Verb verb{"speak", "speak a script with espeak-ng into a WAVE file",
+                           command_line().help, run_speak, &command_line().options};
     return verb;
 }
 

@@ -16,8 +16,8 @@
 namespace mien::cli {
 namespace {
 
-const VerbOptions& verb_options() {
-    static const VerbOptions verb{
+const VerbCommandLine& command_line() {
+    static const VerbCommandLine verb{VerbOptions{
         "tracks",
         "FILE",
         option_names({"--fps", "--csv", "--plot", "--words", "--blinks"},
@@ -25,18 +25,8 @@ const VerbOptions& verb_options() {
         "Schedules a script (.mien) or an animation (.anim) and shows the action-unit tracks the\n"
         "face will perform. Without --csv or --plot, prints every expression instance with its\n"
         "start, apex start, apex end, end and region (seconds).\n",
-    };
+    }};
     return verb;
-}
-
-std::string_view usage() {
-    static const std::string text = verb_help(verb_options());
-    return text;
-}
-
-const std::vector<OptionSpec>& options() {
-    static const std::vector<OptionSpec> specs = option_specs(verb_options());
-    return specs;
 }
 
 bool parse_positive(std::string_view text, double& value) {
@@ -46,7 +36,7 @@ bool parse_positive(std::string_view text, double& value) {
 
 int run_tracks(VerbContext& context) {
     std::string error;
-    const auto args = parse_arguments(context.args, options(), error);
+    const auto args = parse_arguments(context.args, command_line().specs, error);
     if (!args) {
         context.report() << error << '\n';
         return kExitUsage;
@@ -102,7 +92,7 @@ int run_tracks(VerbContext& context) {
 const Verb& tracks_verb() {
     static const Verb verb{"tracks",
                            "show, plot or export the AU tracks of a script or an animation",
-                           usage(), run_tracks, &verb_options()};
+                           command_line().help, run_tracks, &command_line().options};
     return verb;
 }
 

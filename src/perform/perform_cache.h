@@ -20,9 +20,10 @@ namespace mien {
 //
 // A kept value is handed out again only while the stamps (files/file_stamp.h) of everything it
 // was read from are those taken just before it was read: the rules or viseme file, or every item
-// of the dictionary's folder tree (entries, pictures, sub-folders, followed through links). A
-// value read within kSettle of a change to one of its files is not kept, for a second write in
-// the same clock tick would leave the stamps as they were; it is read again next time. A folder
+// of the dictionary's folder tree (entries, pictures, sub-folders; a link to a folder is stamped
+// itself, not walked into). A value read within kSettle of a change to one of its files is not
+// kept, for a second write in the same clock tick would leave the stamps as they were; it is read
+// again next time. A folder
 // tree of more than kMostStamped items is read every time (a dictionary named by mistake as a
 // home folder is not walked on every reload).
 //

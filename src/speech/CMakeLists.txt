@@ -4,6 +4,7 @@ pkg_check_modules(ESPEAK_NG REQUIRED IMPORTED_TARGET espeak-ng)
 # Speech in: espeak-ng synthesis with its events, recorded audio (WAVE) and the alignments that
 # time it (Praat TextGrid, SubRip, WebVTT).
 add_library(mien_speech STATIC
+  aligner_labels.cpp
   espeak_synthesizer.cpp
   lip_sync.cpp
   synthesized_speech.cpp

@@ -1,7 +1,6 @@
 #include "speech/viseme_table.h"
 
 #include <algorithm>
-#include <array>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -13,6 +12,7 @@
 #include "source/closest_names.h"
 #include "source/line_words.h"
 #include "source/utf8.h"
+#include "speech/aligner_labels.h"
 
 namespace mien {
 namespace {
@@ -206,7 +206,7 @@ std::string normalise_phoneme(std::string_view label, PhonemeAlphabet alphabet) 
 bool VisemeTable::map(std::string_view label, PhonemeAlphabet alphabet,
                       std::vector<int>& out) const {
     const std::string key = normalise_phoneme(label, alphabet);
-    if (key.empty() || key == "_" || key == "sil" || key == "sp" || key == "spn") {
+    if (key.empty() || is_not_a_phone(label) || is_not_a_phone(key)) {
         out.push_back(rest_);
         return true;
     }
@@ -230,14 +230,9 @@ bool VisemeTable::map(std::string_view label, PhonemeAlphabet alphabet,
 }
 
 PhonemeAlphabet guess_alphabet(const std::vector<std::string>& labels) {
-    static const std::array<std::string_view, 8> kNotPhones = {"sil", "sp",  "spn", "nsn",
-                                                               "pau", "lau", "eps", "noise"};
     std::size_t arpabet = 0, ipa = 0;
     for (const std::string& label : labels) {
-        std::string lower;
-        for (char c : label)
-            lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-        if (std::find(kNotPhones.begin(), kNotPhones.end(), lower) != kNotPhones.end())
+        if (is_not_a_phone(label) || is_unknown_word(label))
             continue;
         bool non_ascii = false, lower_case = false, upper_case = false, other = false;
         std::size_t letters = 0, digits = 0;

@@ -9,6 +9,7 @@
 
 #include "source/utf16.h"
 #include "source/utf8.h"
+#include "speech/aligner_labels.h"
 #include "speech/subtitles.h"
 #include "speech/viseme_table.h"
 #include "speech/wav_file.h"
@@ -54,27 +55,6 @@ bool is_filler(const std::string& key) {
     static const std::array<const char*, 8> fillers = {"uh", "um",  "er", "ah",
                                                        "eh", "hmm", "mm", "erm"};
     return std::any_of(fillers.begin(), fillers.end(), [&](const char* f) { return key == f; });
-}
-
-bool is_unknown_word(std::string_view text) {
-    const std::string t = lower_ascii(text);
-    return t == "<unk>" || t == "<oov>";
-}
-
-// An aligner's label for a stretch of sound that is not a word of the text: MFA's `spn` (spoken
-// noise) and `sil`, Kaldi-style bracketed tokens ("[laughter]", "[bracketed]", "<noise>",
-// "{LG}"). Not silence for the mouth, but no word of the script either. "<unk>" is a word the
-// aligner did not know, and stands for the script's word there.
-bool is_noise_label(std::string_view text) {
-    const std::string t = lower_ascii(text);
-    if (t == "spn" || t == "nsn" || t == "noise" || t == "laughter" || t == "lau")
-        return true;
-    if (t.size() >= 2 && !is_unknown_word(t)) {
-        const char open = t.front(), close = t.back();
-        return (open == '[' && close == ']') || (open == '<' && close == '>') ||
-               (open == '{' && close == '}');
-    }
-    return false;
 }
 
 std::string seconds_text(Seconds t) {
@@ -356,14 +336,6 @@ std::vector<PhonemeSegment> fit_phonemes(const SpeechTiming& spoken, const Timel
     return fitted;
 }
 
-bool is_silence_label(std::string_view label) {
-    const std::string t = lower_ascii(label);
-    if (t.find_first_not_of(" \t") == std::string::npos)
-        return true;
-    return t == "sp" || t == "sil" || t == "<sil>" || t == "<sp>" || t == "<eps>" || t == "#" ||
-           t == "_" || t == "pau";
-}
-
 std::string word_match_key(std::string_view word) {
     std::string key;
     for (std::size_t i = 0; i < word.size();) {
@@ -525,8 +497,7 @@ RecordedTiming time_by_recording(std::span<const SpeechToken> tokens,
                 segment.start = p.start;
                 segment.end = p.end;
                 // Spoken noise (MFA's `spn`) moves no lips: the mouth rests, as in a silence.
-                segment.label =
-                    is_silence_label(p.text) || is_noise_label(p.text) ? std::string() : p.text;
+                segment.label = is_not_a_phone(p.text) ? std::string() : p.text;
                 segment.span = p.span;
                 if (segment.end > segment.start)
                     timing.phonemes.push_back(segment);

@@ -77,7 +77,4 @@ RecordedTiming time_by_recording(std::span<const SpeechToken> tokens,
 // recorded interval and pauses fill the gaps. For recordings whose alignment has no phone tier.
 std::vector<PhonemeSegment> fit_phonemes(const SpeechTiming& spoken, const Timeline& recorded);
 
-// True for phone and word labels that mean silence in aligners' output.
-bool is_silence_label(std::string_view label);
-
 }  // namespace mien

@@ -366,6 +366,19 @@ TEST(RealiseBml, BadReferencesAreWarningsAtTheAttribute) {
     EXPECT_TRUE(r.checked.emblems.empty());
 }
 
+// A time from the file is untrusted: 1e300 seconds once overflowed the conversion to whole
+// milliseconds. It is held just past the longest performance (2 x 24 h), for the script's length
+// check to refuse where the performance is made.
+TEST(RealiseBml, AbsurdTimesAreHeldJustPastTheLongestPerformance) {
+    const Realised r = realise_text(
+        "<bml><speech id=\"s\"><text>hello there</text></speech>\n"
+        "<faceLexeme id=\"x\" lexeme=\"smile\" start=\"1e300\" end=\"-1e300\"/>\n"
+        "<faceLexeme id=\"y\" lexeme=\"smile\" start=\"s:start+1e300\"/></bml>");
+    const std::string_view script = r.bml.script_file->text();
+    EXPECT_NE(script.find("172800000ms"), std::string_view::npos) << script;
+    EXPECT_EQ(script.find("922337203685477580"), std::string_view::npos) << script;
+}
+
 TEST(RealiseBml, WordsAreEscapedSoThatTheScriptSaysThem) {
     const Realised r =
         realise_text("<bml><speech id=\"s\"><text>{smile} #1 @home :-) a\\b</text></speech></bml>");
