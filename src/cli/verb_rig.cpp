@@ -20,6 +20,7 @@
 #include "face/rig_data.h"
 #include "face/rig_fit.h"
 #include "face/rig_fit_report.h"
+#include "face/rig_lint.h"
 #include "face/rig_writer.h"
 #include "face/sculpted_shapes.h"
 #include "face/shape_mapping.h"
@@ -39,7 +40,12 @@ namespace {
 
 constexpr std::string_view kUsage =
     "usage: mien rig fit TARGET [--face FILE] [--rig START.txt] [--aus LIST] [-o RIG.txt]\n"
-    "                    [--report FIT.md] [--pictures DIR] [--no-gradient]\n\n"
+    "                    [--report FIT.md] [--pictures DIR] [--no-gradient]\n"
+    "       mien rig check RIG.txt [--json]\n\n"
+    "check reads a rig file and reports every bad line with file:line:col and a hint, then what\n"
+    "parses but is probably not meant (a term that moves nothing, a centre outside the face, a\n"
+    "one-sided term on the other side, two motions of one kind for an AU) and the AUs it leaves\n"
+    "unmoved. Exit 0 without errors, 1 with errors, 3 when the file cannot be read.\n\n"
     "Fits the AU rig's parameters per AU (psi: angles and their gradient; phi: centre, radii,\n"
     "scale; the jaw's, lids' and eyes' amounts) to a measured displacement field, by least\n"
     "squares (Ceres), and writes the fitted rig (docs/rigging.md).\n\n"
@@ -397,20 +403,64 @@ int run_fit(VerbContext& context, const Arguments& args) {
     return kExitOk;
 }
 
-int run_rig(VerbContext& context) {
-    if (context.args.empty() || context.args[0] != "fit") {
-        context.report() << "the one subcommand is 'fit'\n" << kUsage;
+// `rig check`: the parser's errors, then the linter's warnings and note, as `lexicon check`
+// prints them.
+int run_check(VerbContext& context, const Arguments& args) {
+    if (args.positional.size() != 1) {
+        context.report() << "give one rig file\n" << kUsage;
         return kExitUsage;
     }
-    context.verb = "rig fit";
+    const std::string& path = args.positional[0];
+    std::vector<Diagnostic> diagnostics;
+    const SourceFilePtr source = read_data_file(path, input_limits::kRig, "rig file", diagnostics);
+    RigDataResult parsed;
+    if (source) {
+        parsed = parse_rig_data(source);
+        diagnostics = parsed.diagnostics;
+        if (parsed.ok()) {
+            for (Diagnostic& d : lint_rig_data(parsed.data, source))
+                diagnostics.push_back(std::move(d));
+        }
+    }
+    const int errors = count_severity(diagnostics, Severity::error);
+    const int warnings = count_severity(diagnostics, Severity::warning);
+    if (args.has("--json")) {
+        context.out << diagnostics_to_json(diagnostics) << '\n';
+    } else {
+        context.err << format_diagnostics(diagnostics, {context.colour, true});
+        if (source) {
+            std::size_t motions = parsed.data.jaw.size() + parsed.data.lids.size() +
+                                  parsed.data.eyes.size() + parsed.data.head.size() +
+                                  parsed.data.tongue.size();
+            const std::size_t terms = parsed.data.terms.size();
+            context.out << path << ": " << terms
+                        << (terms == 1 ? " linear term, " : " linear terms, ") << motions
+                        << (motions == 1 ? " non-linear motion; " : " non-linear motions; ");
+        }
+        context.out << errors << (errors == 1 ? " error, " : " errors, ") << warnings
+                    << (warnings == 1 ? " warning" : " warnings") << '\n';
+    }
+    if (!source)
+        return kExitIo;
+    return errors > 0 ? kExitInputErrors : kExitOk;
+}
+
+int run_rig(VerbContext& context) {
+    if (context.args.empty() || (context.args[0] != "fit" && context.args[0] != "check")) {
+        context.report() << "the subcommands are 'fit' and 'check'\n" << kUsage;
+        return kExitUsage;
+    }
+    const bool check = context.args[0] == "check";
+    context.verb = check ? "rig check" : "rig fit";
     std::string error;
     const std::vector<std::string> rest(context.args.begin() + 1, context.args.end());
-    const auto args = parse_arguments(rest, options(), error);
+    static const std::vector<OptionSpec> check_options = {{"--json", false}};
+    const auto args = parse_arguments(rest, check ? check_options : options(), error);
     if (!args) {
         context.report() << error << '\n';
         return kExitUsage;
     }
-    return run_fit(context, *args);
+    return check ? run_check(context, *args) : run_fit(context, *args);
 }
 
 }  // namespace
@@ -418,7 +468,7 @@ int run_rig(VerbContext& context) {
 const Verb& rig_verb() {
     static const Verb verb{"rig",
                            "fit the AU rig to measured displacements (sculpted shapes, "
-                           "markers, another rig)",
+                           "markers, another rig); check a rig file",
                            kUsage, run_rig};
     return verb;
 }

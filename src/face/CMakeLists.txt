@@ -29,6 +29,7 @@ add_library(mien_face STATIC
   rig_data.cpp
   rig_fit.cpp
   rig_fit_report.cpp
+  rig_lint.cpp
   rig_writer.cpp
   sculpted_shapes.cpp
   shape_mapping.cpp

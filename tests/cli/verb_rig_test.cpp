@@ -74,5 +74,29 @@ TEST(VerbRig, FitsMarkersAndWritesTheRig) {
     EXPECT_NE(text.find("| 26 jaw drop |"), std::string::npos) << text;
 }
 
+TEST(VerbRig, CheckReportsABadLineWithItsPlaceAndExitsOne) {
+    const auto rig = scratch("bad_rig.txt");
+    std::ofstream(rig) << "mien-rig 1\njaw 26 rotate 10\nterm 12 mirror centre 0.4 -1.1 0.2 "
+                          "radii 0.2 -0.2 0.4 scale 0.1 angles -30 45\n";
+    const VerbRun r = run({"rig", "check", rig.string()});
+    EXPECT_EQ(r.code, kExitInputErrors);
+    EXPECT_NE(r.err.find("bad_rig.txt:3:46: error: radii must be positive"), std::string::npos)
+        << r.err;
+    EXPECT_NE(r.out.find("1 error, 0 warnings"), std::string::npos) << r.out;
+}
+
+TEST(VerbRig, CheckPassesTheDefaultRigAndWarnsOfAnUnmeantLine) {
+    const VerbRun clean = run({"rig", "check", MIEN_SOURCE_DIR "/assets/rig/default_rig.txt"});
+    EXPECT_EQ(clean.code, kExitOk) << clean.err;
+    EXPECT_NE(clean.out.find("0 errors, 0 warnings"), std::string::npos) << clean.out;
+    const auto rig = scratch("odd_rig.txt");
+    std::ofstream(rig) << "mien-rig 1\njaw 26 rotate 10\njaw 26 rotate 5\n";
+    const VerbRun odd = run({"rig", "check", rig.string(), "--json"});
+    EXPECT_EQ(odd.code, kExitOk) << odd.err;
+    EXPECT_NE(odd.out.find("\"line\":3"), std::string::npos) << odd.out;
+    EXPECT_NE(odd.out.find("a second jaw motion for AU26"), std::string::npos) << odd.out;
+    EXPECT_EQ(run({"rig", "check", scratch("absent.txt").string()}).code, kExitIo);
+}
+
 }  // namespace
 }  // namespace mien::cli
