@@ -70,18 +70,16 @@ float side_features(vec3 q) {
     // (below the ear lobe, about level with the chin's underside at the back), then the ramus
     // rises to the joint. A straight capsule from chin to angle left the sides of the lower face
     // far behind the lips: a muzzle with a narrow, gaunt jaw.
-    d = smooth_union(d,
-                     round_cone(q, vec3(0.012f, -0.104f, 0.008f), vec3(0.032f, -0.101f, -0.010f),
-                                0.013f, 0.012f),
-                     0.014f);
-    d = smooth_union(d,
-                     round_cone(q, vec3(0.032f, -0.101f, -0.010f), vec3(0.053f, -0.089f, -0.056f),
-                                0.012f, 0.011f),
-                     0.014f);
-    d = smooth_union(d,
-                     round_cone(q, vec3(0.053f, -0.089f, -0.056f), vec3(0.057f, -0.025f, -0.066f),
-                                0.011f, 0.012f),
-                     0.012f);
+    // The three pieces meet end to end with equal radii, so a plain union joins them without a
+    // seam; blending them with each other, as with the rest of the face, swelled each joint
+    // into a lump along the jaw line.
+    const float mandible = std::min({round_cone(q, vec3(0.012f, -0.1015f, 0.008f),
+                                                vec3(0.032f, -0.101f, -0.010f), 0.013f, 0.012f),
+                                     round_cone(q, vec3(0.032f, -0.101f, -0.010f),
+                                                vec3(0.053f, -0.089f, -0.056f), 0.012f, 0.011f),
+                                     round_cone(q, vec3(0.053f, -0.089f, -0.056f),
+                                                vec3(0.057f, -0.025f, -0.066f), 0.011f, 0.012f)});
+    d = smooth_union(d, mandible, 0.016f);
     // Soft tissue over the jaw angle and the side of the cheek below the cheekbone (masseter
     // and buccal fat): without it the cheek falls in above the jaw line.
     d = smooth_union(d, ellipsoid(q, vec3(0.044f, -0.058f, -0.030f), vec3(0.020f, 0.036f, 0.032f)),
