@@ -779,7 +779,7 @@ MeshPart make_teeth(const Density& density, bool upper) {
     teeth.kind = upper ? PartKind::teeth_upper : PartKind::teeth_lower;
     teeth.material.base_colour = vec3(0.85f, 0.82f, 0.72f);
     teeth.material.roughness = 0.3f;
-    const float z_front = upper ? 0.0160f : 0.0100f;
+    const float z_front = upper ? 0.0185f : 0.0125f;
     const float half_width = upper ? 0.0235f : 0.0210f;
     const float depth = 0.034f;
     const float y_gum = upper ? -0.0570f : -0.0820f;
