@@ -29,6 +29,7 @@
 
 #if MIEN_HAVE_GRAPHICS
 #include "render/camera.h"
+#include "render/frame_sequence.h"
 #include "render/headless_renderer.h"
 #include "render/image.h"
 #include "render/lights.h"
@@ -313,11 +314,12 @@ bool BatchRenderer::video(const Job& job, const std::vector<AuFrame>& frames, st
         return true;
     }
     wait_for_writes();
-    // A video starts from the model set afresh, as `mien render` starts in a process of its own:
-    // without it, a video's frames after the first came out different after other rows (seen
-    // with the painted brows' renderer; the state that leaks is not yet found, see the notes).
-    shown_ = nullptr;
     show(*face, true, job.face.empty());
+    // The camera below is framed on the head at rest, as `mien render` frames it: the renderer
+    // frames the pose it holds, which is still the last one of the row before (that made a
+    // video's pictures depend on the rows rendered before it).
+    face->pose_for(AuFrame{}, pose_);
+    renderer_->set_pose(pose_);
     const StimulusRow& row = *job.row;
     if (!make_folder_of(context_, manifest_, job)) {
         ++tally_.failed;
@@ -365,23 +367,21 @@ bool BatchRenderer::video(const Job& job, const std::vector<AuFrame>& frames, st
     const Camera camera = frame_view(renderer_->renderer().framing_bounds(), view,
                                      float(row.width) / float(row.height));
     const Lights lights = studio_lights(camera);
-    bool ok = true;
-    auto deliver = [&](std::optional<Image> picture) {
-        if (picture && ok)
-            ok = !picture->empty() && encoder->write(std::move(*picture));
-    };
-    for (const AuFrame& frame : frames) {
-        face->pose_for(frame, pose_);
+    FrameSequenceCalls calls;
+    calls.pose = [&](int index) {
+        face->pose_for(frames[static_cast<std::size_t>(index)], pose_);
         renderer_->set_pose(pose_);
         if (face->caster) {
-            face->caster_pose_for(frame, caster_pose_);
+            face->caster_pose_for(frames[static_cast<std::size_t>(index)], caster_pose_);
             renderer_->renderer().update_shadow_caster(caster_pose_);
         }
-        deliver(renderer_->render_next(options, camera, lights));
-        if (!ok)
-            break;
-    }
-    deliver(renderer_->finish_sequence());
+    };
+    calls.deliver = [&](Image picture, int, std::optional<PixelRect> changed) {
+        return encoder->write(std::move(picture), changed);
+    };
+    const SequenceOutcome outcome = render_frame_sequence(
+        *renderer_, static_cast<int>(frames.size()), options, camera, lights, calls);
+    const bool ok = outcome.end == SequenceEnd::complete;
     if (!encoder->finish(error) || !ok) {
         report_row(context_, manifest_, row.output_span,
                    error.empty() ? "the video could not be made" : error);

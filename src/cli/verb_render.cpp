@@ -27,6 +27,7 @@
 
 #if MIEN_HAVE_GRAPHICS
 #include "render/camera.h"
+#include "render/frame_sequence.h"
 #include "render/headless_renderer.h"
 #include "render/image.h"
 #include "render/lights.h"
@@ -409,37 +410,12 @@ int render_performance(const RenderRequest& request, const Arguments& args, View
                          1.0 / request.fps);
     const InterruptScope interrupt_scope;
     const auto started = std::chrono::steady_clock::now();
-    int rendered = 0;   // frames drawn
-    int delivered = 0;  // frames handed to the encoder or the image writer
     StageTimes times;
-    // Frames are pipelined (HeadlessRenderer::render_next): each call draws one frame and hands
-    // back the one before, so frame `delivered` is always the one that comes back.
-    enum class Delivery { ok, no_picture, not_written };
-    PixelRect last_face_part;  // of the frame delivered before
-    auto deliver = [&](std::optional<Image> frame) {
-        if (!frame)
-            return Delivery::ok;
-        if (frame->empty())
-            return Delivery::no_picture;
-        // After the first frame only where the face is or was changes: the background stays.
-        const PixelRect face_part = renderer->face_part_of_last_picture();
-        const std::optional<PixelRect> changed =
-            delivered == 0 ? std::nullopt : std::optional(united(face_part, last_face_part));
-        last_face_part = face_part;
-        const bool written = images ? sequence->write(std::move(*frame), delivered, error)
-                                    : encoder->write(std::move(*frame), changed);
-        times.lap(images ? "queue for PNG" : "queue for ffmpeg");
-        if (!written)
-            return Delivery::not_written;  // finish() below says why
-        ++delivered;
-        progress.update(delivered);
-        return Delivery::ok;
-    };
-    Delivery delivery = Delivery::ok;
-    for (; rendered < frame_count && !interrupted && delivery == Delivery::ok; ++rendered) {
-        const double t = from + rendered / request.fps;
+    FrameSequenceCalls calls;
+    calls.keep_going = [] { return !interrupted; };
+    calls.pose = [&](int index) {
         times.start();
-        const AuFrame frame = sampler.sample(Seconds(t));
+        const AuFrame frame = sampler.sample(Seconds(from + index / request.fps));
         face->pose_for(frame, pose);
         face->caster_pose_for(frame, caster_pose);
         times.lap("sample + deform");
@@ -447,22 +423,24 @@ int render_performance(const RenderRequest& request, const Arguments& args, View
         if (face->caster)
             renderer->renderer().update_shadow_caster(caster_pose);
         times.lap("upload");
-        std::optional<Image> previous = renderer->render_next(still, camera, lights);
-        times.lap("draw + read back");
-        delivery = deliver(std::move(previous));
-    }
-    if (delivery == Delivery::ok) {
-        times.start();
-        std::optional<Image> last = renderer->finish_sequence();
-        times.lap("draw + read back");
-        delivery = deliver(std::move(last));
-    }
-    if (delivery == Delivery::no_picture) {
+    };
+    calls.lap = [&](const char* stage) { times.lap(stage); };
+    calls.deliver = [&](Image picture, int index, std::optional<PixelRect> changed) {
+        const bool written = images ? sequence->write(std::move(picture), index, error)
+                                    : encoder->write(std::move(picture), changed);
+        times.lap(images ? "queue for PNG" : "queue for ffmpeg");
+        if (written)
+            progress.update(index + 1);
+        return written;  // when not, finish() below says why
+    };
+    const SequenceOutcome outcome =
+        render_frame_sequence(*renderer, frame_count, still, camera, lights, calls);
+    if (outcome.end == SequenceEnd::no_picture) {
         context.report() << "the OpenGL driver cannot make a " << request.width << "x"
                          << request.height << " picture; try a smaller --size\n";
         return kExitUnavailable;
     }
-    rendered = delivered;
+    const int rendered = outcome.delivered;
     const bool stopped_early = rendered < frame_count;
     if (images ? !sequence->wait(error) : !encoder->finish(error)) {
         progress.clear();

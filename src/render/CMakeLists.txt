@@ -17,6 +17,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 add_library(mien_render STATIC
   camera.cpp
+  frame_sequence.cpp
   headless_renderer.cpp
   image.cpp
   lights.cpp

@@ -9,6 +9,7 @@ mien_add_tests(mien_render_tests
           real_face_render_test.cpp reference_image_test.cpp reference_images.cpp
           skin_shadow_test.cpp wrinkle_render_test.cpp ../face/ict_head.cpp
           render_quality_test.cpp test_scene.cpp video_encoder_test.cpp yuv420_test.cpp
+          frame_sequence_test.cpp
   LIBS mien_render)
 # Pictures of failed comparisons (actual and diff) go here.
 target_compile_definitions(mien_render_tests PRIVATE
