@@ -106,7 +106,7 @@ std::unique_ptr<Prepared> prepare(std::size_t words) {
     p->file = make_source("generated.mien", generate_script(words));
     p->parse = parse_script(p->file);
     p->checked = check_script(p->parse.script, dictionary().lexicon);
-    p->performance = perform_script(p->checked);
+    p->performance = *perform_script(p->checked).performance;
     return p;
 }
 
@@ -164,8 +164,8 @@ void BM_ScheduleScript1MB(benchmark::State& state) {
         const SourceFilePtr file = make_source("generated.mien", text);
         const ScriptParse parse = parse_script(file);
         const CheckedScript checked = check_script(parse.script, dictionary().lexicon);
-        const Performance performance = perform_script(checked);
-        benchmark::DoNotOptimize(performance.duration());
+        const PerformanceBuild built = perform_script(checked);
+        benchmark::DoNotOptimize(built.performance->duration());
     }
     state.counters["bytes"] = static_cast<double>(text.size());
     state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));

@@ -132,7 +132,7 @@ void BM_SynthesiseAndSchedule(benchmark::State& state) {
     for (auto _ : state) {
         const SpeechTiming timing = time_by_speech(p.tokens, p.voice);
         LipSyncBuild lip = build_lip_sync(timing.phonemes, PhonemeAlphabet::ipa, visemes());
-        Performance performance =
+        PerformanceBuild performance =
             Performance::build(draft_from_script(p.checked, timing.timeline, {}));
         benchmark::DoNotOptimize(performance);
         benchmark::DoNotOptimize(lip);

@@ -41,7 +41,10 @@ Staged add_idle(Staged staged, const PerformRequest& request) {
 }
 
 PerformResult build(Staged staged) {
-    staged.result.performance = Performance::build(std::move(*staged.draft));
+    PerformanceBuild built = Performance::build(std::move(*staged.draft));
+    staged.add(built.diagnostics);
+    if (built.performance)
+        staged.result.performance = std::move(*built.performance);
     return std::move(staged.result);
 }
 

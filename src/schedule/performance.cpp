@@ -18,11 +18,15 @@ Seconds content_end(const PerformanceDraft& draft) {
     return end;
 }
 
-Envelope ordered(Envelope e) {
-    e.apex_start = std::max(e.apex_start, e.start);
-    e.apex_end = std::max(e.apex_end, e.apex_start);
-    e.end = std::max(e.end, e.apex_end);
-    return e;
+bool finite(Seconds t) {
+    return std::isfinite(t.count());
+}
+
+Diagnostic draft_error(const SourceFilePtr& file, Span span, std::string message) {
+    Diagnostic d = make_error(file, span, std::move(message),
+                              "this is a defect of the pass that made the performance, not of "
+                              "the input: please report it with the file");
+    return d;
 }
 
 }  // namespace
@@ -95,25 +99,65 @@ void add_idle_life(PerformanceDraft& draft, const IdleOptions& options) {
     draft.drift = make_idle_drift(options, end);
 }
 
-Performance Performance::build(PerformanceDraft draft) {
+std::vector<Diagnostic> draft_errors(const PerformanceDraft& draft) {
+    std::vector<Diagnostic> errors;
+    for (const ExpressionInstance& instance : draft.instances) {
+        const Envelope& e = instance.envelope;
+        const std::string what = "the instance of '" + instance.name + "'";
+        if (!finite(e.start) || !finite(e.apex_start) || !finite(e.apex_end) || !finite(e.end))
+            errors.push_back(draft_error(instance.file, instance.source,
+                                         what + " has a time that is not finite"));
+        else if (!e.is_ordered())
+            errors.push_back(draft_error(instance.file, instance.source,
+                                         what + "'s envelope is out of order (start " +
+                                             std::to_string(e.start.count()) + " s, apex " +
+                                             std::to_string(e.apex_start.count()) + " to " +
+                                             std::to_string(e.apex_end.count()) + " s, end " +
+                                             std::to_string(e.end.count()) + " s)"));
+        for (const InstanceAu& a : instance.aus) {
+            if (au_slot(a.au) < 0)
+                errors.push_back(draft_error(
+                    instance.file, instance.source,
+                    what + " moves AU" + std::to_string(a.au) + ", which mien does not know"));
+            else if (!(a.left >= 0.0f && a.left <= 1.0f && a.right >= 0.0f && a.right <= 1.0f))
+                errors.push_back(draft_error(
+                    instance.file, instance.source,
+                    what + " gives AU" + std::to_string(a.au) + " an intensity outside 0..1 (" +
+                        std::to_string(a.left) + " left, " + std::to_string(a.right) + " right)"));
+        }
+    }
+    for (const AuCurve& curve : draft.curves) {
+        const std::string what = "the curve of AU" + std::to_string(curve.au);
+        if (au_slot(curve.au) < 0)
+            errors.push_back(
+                draft_error(curve.file, curve.source, what + ": mien does not know that AU"));
+        if (!finite(curve.release_start) || !finite(curve.release_end) ||
+            curve.release_end < curve.release_start)
+            errors.push_back(draft_error(curve.file, curve.source,
+                                         what + "'s release does not end after it starts"));
+    }
+    if (auto too_long = performance_length_error(draft))
+        errors.push_back(std::move(*too_long));
+    else if (draft.end && !(*draft.end <= kLongestPerformance))
+        errors.push_back(draft_error(draft.file, {},
+                                     "the performance is set to end after the longest one mien "
+                                     "makes (24 hours)"));
+    return errors;
+}
+
+PerformanceBuild Performance::build(PerformanceDraft draft) {
+    PerformanceBuild built;
+    built.diagnostics = draft_errors(draft);
+    if (!built.diagnostics.empty())
+        return built;
     Performance p;
     p.name_ = std::move(draft.name);
     p.end_ = draft.end ? std::max(*draft.end, content_end(draft)) : natural_end(draft);
-    // The time index has a bucket per kBucketSeconds of the performance: bounded by the longest
-    // performance even for a draft nobody checked (instances past it are never sampled).
-    if (!(p.end_ <= kLongestPerformance))
-        p.end_ = kLongestPerformance;
+    // The time index has a bucket per kBucketSeconds of the performance, bounded because
+    // draft_errors refused anything longer than the longest performance.
     p.file_ = std::move(draft.file);
     p.drift_ = draft.drift;
 
-    for (ExpressionInstance& instance : draft.instances) {
-        instance.envelope = ordered(instance.envelope);
-        std::erase_if(instance.aus, [](const InstanceAu& a) { return au_slot(a.au) < 0; });
-        for (InstanceAu& a : instance.aus) {
-            a.left = std::clamp(a.left, 0.0f, 1.0f);
-            a.right = std::clamp(a.right, 0.0f, 1.0f);
-        }
-    }
     std::stable_sort(draft.instances.begin(), draft.instances.end(),
                      [](const ExpressionInstance& a, const ExpressionInstance& b) {
                          return a.envelope.start < b.envelope.start;
@@ -168,7 +212,8 @@ Performance Performance::build(PerformanceDraft draft) {
             p.tracks_.push_back(std::move(track));
         }
     }
-    return p;
+    built.performance = std::move(p);
+    return built;
 }
 
 void Performance::sample_track(const Track& track, double t, OverlapRule track_rule,

@@ -68,13 +68,26 @@ void add_idle_life(PerformanceDraft& draft, const IdleOptions& options);
 // The AU values of each channel at one instant, before the mixer combines them.
 using ChannelFrames = std::array<AuFrame, kChannelCount>;
 
+// Why a draft cannot be built, each error located at the emblem or .anim item that made the
+// instance or curve (idle life has no file): an envelope whose times are not finite or not in
+// order (start <= apex start <= apex end <= end), an AU mien does not know, an intensity outside
+// 0..1 or not a number, a curve release that ends before it starts, and a draft longer than
+// kLongestPerformance (performance_length_error). Empty: the draft is valid. Every pass that
+// makes a draft keeps to this (the scheduler clamps intensities, as the language promises);
+// Performance::build refuses what does not, rather than mending it.
+std::vector<Diagnostic> draft_errors(const PerformanceDraft& draft);
+
+class Performance;
+struct PerformanceBuild;
+
 // A scheduled performance: immutable, cheap to sample. Sampling never fails and never allocates:
 // instances are stored per channel and region track as separate arrays (times, AU targets), with
 // a time-bucket index so a sample touches only the instances that play at that time.
 class Performance {
   public:
     Performance() = default;
-    static Performance build(PerformanceDraft draft);
+    // The draft as an immutable performance, or no performance and draft_errors' diagnostics.
+    static PerformanceBuild build(PerformanceDraft draft);
 
     const std::string& name() const { return name_; }
     Seconds duration() const { return end_; }
@@ -120,6 +133,12 @@ class Performance {
     IdleDrift drift_;
     SourceFilePtr file_;
     std::vector<Track> tracks_;  // only tracks that have instances
+};
+
+struct PerformanceBuild {
+    std::optional<Performance> performance;  // none when the draft was refused
+    std::vector<Diagnostic> diagnostics;     // why it was refused
+    bool ok() const { return performance.has_value(); }
 };
 
 }  // namespace mien

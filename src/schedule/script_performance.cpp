@@ -177,7 +177,8 @@ PerformanceDraft draft_from_script(const CheckedScript& checked, Timeline timeli
     return draft;
 }
 
-Performance perform_script(const CheckedScript& checked, const ScriptPerformanceOptions& options) {
+PerformanceBuild perform_script(const CheckedScript& checked,
+                                const ScriptPerformanceOptions& options) {
     return Performance::build(
         draft_from_script(checked, script_timeline(checked, options), options));
 }

@@ -53,7 +53,7 @@ PerformanceDraft draft_from_script(const CheckedScript& checked, Timeline timeli
                                    const ScriptPerformanceOptions& options);
 
 // All passes with the rate model.
-Performance perform_script(const CheckedScript& checked,
-                           const ScriptPerformanceOptions& options = {});
+PerformanceBuild perform_script(const CheckedScript& checked,
+                                const ScriptPerformanceOptions& options = {});
 
 }  // namespace mien

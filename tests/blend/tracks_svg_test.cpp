@@ -6,6 +6,7 @@
 
 #include "blend/performance_sampler.h"
 #include "perform/perform.h"
+#include "support/built_performance.h"
 
 namespace mien {
 namespace {
@@ -35,7 +36,7 @@ TEST(TracksSvg, EscapesText) {
     draft.name = "a<b&c";
     draft.timeline.words.push_back({"\"quoted\"", Seconds{0}, Seconds{0.3}, {}});
     draft.timeline.end = Seconds{0.3};
-    const Performance p = Performance::build(draft);
+    const Performance p = test::built(draft);
     std::ostringstream out;
     write_tracks_svg(out, p, std::vector<AuFrame>(10), 30);
     EXPECT_NE(out.str().find("a&lt;b&amp;c"), std::string::npos);

@@ -25,7 +25,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     mien::IdleOptions idle;
     idle.blink_suppressors = mien::fuzz::own_blend_rules().blink_suppressors();
     mien::add_idle_life(draft.draft, idle);
-    const mien::Performance performance = mien::Performance::build(std::move(draft.draft));
-    mien::fuzz::sample_performance(performance);
+    mien::fuzz::build_and_sample(std::move(draft.draft));
     return 0;
 }

@@ -4,6 +4,7 @@
 // rules read once (a target that finds neither would only ever report unknown names, so it
 // stops), and a built performance sampled and blended as `mien tracks` does.
 
+#include <cstdio>
 #include <cstdlib>
 
 #include "blend/blend_rules.h"
@@ -35,12 +36,29 @@ inline const BlendRules& own_blend_rules() {
     return load.rules;
 }
 
+// Builds a draft that a pass made from the input and samples it (sample_performance). A draft
+// too long for mien is refused by the pipeline before it is built (check_length), so it is
+// skipped here; any other refusal means a pass let through what Performance::build does not
+// take, which is a defect: the target aborts, printing why.
+inline void build_and_sample(PerformanceDraft draft);
+
 // Samples `performance` at 33 evenly spaced times from start to end, blending with mien's rules.
 inline void sample_performance(const Performance& performance) {
     const PerformanceSampler sampler(performance, own_blend_rules());
     constexpr int kSamples = 32;
     for (int i = 0; i <= kSamples; ++i)
         (void)sampler.sample(performance.duration() * (static_cast<double>(i) / kSamples));
+}
+
+inline void build_and_sample(PerformanceDraft draft) {
+    if (performance_length_error(draft))
+        return;
+    const PerformanceBuild built = Performance::build(std::move(draft));
+    if (!built.ok()) {
+        std::fputs(format_diagnostics(built.diagnostics).c_str(), stderr);
+        std::abort();
+    }
+    sample_performance(*built.performance);
 }
 
 }  // namespace mien::fuzz

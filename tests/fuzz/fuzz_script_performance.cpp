@@ -22,7 +22,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         mien::check_script(parse.script, mien::fuzz::own_lexicon(), check);
     if (mien::has_errors(parse.diagnostics) || !checked.ok())
         return 0;
-    const mien::Performance performance = mien::perform_script(checked);
-    mien::fuzz::sample_performance(performance);
+    const mien::ScriptPerformanceOptions options;
+    mien::fuzz::build_and_sample(
+        mien::draft_from_script(checked, mien::script_timeline(checked, options), options));
     return 0;
 }

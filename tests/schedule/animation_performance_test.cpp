@@ -1,4 +1,5 @@
 #include "schedule/animation_performance.h"
+#include "support/built_performance.h"
 
 #include <gtest/gtest.h>
 
@@ -122,7 +123,7 @@ TEST(AnimationPerformance, SeedKeyFramesAreCurvesAtPercentagesOfTheDuration) {
     EXPECT_NEAR(au7.curve.times()[3], 2.8, 1e-12);                         // FRAME80
     EXPECT_NEAR(au7.curve((0.805 + 1.68) / 2), (0.43 + 0.70) / 2, 1e-12);  // Linear
     EXPECT_NEAR(au7.release_start.count(), 3.5, 1e-12);
-    const Performance p = Performance::build(d.draft);
+    const Performance p = test::built(d.draft);
     ChannelFrames frames;
     p.sample_channels(p.duration(), {}, frames);
     EXPECT_TRUE(frames[0].is_neutral());
@@ -133,7 +134,7 @@ TEST(AnimationPerformance, KeyFramesEndingAboveZeroReleaseToNeutral) {
         read("{ FEM Animation File DURATION 1000 INTERPOLATION_METHOD MonotoneCubic "
              "FRAME00 { AU12 0 } FRAME100 { AU12 80 } }"),
         test_lexicon());
-    const Performance p = Performance::build(d.draft);
+    const Performance p = test::built(d.draft);
     ChannelFrames frames;
     p.sample_channels(Seconds{1.0}, {}, frames);
     EXPECT_NEAR(frames[0].get(12, Side::left), 0.8, 1e-6);
@@ -166,7 +167,7 @@ TEST(AnimationPerformance, APerformanceLongerThanADayIsALocatedError) {
 
 // A draft nobody checked still costs no more than a day: idle life and the time index stop at
 // the limit.
-TEST(AnimationPerformance, AnUncheckedLongDraftIsBoundedByADay) {
+TEST(AnimationPerformance, AnUncheckedLongDraftIsBoundedByADayAndRefused) {
     AnimationDraft d = draft_from_animation(
         read("{\nFEM Animation File\nTRACK01\n{\nEXP Smile\nLENGTH 100000000000000000000\n}\n}"),
         test_lexicon());
@@ -175,8 +176,11 @@ TEST(AnimationPerformance, AnUncheckedLongDraftIsBoundedByADay) {
     add_idle_life(d.draft, idle);
     EXPECT_EQ(*d.draft.end, kLongestPerformance);
     EXPECT_LT(d.draft.instances.size(), 100000u);
-    const Performance p = Performance::build(std::move(d.draft));
-    EXPECT_EQ(p.duration(), kLongestPerformance);
+    const PerformanceBuild built = Performance::build(std::move(d.draft));
+    EXPECT_FALSE(built.ok()) << "a draft past the longest performance is refused, not cut";
+    ASSERT_FALSE(built.diagnostics.empty());
+    EXPECT_NE(built.diagnostics[0].message.find("24"), std::string::npos)
+        << format_diagnostics(built.diagnostics);
 }
 
 TEST(AnimationPerformance, PerformancesWriteAsTracksAndReadBack) {
@@ -196,7 +200,7 @@ TEST(AnimationPerformance, PerformancesWriteAsTracksAndReadBack) {
     ExpressionInstance c = a;  // after a: same track, after a Neutral gap
     c.envelope = a.envelope.shifted(Seconds{2.0});
     draft.instances = {a, b, c};
-    const Performance p = Performance::build(draft);
+    const Performance p = test::built(draft);
     const AnimationFile file = animation_from_performance(p, test_lexicon());
     ASSERT_EQ(file.tracks.size(), 2u);
     ASSERT_EQ(file.tracks[0].items.size(), 4u);
@@ -210,7 +214,7 @@ TEST(AnimationPerformance, PerformancesWriteAsTracksAndReadBack) {
     const AnimationDraft back = draft_from_animation(again, test_lexicon());
     ASSERT_TRUE(back.diagnostics.empty()) << format_diagnostics(back.diagnostics);
     ASSERT_EQ(back.draft.instances.size(), 3u);
-    const Performance q = Performance::build(back.draft);
+    const Performance q = test::built(back.draft);
     for (std::size_t i = 0; i < 3; ++i) {
         EXPECT_NEAR(q.instances()[i].envelope.start.count(),
                     p.instances()[i].envelope.start.count(), 1e-6);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "schedule/performance.h"
+#include "support/built_performance.h"
 
 namespace mien {
 namespace {
@@ -102,7 +103,7 @@ TEST(IdleLife, AddedToADraftWithinItsEnd) {
     ASSERT_TRUE(draft.end.has_value());
     EXPECT_EQ(*draft.end, Seconds{20} + kNeutralTail);
     EXPECT_GT(draft.instances.size(), 3u);
-    const Performance p = Performance::build(std::move(draft));
+    const Performance p = test::built(std::move(draft));
     EXPECT_EQ(p.duration(), Seconds{20} + kNeutralTail);
 }
 

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "schedule/random_sequence.h"
+#include "support/built_performance.h"
 
 namespace mien {
 namespace {
@@ -38,7 +41,7 @@ Performance two_overlapping() {
     PerformanceDraft draft;
     draft.instances.push_back(instance(0.5, 1.0, 3.0, 3.5, {{12, 1.0f, 1.0f}}));
     draft.instances.push_back(instance(1.5, 2.0, 4.0, 4.5, {{12, 0.4f, 0.4f}, {15, 0.6f, 0.6f}}));
-    return Performance::build(std::move(draft));
+    return test::built(std::move(draft));
 }
 
 TEST(Performance, BlendAveragesFullyOverlappingInstances) {
@@ -91,7 +94,7 @@ TEST(Performance, AnInstanceCanOverrideItsTracksRule) {
     ExpressionInstance b = instance(1.5, 2.0, 4.0, 4.5, {{15, 0.6f, 0.6f}});
     b.rule = OverlapRule::max;
     draft.instances.push_back(b);
-    const Performance p = Performance::build(std::move(draft));
+    const Performance p = test::built(std::move(draft));
     const AuFrame f = expression_at(p, 2.5, all(OverlapRule::blend));
     EXPECT_NEAR(f.get(12, Side::left), 1.0, 1e-6);  // not diluted: B folds in by max
     EXPECT_NEAR(f.get(15, Side::left), 0.6, 1e-6);
@@ -102,7 +105,7 @@ TEST(Performance, RegionsCoOccurWithoutDiluting) {
     draft.instances.push_back(instance(0.5, 1.0, 3.0, 3.5, {{12, 1.0f, 1.0f}}));
     draft.instances.push_back(
         instance(0.5, 1.0, 3.0, 3.5, {{1, 0.5f, 0.5f}, {2, 0.5f, 0.5f}}, FaceRegion::upper_face));
-    const Performance p = Performance::build(std::move(draft));
+    const Performance p = test::built(std::move(draft));
     const AuFrame f = expression_at(p, 2.0, all(OverlapRule::blend));
     EXPECT_NEAR(f.get(12, Side::left), 1.0, 1e-6);
     EXPECT_NEAR(f.get(1, Side::left), 0.5, 1e-6);
@@ -161,7 +164,7 @@ TEST(Performance, BucketedSamplingMatchesTheNaiveFold) {
     }
     PerformanceDraft draft;
     draft.instances = instances;
-    const Performance p = Performance::build(std::move(draft));
+    const Performance p = test::built(std::move(draft));
     const std::vector<ExpressionInstance> sorted(p.instances().begin(), p.instances().end());
     for (OverlapRule rule : {OverlapRule::blend, OverlapRule::replace, OverlapRule::max}) {
         for (int k = 0; k <= 3400; ++k) {
@@ -182,7 +185,7 @@ TEST(Performance, NeutralAtTheEndAndOutside) {
     draft.timeline.end = Seconds{3};
     draft.instances.push_back(instance(0.5, 1.0, 3.0, 3.5, {{12, 1.0f, 1.0f}}));
     add_idle_life(draft, {});
-    const Performance p = Performance::build(std::move(draft));
+    const Performance p = test::built(std::move(draft));
     EXPECT_EQ(p.duration(), Seconds{3.5} + kNeutralTail);
     ChannelFrames frames;
     for (Seconds t : {p.duration(), p.duration() + Seconds{1}, Seconds{-1}}) {
@@ -192,13 +195,40 @@ TEST(Performance, NeutralAtTheEndAndOutside) {
     }
 }
 
-TEST(Performance, BuildRepairsDisorderedEnvelopesAndDropsUnknownAus) {
-    PerformanceDraft draft;
-    draft.instances.push_back(instance(2.0, 1.0, 0.5, 3.0, {{12, 2.0f, -1.0f}, {40, 1.0f, 1.0f}}));
-    const Performance p = Performance::build(std::move(draft));
-    EXPECT_TRUE(p.instances()[0].envelope.is_ordered());
-    ASSERT_EQ(p.instances()[0].aus.size(), 1u);
-    EXPECT_EQ(p.instances()[0].aus[0], (InstanceAu{12, 1.0f, 0.0f}));
+TEST(Performance, BuildRefusesWhatItUsedToMend) {
+    // Each a draft no pass of mien makes: build says where, and builds nothing.
+    const SourceFilePtr file = make_source("made.mien", "Hello {smile} there.");
+    auto refused = [&](ExpressionInstance instance) {
+        instance.name = "smile";
+        instance.file = file;
+        instance.source = Span{6, 13};
+        PerformanceDraft draft;
+        draft.instances.push_back(std::move(instance));
+        const PerformanceBuild build = Performance::build(std::move(draft));
+        EXPECT_FALSE(build.ok());
+        EXPECT_EQ(count_severity(build.diagnostics, Severity::error), 1)
+            << format_diagnostics(build.diagnostics);
+        return build.diagnostics.empty() ? std::string()
+                                         : format_diagnostic(build.diagnostics[0], {false, false});
+    };
+    EXPECT_NE(refused(instance(2.0, 1.0, 0.5, 3.0, {{12, 1.0f, 1.0f}}))
+                  .find("made.mien:1:7: error: the instance of 'smile''s envelope is out of order"),
+              std::string::npos);
+    EXPECT_NE(refused(instance(0.0, 0.5, 1.0, 1.5, {{40, 1.0f, 1.0f}}))
+                  .find("moves AU40, which mien does not know"),
+              std::string::npos);
+    EXPECT_NE(refused(instance(0.0, 0.5, 1.0, 1.5, {{12, 2.0f, -1.0f}}))
+                  .find("gives AU12 an intensity outside 0..1"),
+              std::string::npos);
+    EXPECT_NE(refused(instance(0.0, 0.5, std::nan(""), 1.5, {{12, 1.0f, 1.0f}}))
+                  .find("has a time that is not finite"),
+              std::string::npos);
+    // The draft that was mended before is built as given once it is valid.
+    PerformanceDraft valid;
+    valid.instances.push_back(instance(0.5, 1.0, 2.0, 3.0, {{12, 1.0f, 0.0f}}));
+    const PerformanceBuild build = Performance::build(std::move(valid));
+    ASSERT_TRUE(build.ok());
+    EXPECT_EQ(build.performance->instances()[0].aus[0], (InstanceAu{12, 1.0f, 0.0f}));
 }
 
 TEST(Performance, KeyCurvesJoinTheExpressionChannelAndRelease) {
@@ -209,7 +239,7 @@ TEST(Performance, KeyCurvesJoinTheExpressionChannelAndRelease) {
     curve.release_start = Seconds{1.0};
     curve.release_end = Seconds{1.4};
     draft.curves.push_back(curve);
-    const Performance p = Performance::build(std::move(draft));
+    const Performance p = test::built(std::move(draft));
     EXPECT_NEAR(expression_at(p, 0.5, {}).get(7, Side::left), 0.4, 1e-6);
     EXPECT_NEAR(expression_at(p, 1.0, {}).get(7, Side::left), 0.8, 1e-6);
     EXPECT_NEAR(expression_at(p, 1.2, {}).get(7, Side::left), 0.4, 1e-6);

@@ -43,7 +43,9 @@ Scheduled schedule_file(const fs::path& path) {
     const CheckedScript checked = check_script(parse.script, dictionary(), check);
     const std::vector<Diagnostic> diagnostics = script_diagnostics(parse, checked);
     EXPECT_FALSE(has_errors(diagnostics)) << format_diagnostics(diagnostics);
-    Performance performance = perform_script(checked);
+    PerformanceBuild built = perform_script(checked);
+    EXPECT_TRUE(built.ok()) << format_diagnostics(built.diagnostics);
+    Performance performance = built.ok() ? std::move(*built.performance) : Performance{};
     SummaryOptions options;
     options.words = true;
     options.idle_instances = true;
