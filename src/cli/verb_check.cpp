@@ -60,8 +60,7 @@ class CheckRun {
         } else {
             // A script that could not be read (or whose dictionary could not) is an error
             // of the run: "0 errors" after "cannot read" would say the script is fine.
-            context_.out << "checked "
-                         << plural(static_cast<int>(args_.positional.size()), "script") << ": "
+            context_.out << "checked " << kinds_checked() << ": "
                          << plural(errors_ + unreadable_files_, "error") << ", "
                          << plural(warnings_, "warning");
             if (unreadable_files_ > 0)
@@ -104,6 +103,24 @@ class CheckRun {
         return result;
     }
 
+    // "1 script", "6 BML files", "2 scripts and 1 AU table": what was given, by kind (a file
+    // that could not be read by its extension), so that a table is not called a script.
+    std::string kinds_checked() const {
+        std::vector<std::string> parts;
+        if (scripts_ > 0 || (bml_files_ == 0 && tables_ == 0))
+            parts.push_back(plural(scripts_, "script"));
+        if (bml_files_ > 0)
+            parts.push_back(plural(bml_files_, "BML file"));
+        if (tables_ > 0)
+            parts.push_back(plural(tables_, "AU table"));
+        std::string text = parts[0];
+        for (std::size_t i = 1; i < parts.size(); ++i)
+            text += (i + 1 == parts.size() ? " and " : ", ") + parts[i];
+        return text;
+    }
+
+    void count_kind(bool bml, bool table) { ++(bml ? bml_files_ : table ? tables_ : scripts_); }
+
     void check_file(const std::string& path) {
         std::string reason;
         SourceFilePtr file =
@@ -113,15 +130,18 @@ class CheckRun {
                                                            : input_limits::kScript,
                              reason);
         if (!file) {
+            count_kind(has_bml_extension(path), has_capture_extension(path));
             unreadable("cannot read '" + path + "': " + reason);
             return;
         }
         // A table of numbers is never read as a script's words.
         if (!is_bml_file(path, file->text()) && is_capture_table(path, file->text())) {
+            count_kind(false, true);
             report(check_capture(file, request_));
             return;
         }
         const bool bml = is_bml_file(path, file->text());  // BML is never read as a script
+        count_kind(bml, false);
         ScriptParse parse = bml ? ScriptParse{} : parse_script(file);
         std::string directory;
         if (const auto option = args_.value("--lexicon")) {
@@ -204,6 +224,7 @@ class CheckRun {
     int errors_ = 0;
     int warnings_ = 0;
     int unreadable_files_ = 0;
+    int scripts_ = 0, bml_files_ = 0, tables_ = 0;
     std::vector<std::string> allowed_paths_;  // --allow-path
     PerformRequest request_;                  // --face-id, --min-confidence, --capture-fps
     PerformCache inputs_;                     // the viseme table, for recordings' phones

@@ -71,6 +71,20 @@ TEST_F(CheckVerb, SeveralFilesAndAnUnreadableOne) {
     EXPECT_EQ(r.out, "checked 2 scripts: 1 error, 0 warnings (1 could not be read)\n");
 }
 
+// The summary names what it checked: a table of AUs or a BML file is not called a script.
+TEST_F(CheckVerb, TheSummaryNamesEachKindOfFile) {
+    const std::string table =
+        write("take.csv", "frame, timestamp, AU12_r\n1, 0.0, 1.0\n2, 0.033, 2.0\n");
+    const std::string bml =
+        write("turn.xml", "<bml id=\"b\"><speech id=\"s\"><text>Hello.</text></speech></bml>\n");
+    const VerbRun one = run({"check", "--lexicon", lexicon(), table});
+    EXPECT_EQ(one.out, "checked 1 AU table: 0 errors, 0 warnings\n") << one.err;
+    const VerbRun all = run({"check", "--lexicon", lexicon(), write("a.mien", "ok\n"), bml, table,
+                             write("b.mien", "ok\n")});
+    EXPECT_EQ(all.out, "checked 2 scripts, 1 BML file and 1 AU table: 0 errors, 0 warnings\n")
+        << all.err;
+}
+
 // Only regular files are read: a folder, a FIFO with no writer (which would block a plain
 // open) and a device that never ends are refused with the reason, counted as errors.
 TEST_F(CheckVerb, AFolderAsTheScriptIsRefused) {
