@@ -104,6 +104,38 @@ constexpr Option kOptions[] = {
     {"speak", "--output", "-o", "FILE", "the WAVE file to write (default speech.wav)"},
     {"speak", "--voices", "", "", "list the installed voices and exit"},
 
+    // rig fit, rig check
+    {"rig fit", "--shapes", "", "DIR",
+     "target: a head's own sculpted shapes (DIR/*.delta or *.target, vertex_index dx dy dz), "
+     "through --mapping"},
+    {"rig fit", "--mapping", "", "FILE",
+     "with --shapes: the AU-shape mapping (assets/mappings/arkit.txt, makehuman.txt)"},
+    {"rig fit", "--shapes-face", "", "FILE",
+     "with --shapes: the head the shapes belong to (default: --face); another head's fields "
+     "are carried to the fitted one through the landmark-normalised face frame"},
+    {"rig fit", "--markers", "", "FILE",
+     "target: marker positions at rest and with one AU (docs/rigging.md)"},
+    {"rig fit", "--target-rig", "", "FILE", "target: another rig's field on the same head"},
+    {"rig fit", "--face", "", "FILE",
+     "the head whose rig is fitted (default: mien's default head)"},
+    {"rig fit", "--landmarks", "", "FILE", "its landmarks (docs/face.md)"},
+    {"rig fit", "--save-landmarks", "", "FILE", "write the landmarks used, in the sidecar format"},
+    {"rig fit", "--rig", "", "FILE", "the rig to start from (default: mien's default rig)"},
+    {"rig fit", "--aus", "", "LIST", "only these AUs (12,6,4); default: every AU the target has"},
+    {"rig fit", "--output", "-o", "FILE",
+     "the fitted rig: the start's text with the fitted AUs' numbers"},
+    {"rig fit", "--report", "", "FILE",
+     "a Markdown table per AU (residual, cosine, magnitude, iterations)"},
+    {"rig fit", "--pictures", "", "DIR",
+     "a picture per AU, target beside fit (default: the report's folder/fit-images with "
+     "--report; 'none' for no pictures)"},
+    {"rig fit", "--no-gradient", "", "", "fit psi's angles only, keeping their gradient"},
+    {"rig fit", "--robust", "", "K",
+     "the Cauchy loss's scale in multiples of the target's rms motion (default 1; 0: plain "
+     "least squares)"},
+    {"rig check", "--json", "", "",
+     "print the diagnostics as one JSON array on stdout, for an editor"},
+
     // play
     {"play", "--size", "", "WxH", "window size (default 1280x720)"},
     {"play", "--screenshot", "", "FILE", "render the window at --at, save it as PNG and exit"},

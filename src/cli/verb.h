@@ -47,6 +47,8 @@ struct Verb {
     // Its options in the option table (cli/option_table.h), for the manual's lists; nullptr for a
     // verb with sub-commands that writes its own usage.
     const VerbOptions* options = nullptr;
+    // A verb with sub-commands ("rig fit", "rig check"): each one's options, for the lists.
+    std::span<const VerbOptions* const> sub_commands = {};
 };
 
 std::span<const Verb> verbs();

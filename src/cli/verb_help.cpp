@@ -14,6 +14,7 @@ int run_help(VerbContext& context) {
         for (const Verb& verb : verbs()) {
             if (verb.options)
                 listed.push_back(verb.options);
+            listed.insert(listed.end(), verb.sub_commands.begin(), verb.sub_commands.end());
         }
         context.out << options_markdown(listed);
         return kExitOk;

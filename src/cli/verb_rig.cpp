@@ -8,6 +8,7 @@
 
 #include "cli/arguments.h"
 #include "cli/face_choice.h"
+#include "cli/option_table.h"
 #include "cli/output_option.h"
 #include "cli/verb_list.h"
 #include "face/data_file.h"
@@ -38,48 +39,39 @@
 namespace mien::cli {
 namespace {
 
-constexpr std::string_view kUsage =
-    "usage: mien rig fit TARGET [--face FILE] [--rig START.txt] [--aus LIST] [-o RIG.txt]\n"
-    "                    [--report FIT.md] [--pictures DIR] [--no-gradient]\n"
-    "       mien rig check RIG.txt [--json]\n\n"
-    "check reads a rig file and reports every bad line with file:line:col and a hint, then what\n"
-    "parses but is probably not meant (a term that moves nothing, a centre outside the face, a\n"
-    "one-sided term on the other side, two motions of one kind for an AU) and the AUs it leaves\n"
-    "unmoved. Exit 0 without errors, 1 with errors, 3 when the file cannot be read.\n\n"
-    "Fits the AU rig's parameters per AU (psi: angles and their gradient; phi: centre, radii,\n"
-    "scale; the jaw's, lids' and eyes' amounts) to a measured displacement field, by least\n"
-    "squares (Ceres), and writes the fitted rig (docs/rigging.md).\n\n"
-    "TARGET is one of:\n"
-    "  --shapes DIR --mapping FILE   a head's own sculpted shapes (DIR/*.delta or *.target,\n"
-    "                      vertex_index dx dy dz) through an AU-shape mapping (assets/mappings/);\n"
-    "                      --shapes-face FILE is the head they belong to (default: --face); when\n"
-    "                      it is another head, its fields are carried to the fitted one through\n"
-    "                      the landmark-normalised face frame\n"
-    "  --markers FILE      marker positions at rest and with one AU (docs/rigging.md)\n"
-    "  --target-rig FILE   another rig's field on the same head\n\n"
-    "  --face FILE         the head whose rig is fitted (default: mien's default head)\n"
-    "  --landmarks FILE    its landmarks (docs/face.md)\n"
-    "  --rig FILE          the rig to start from (default: mien's default rig)\n"
-    "  --aus LIST          only these AUs (12,6,4); default: every AU the target has\n"
-    "  -o, --output FILE   the fitted rig: the start's text with the fitted AUs' numbers\n"
-    "  --report FILE       a Markdown table per AU (residual, cosine, magnitude, iterations)\n"
-    "  --pictures DIR      a picture per AU, target beside fit (default: FILE's folder/fit-images\n"
-    "                      with --report; 'none' for no pictures)\n"
-    "  --no-gradient       fit psi's angles only, keeping their gradient\n"
-    "  --robust K          the Cauchy loss's scale in multiples of the target's rms motion\n"
-    "                      (default 1; 0: plain least squares)\n"
-    "  --no-clobber        refuse to replace an existing --output or --report file\n";
+const VerbCommandLine& fit_command_line() {
+    static const VerbCommandLine command{VerbOptions{
+        "rig fit",
+        "TARGET",
+        option_names({"--shapes", "--mapping", "--shapes-face", "--markers", "--target-rig",
+                      "--face", "--landmarks", "--save-landmarks", "--rig", "--aus", "--output",
+                      "--report", "--pictures", "--no-gradient", "--robust", "--no-clobber"},
+                     {}),
+        "Fits the AU rig's parameters per AU (psi: angles and their gradient; phi: centre, radii,\n"
+        "scale; the jaw's, lids' and eyes' amounts) to a measured displacement field, by least\n"
+        "squares (Ceres), and writes the fitted rig (docs/rigging.md). TARGET is one of\n"
+        "--shapes DIR --mapping FILE, --markers FILE or --target-rig FILE.",
+    }};
+    return command;
+}
 
-const std::vector<OptionSpec>& options() {
-    static const std::vector<OptionSpec> specs = {
-        {"--face", true},         {"--landmarks", true},      {"--rig", true},
-        {"--shapes", true},       {"--shapes-face", true},    {"--mapping", true},
-        {"--markers", true},      {"--target-rig", true},     {"--aus", true},
-        {"--output", true, "-o"}, {"--report", true},         {"--pictures", true},
-        {"--no-gradient", false}, {"--save-landmarks", true}, {"--robust", true},
-        kNoClobberOption,
-    };
-    return specs;
+const VerbCommandLine& check_command_line() {
+    static const VerbCommandLine command{VerbOptions{
+        "rig check",
+        "RIG.txt",
+        option_names({"--json"}, {}),
+        "Reads a rig file and reports every bad line with file:line:col and a hint, then what\n"
+        "parses but is probably not meant (a term that moves nothing, a centre outside the face,\n"
+        "a one-sided term on the other side, two motions of one kind for an AU, which add) and\n"
+        "the AUs it leaves unmoved. Exit 0 without errors, 1 with errors, 3 when the file cannot\n"
+        "be read.",
+    }};
+    return command;
+}
+
+const std::string& usage() {
+    static const std::string text = fit_command_line().help + "\n" + check_command_line().help;
+    return text;
 }
 
 bool parse_au_list(const std::string& text, std::vector<int>& aus) {
@@ -407,7 +399,7 @@ int run_fit(VerbContext& context, const Arguments& args) {
 // prints them.
 int run_check(VerbContext& context, const Arguments& args) {
     if (args.positional.size() != 1) {
-        context.report() << "give one rig file\n" << kUsage;
+        context.report() << "give one rig file\n" << check_command_line().help;
         return kExitUsage;
     }
     const std::string& path = args.positional[0];
@@ -447,15 +439,15 @@ int run_check(VerbContext& context, const Arguments& args) {
 
 int run_rig(VerbContext& context) {
     if (context.args.empty() || (context.args[0] != "fit" && context.args[0] != "check")) {
-        context.report() << "the subcommands are 'fit' and 'check'\n" << kUsage;
+        context.report() << "the subcommands are 'fit' and 'check'\n" << usage();
         return kExitUsage;
     }
     const bool check = context.args[0] == "check";
     context.verb = check ? "rig check" : "rig fit";
     std::string error;
     const std::vector<std::string> rest(context.args.begin() + 1, context.args.end());
-    static const std::vector<OptionSpec> check_options = {{"--json", false}};
-    const auto args = parse_arguments(rest, check ? check_options : options(), error);
+    const auto args =
+        parse_arguments(rest, check ? check_command_line().specs : fit_command_line().specs, error);
     if (!args) {
         context.report() << error << '\n';
         return kExitUsage;
@@ -466,10 +458,15 @@ int run_rig(VerbContext& context) {
 }  // namespace
 
 const Verb& rig_verb() {
+    static const VerbOptions* const sub_commands[] = {&fit_command_line().options,
+                                                      &check_command_line().options};
     static const Verb verb{"rig",
                            "fit the AU rig to measured displacements (sculpted shapes, "
                            "markers, another rig); check a rig file",
-                           kUsage, run_rig};
+                           usage(),
+                           run_rig,
+                           nullptr,
+                           sub_commands};
     return verb;
 }
 

@@ -37,10 +37,18 @@ TEST(OptionTable, EachOptionIsWrittenOnceAndUsed) {
         EXPECT_FALSE(option.help.empty()) << option.name;
         bool used = false;
         for (const Verb& verb : verbs()) {
-            if (!verb.options || (!option.verb.empty() && option.verb != verb.name))
-                continue;
-            for (std::string_view name : verb.options->options)
-                used = used || (name == option.name && find_option(verb.name, name) == &option);
+            // A verb's own options, or each of its sub-commands' ("rig fit").
+            std::vector<const VerbOptions*> forms(verb.sub_commands.begin(),
+                                                  verb.sub_commands.end());
+            if (verb.options)
+                forms.push_back(verb.options);
+            for (const VerbOptions* form : forms) {
+                if (!option.verb.empty() && option.verb != form->verb)
+                    continue;
+                for (std::string_view name : form->options)
+                    used =
+                        used || (name == option.name && find_option(form->verb, name) == &option);
+            }
         }
         EXPECT_TRUE(used) << option.verb << " " << option.name << " is taken by no verb";
     }
