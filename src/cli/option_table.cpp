@@ -8,6 +8,10 @@ namespace {
 
 using G = OptionGroup;
 
+constexpr std::string_view kLexiconFolder =
+    "the dictionary's folder (default: $MIEN_LEXICON, else the lexicon/ folder that comes with "
+    "mien)";
+
 // The table. Shared rows first, by group; then each verb's own, by verb.
 constexpr Option kOptions[] = {
     // How a script becomes a performance: every verb that makes one takes all of these.
@@ -103,6 +107,28 @@ constexpr Option kOptions[] = {
     // speak
     {"speak", "--output", "-o", "FILE", "the WAVE file to write (default speech.wav)"},
     {"speak", "--voices", "", "", "list the installed voices and exit"},
+
+    // lexicon list, show, search, check, render
+    {"lexicon list", "--lexicon", "", "DIR", kLexiconFolder},
+    {"lexicon list", "--markdown", "", "",
+     "print the dictionary's picture gallery instead (docs/lexicon.md is made with it)"},
+    {"lexicon list", "--width", "", "N",
+     "cut the table to N columns (default: the terminal's width; 0: no limit)"},
+    {"lexicon show", "--lexicon", "", "DIR", kLexiconFolder},
+    {"lexicon search", "--lexicon", "", "DIR", kLexiconFolder},
+    {"lexicon search", "--width", "", "N",
+     "cut the table to N columns (default: the terminal's width; 0: no limit)"},
+    {"lexicon check", "--lexicon", "", "DIR", kLexiconFolder},
+    {"lexicon check", "--json", "", "", "print the diagnostics as JSON instead"},
+    {"lexicon render", "--lexicon", "", "DIR", kLexiconFolder},
+    {"lexicon render", "--out", "", "DIR",
+     "write every picture to DIR instead of each entry's PICTURE path (needed with --face, so "
+     "that the dictionary's own pictures stay mien's head's)"},
+    {"lexicon render", "--size", "", "WxH", "the size of each picture (default 200x200)"},
+    {"lexicon render", "--view", "", "VIEW",
+     "render only that view, as NAME.png (front, 3q-left, 3q-right, profile-left, "
+     "profile-right); default: the front as NAME.png and the subject's left three-quarter as "
+     "NAME-3q.png"},
 
     // rig fit, rig check
     {"rig fit", "--shapes", "", "DIR",

@@ -12,6 +12,7 @@
 
 #include "cli/arguments.h"
 #include "cli/head_stills.h"
+#include "cli/option_table.h"
 #include "cli/output_option.h"
 #include "cli/verb_list.h"
 #include "cli/view_option.h"
@@ -32,46 +33,78 @@
 namespace mien::cli {
 namespace {
 
-constexpr std::string_view kUsage =
-    "usage: mien lexicon list [--markdown] [--width N]\n"
-    "       mien lexicon show NAME\n"
-    "       mien lexicon search TEXT\n"
-    "       mien lexicon check [DIR] [--json]\n"
-    "       mien lexicon render [NAME...] [--out DIR] [--size WxH] [--view VIEW]\n"
-    "\n"
-    "Browses and checks the expression dictionary: one .exp file per entry, in the folder given\n"
-    "by --lexicon DIR (all sub-commands), else $MIEN_LEXICON, else the lexicon/ folder that\n"
-    "comes with mien.\n"
-    "\n"
-    "  list     a table of every entry: name, symbols, region, FACS code and meaning (cut to the\n"
-    "           terminal's width, or to --width N; 0 means no limit). --markdown prints the\n"
-    "           dictionary's picture gallery instead (docs/lexicon.md is made with it).\n"
-    "  show     everything about one entry, found by name, alias or symbol, with the path of\n"
-    "           its picture.\n"
-    "  search   entries whose name, alias, symbol, meaning or tags contain TEXT; an action-unit\n"
-    "           number (12, AU12) lists the entries that use it.\n"
-    "  check    validates every entry of DIR (default: the dictionary) and the whole (unique\n"
-    "           names, aliases and symbols); prints the diagnostics and a summary. --json prints\n"
-    "           the diagnostics as JSON instead. Exit status 1 when there are errors.\n"
-    "  render   renders the pictures of every entry (or of the NAMEs given): the entry's apex on\n"
-    "           mien's default head, without a display. Each picture goes to the entry's\n"
-    "           PICTURE path, by default docs/images/lexicon/NAME.png beside the dictionary\n"
-    "           folder, and a three-quarter one (the subject's left) beside it as NAME-3q.png;\n"
-    "           --out DIR writes them all to DIR instead. --size WxH (default 200x200); --view\n"
-    "           VIEW (front, 3q-left, 3q-right, profile-left, profile-right) renders only that\n"
-    "           view, as NAME.png. Progress goes to stderr. --face FILE (with\n"
-    "           --landmarks, --save-landmarks as for 'mien pose') renders another head; it\n"
-    "           needs --out DIR, so that the dictionary's own pictures stay mien's head's.\n"
-    "           --no-clobber refuses to replace an existing picture.\n";
+const VerbCommandLine& sub_command_line(std::string_view name) {
+    static const VerbCommandLine list{VerbOptions{
+        "lexicon list", "", option_names({"--lexicon", "--markdown", "--width"}, {}),
+        "A table of every entry of the dictionary (one .exp file per entry): name, symbols,\n"
+        "region, FACS code and meaning."}};
+    static const VerbCommandLine show{VerbOptions{
+        "lexicon show", "NAME", option_names({"--lexicon"}, {}),
+        "Everything about one entry, found by name, alias or symbol, with the path of its\n"
+        "picture."}};
+    static const VerbCommandLine search{VerbOptions{
+        "lexicon search", "TEXT", option_names({"--lexicon", "--width"}, {}),
+        "Entries whose name, alias, symbol, meaning or tags contain TEXT; an action-unit number\n"
+        "(12, AU12) lists the entries that use it."}};
+    static const VerbCommandLine check{VerbOptions{
+        "lexicon check", "[DIR]", option_names({"--lexicon", "--json"}, {}),
+        "Validates every entry of DIR (default: the dictionary) and the whole (unique names,\n"
+        "aliases and symbols); prints the diagnostics and a summary. Exit status 1 when there\n"
+        "are errors."}};
+    static const VerbCommandLine render{VerbOptions{
+        "lexicon render", "[NAME...]",
+        option_names({"--lexicon", "--out", "--size", "--view", "--face", "--landmarks",
+                      "--save-landmarks", "--no-clobber"},
+                     {}),
+        "Renders the pictures of every entry (or of the NAMEs given): the entry's apex on mien's\n"
+        "default head (or --face's), without a display. Each picture goes to the entry's PICTURE\n"
+        "path, by default docs/images/lexicon/NAME.png beside the dictionary folder, with a\n"
+        "three-quarter one beside it as NAME-3q.png. Progress goes to stderr."}};
+    if (name == "list")
+        return list;
+    if (name == "show")
+        return show;
+    if (name == "search")
+        return search;
+    if (name == "check")
+        return check;
+    return render;
+}
 
-constexpr OptionSpec kOptions[] = {
-    {"--lexicon", true},   {"--markdown"},
-    {"--width", true},     {"--json"},
-    {"--out", true},       {"--size", true},
-    {"--view", true},      {"--face", true},
-    {"--landmarks", true}, {"--save-landmarks", true},
-    kNoClobberOption,
-};
+const std::vector<std::string>& sub_command_names() {
+    static const std::vector<std::string> names{"list", "show", "search", "check", "render"};
+    return names;
+}
+
+const std::string& usage() {
+    static const std::string text = [] {
+        std::string all =
+            "Browses and checks the expression dictionary: one .exp file per entry, in the folder\n"
+            "given by --lexicon DIR, else $MIEN_LEXICON, else the lexicon/ folder that comes with\n"
+            "mien.\n\n";
+        for (const std::string& name : sub_command_names())
+            all += sub_command_line(name).help + "\n";
+        return all;
+    }();
+    return text;
+}
+
+// Every sub-command's options, so that the sub-command can be found wherever it is written
+// (`mien lexicon --lexicon DIR list`); the sub-command's own specs are checked after.
+const std::vector<OptionSpec>& any_sub_command_specs() {
+    static const std::vector<OptionSpec> specs = [] {
+        std::vector<OptionSpec> all;
+        for (const std::string& name : sub_command_names()) {
+            for (const OptionSpec& spec : sub_command_line(name).specs) {
+                if (std::none_of(all.begin(), all.end(),
+                                 [&](const OptionSpec& s) { return s.name == spec.name; }))
+                    all.push_back(spec);
+            }
+        }
+        return all;
+    }();
+    return specs;
+}
 
 // Columns a terminal gives `text`: one per code point, two for the emoji blocks, which
 // terminals draw double wide.
@@ -415,7 +448,7 @@ std::string positional_text(const Arguments& args) {
 
 int run_check(const Arguments& args, const std::string& directory, VerbContext& context) {
     if (args.positional.size() > 2) {
-        context.report() << "one folder at most\n" << kUsage;
+        context.report() << "one folder at most\n" << sub_command_line("check").help;
         return kExitUsage;
     }
     const std::string folder = args.positional.size() == 2 ? args.positional[1] : directory;
@@ -574,26 +607,32 @@ int run_render(const Arguments& args, const std::string& directory, VerbContext&
 
 int run_lexicon(VerbContext& context) {
     std::string error;
-    const auto args = parse_arguments(context.args, kOptions, error);
+    auto args = parse_arguments(context.args, any_sub_command_specs(), error);
     if (!args) {
         context.report() << error << '\n';
         return kExitUsage;
     }
-    static const std::vector<std::string> kCommands{"list", "show", "search", "check", "render"};
+    const std::vector<std::string>& commands = sub_command_names();
     if (args->positional.empty()) {
-        context.err << kUsage;
+        context.err << usage();
         return kExitUsage;
     }
-    const std::string& command = args->positional[0];
-    if (std::find(kCommands.begin(), kCommands.end(), command) == kCommands.end()) {
+    const std::string command = args->positional[0];
+    if (std::find(commands.begin(), commands.end(), command) == commands.end()) {
         context.report() << "unknown sub-command '" << command << "'";
-        const std::string suggestion = did_you_mean(closest_names(command, kCommands));
+        const std::string suggestion = did_you_mean(closest_names(command, commands));
         if (!suggestion.empty())
             context.err << "; " << suggestion;
-        context.err << "\n" << kUsage;
+        context.err << "\n" << usage();
         return kExitUsage;
     }
     context.verb = "lexicon " + command;  // the sub-command's messages say which it is
+    // Again with the sub-command's own options: another one's is refused by name.
+    args = parse_arguments(context.args, sub_command_line(command).specs, error);
+    if (!args) {
+        context.report() << error << '\n' << sub_command_line(command).help;
+        return kExitUsage;
+    }
     const std::string directory = args->value("--lexicon").value_or(default_lexicon_directory());
     if (command == "check")
         return run_check(*args, directory, context);
@@ -606,7 +645,8 @@ int run_lexicon(VerbContext& context) {
         return kExitUsage;
     }
     if (command != "list" && query.empty()) {
-        context.report() << "missing " << (command == "show" ? "NAME" : "TEXT") << '\n' << kUsage;
+        context.report() << "missing " << (command == "show" ? "NAME" : "TEXT") << '\n'
+                         << sub_command_line(command).help;
         return kExitUsage;
     }
     const auto width = table_width(*args, context.err);
@@ -654,8 +694,13 @@ int run_lexicon(VerbContext& context) {
 }  // namespace
 
 const Verb& lexicon_verb() {
-    static const Verb verb{"lexicon", "browse and check the expression dictionary", kUsage,
-                           run_lexicon};
+    static const VerbOptions* const sub_commands[] = {
+        &sub_command_line("list").options, &sub_command_line("show").options,
+        &sub_command_line("search").options, &sub_command_line("check").options,
+        &sub_command_line("render").options};
+    static const Verb verb{"lexicon", "browse and check the expression dictionary",
+                           usage(),   run_lexicon,
+                           nullptr,   sub_commands};
     return verb;
 }
 
