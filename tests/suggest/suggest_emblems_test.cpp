@@ -1,0 +1,181 @@
+#include "suggest/suggest_emblems.h"
+
+#include <gtest/gtest.h>
+
+#include "suggest/apply_suggestions.h"
+#include "suggest_fixture.h"
+
+namespace mien {
+namespace {
+
+using test::check_text;
+using test::shipped_rules;
+using test::summary;
+using Strings = std::vector<std::string>;
+
+// The shipped rules with only `kinds` on, so that each test sees one rule at work.
+SuggestionRules only(std::initializer_list<SuggestionRuleKind> kinds) {
+    SuggestionRules rules = shipped_rules();
+    std::erase_if(rules.rules, [&](const SuggestionRule& r) {
+        return std::find(kinds.begin(), kinds.end(), r.kind) == kinds.end();
+    });
+    return rules;
+}
+
+Strings run(std::string_view text, std::initializer_list<SuggestionRuleKind> kinds) {
+    const test::CheckedText c = check_text(text);
+    EXPECT_TRUE(c.checked.ok());
+    return summary(c, test::suggest_text(c, only(kinds)));
+}
+
+using K = SuggestionRuleKind;
+
+TEST(SuggestEmblems, AQuestionRaisesTheBrowsOnItsLastStressedWord) {
+    EXPECT_EQ(run("Did you see the boat? It sank.", {K::question}),
+              Strings{"{question_brows}@boat"});
+    // The last content word, not the last word: "it" is a function word.
+    EXPECT_EQ(run("Why did you do it?", {K::question}), Strings{"{question_brows}@Why"});
+    // Only function words: the last of them.
+    EXPECT_EQ(run("Is it?", {K::question}), Strings{"{question_brows}@it"});
+    // A statement is no question; a paragraph ends a sentence without a full stop.
+    EXPECT_EQ(run("It sank\n\nreally?", {K::question}), Strings{"{question_brows}@really"});
+    EXPECT_TRUE(run("It sank.", {K::question}).empty());
+}
+
+TEST(SuggestEmblems, AnExclamationFlashesTheBrowsAsItBegins) {
+    EXPECT_EQ(run("Well. What a day! Go home.", {K::exclamation}), Strings{"{eyebrow_flash}@What"});
+    EXPECT_TRUE(run("What a day.", {K::exclamation}).empty());
+}
+
+TEST(SuggestEmblems, ANegationShakesTheHead) {
+    EXPECT_EQ(run("I do not know.", {K::negation}), Strings{"{shake}@not"});
+    EXPECT_EQ(run("I don’t know. Never!", {K::negation}),
+              (Strings{"{shake}@don’t", "{shake}@Never"}));
+    EXPECT_TRUE(run("I know.", {K::negation}).empty());
+}
+
+TEST(SuggestEmblems, AnAffirmationNodsUnlessItIsNegated) {
+    EXPECT_EQ(run("Yes, I will.", {K::affirmation}), Strings{"{nod}@Yes"});
+    EXPECT_EQ(run("Of course I will.", {K::affirmation}), Strings{"{nod}@Of"});
+    const test::CheckedText c = check_text("I am not sure.");
+    const SuggestionResult r = test::suggest_text(c, only({K::affirmation}));
+    EXPECT_TRUE(r.suggestions.empty());
+    EXPECT_EQ(r.negated, 1);
+}
+
+TEST(SuggestEmblems, AnEmotiveWordShowsItsEntryByIntensity) {
+    EXPECT_EQ(run("I was glad.", {K::emotive}), Strings{"{small_joy}@glad"});
+    EXPECT_EQ(run("I was happy.", {K::emotive}), Strings{"{happy}@happy"});
+    EXPECT_EQ(run("I was ECSTATIC!", {K::emotive}), Strings{"{strong_joy}@ECSTATIC"});
+    EXPECT_EQ(run("He was furious.", {K::emotive}), Strings{"{strong_anger}@furious"});
+    EXPECT_EQ(run("We were scared.", {K::emotive}), Strings{"{fear}@scared"});
+}
+
+TEST(SuggestEmblems, ANegatedEmotiveWordIsNoExpression) {
+    EXPECT_TRUE(run("I am not happy.", {K::emotive}).empty());
+    EXPECT_TRUE(run("I am not at all happy.", {K::emotive}).empty());  // 3 words before
+    EXPECT_TRUE(run("It isn't funny.", {K::emotive}).empty());
+    // Punctuation ends the window: the "no" belongs to another clause.
+    EXPECT_EQ(run("No, I am happy.", {K::emotive}), Strings{"{happy}@happy"});
+    // Past the window (3 words) the negation no longer counts.
+    EXPECT_EQ(run("Not that I was ever happy.", {K::emotive}), Strings{"{happy}@happy"});
+    // A sentence ends it too.
+    EXPECT_EQ(run("I did not. Happy now.", {K::emotive}), Strings{"{happy}@Happy"});
+}
+
+TEST(SuggestEmblems, ASymbolWrittenAgainstAWordSuggestsItsEntry) {
+    EXPECT_EQ(run("That is great:-) really.", {K::symbol}), Strings{"{smile}@great"});
+    EXPECT_EQ(run("Thanks😊", {K::symbol}).size(), 1u);
+    // A bare symbol is an emblem already; a letter-led symbol is not looked for at a word's end.
+    EXPECT_TRUE(run("That is great :-) really.", {K::symbol}).empty());
+    EXPECT_TRUE(run("AND: go.", {K::symbol}).empty());
+}
+
+TEST(SuggestEmblems, NothingOverAnEmblemOfTheSameRegion) {
+    const test::CheckedText c = check_text("{smile} I was so glad.");
+    const SuggestionResult r = test::suggest_text(c, only({K::emotive}));
+    EXPECT_TRUE(r.suggestions.empty());
+    EXPECT_EQ(r.over_existing, 1);
+    // Another region is free: brows over a smile.
+    EXPECT_EQ(run("{smile} Were you glad?", {K::question}), Strings{"{question_brows}@glad"});
+    // A span covers its words, and only them.
+    EXPECT_EQ(run("{happy} I was {/happy} so very very very very glad.", {K::emotive}),
+              Strings{"{small_joy}@glad"});
+    EXPECT_TRUE(run("{happy} I was so glad. {/happy}", {K::emotive}).empty());
+}
+
+TEST(SuggestEmblems, ARegionHoldsNoMoreThanTheBlendRulesAllow) {
+    // small_joy lasts 2 s, six words at 160 wpm: "happy" would share the lower face with it.
+    const test::CheckedText c = check_text("I was glad and happy.");
+    const SuggestionResult r = test::suggest_text(c, only({K::emotive}));
+    EXPECT_EQ(summary(c, r), Strings{"{small_joy}@glad"});
+    EXPECT_EQ(r.over_stack, 1);
+    // A lower-face track that keeps the larger value of each AU holds two (stack max 2).
+    const BlendRulesLoad max =
+        parse_blend_rules(make_source("max.rules", "track expression lower_face max\n"));
+    ASSERT_TRUE(max.ok());
+    EXPECT_EQ(summary(c, test::suggest_text(c, only({K::emotive}), max.rules)),
+              (Strings{"{small_joy}@glad", "{happy}@happy"}));
+    // Further words on: both.
+    EXPECT_EQ(run("I was glad, and then after a long long while happy.", {K::emotive}),
+              (Strings{"{small_joy}@glad", "{happy}@happy"}));
+}
+
+TEST(SuggestEmblems, AnExclusiveAuRuleKeepsTheEarlierRulesSuggestion) {
+    // Made-up rule: the brow raiser cannot go with the smile's lip corner puller.
+    const BlendRulesLoad exclusive =
+        parse_blend_rules(make_source("x.rules", "exclusive 1 2 vs 12 margin 20%\n"));
+    ASSERT_TRUE(exclusive.ok());
+    const test::CheckedText c = check_text("Were you glad?");
+    // emotive comes before question in the shipped rules: the smile stays.
+    const SuggestionResult r =
+        test::suggest_text(c, only({K::emotive, K::question}), exclusive.rules);
+    EXPECT_EQ(summary(c, r), Strings{"{small_joy}@glad"});
+    EXPECT_EQ(r.over_stack, 1);
+    EXPECT_EQ(summary(c, test::suggest_text(c, only({K::emotive, K::question}))),
+              (Strings{"{small_joy}@glad", "{question_brows}@glad"}));
+}
+
+TEST(SuggestEmblems, ASuggestionSaysWhereAndWhy) {
+    const test::CheckedText c = check_text("So \"were you glad?\"");
+    const SuggestionResult r = test::suggest_text(c, only({K::emotive}));
+    ASSERT_EQ(r.suggestions.size(), 1u);
+    const Suggestion& s = r.suggestions[0];
+    EXPECT_EQ(s.entry->name, "small_joy");
+    EXPECT_EQ(s.word, 3u);
+    EXPECT_EQ(s.offset, 13u);  // before the word, its punctuation included
+    EXPECT_EQ(c.parse.script.text(s.word_span), "glad");
+    EXPECT_NE(s.reason.find("'glad'"), std::string::npos);
+    ASSERT_TRUE(s.rule_file);
+    EXPECT_EQ(s.rule_file->text().substr(s.rule_span.begin, s.rule_span.size()), "glad");
+    const Diagnostic note = suggestion_note(s, c.parse.script.file);
+    EXPECT_EQ(note.severity, Severity::note);
+    EXPECT_EQ(format_diagnostic(note, {false, true}).substr(0, 38),
+              "test.mien:1:14: note: suggest {small_j");
+}
+
+TEST(SuggestEmblems, AppliedSuggestionsMakeAScriptThatChecks) {
+    const std::string text =
+        "# a comment stays\n@voice en 150wpm\nAre you happy? No, I am not! Of course:-) not.\n";
+    const test::CheckedText c = check_text(text);
+    const SuggestionResult r = test::suggest_text(c, shipped_rules());
+    ASSERT_GE(r.suggestions.size(), 4u);
+    const std::string applied = apply_suggestions(text, r.suggestions);
+    const test::CheckedText again = check_text(applied);
+    EXPECT_TRUE(again.parse.diagnostics.empty()) << format_diagnostics(again.parse.diagnostics);
+    EXPECT_TRUE(again.checked.diagnostics.empty()) << format_diagnostics(again.checked.diagnostics);
+    EXPECT_EQ(again.checked.emblems.size(), r.suggestions.size());
+    EXPECT_EQ(applied.substr(0, 35), "# a comment stays\n@voice en 150wpm\n");
+    // Suggested again, the applied script gets nothing on the regions it now holds.
+    const SuggestionResult second = test::suggest_text(again, shipped_rules());
+    EXPECT_TRUE(second.suggestions.empty()) << summary(again, second).front();
+}
+
+TEST(SuggestEmblems, AWordCoversItsDurationAtTheRate) {
+    EXPECT_EQ(words_covered(std::chrono::milliseconds(2000), 160), 6u);
+    EXPECT_EQ(words_covered(std::chrono::milliseconds(400), 160), 2u);
+    EXPECT_EQ(words_covered(std::chrono::milliseconds(0), 160), 1u);
+}
+
+}  // namespace
+}  // namespace mien
