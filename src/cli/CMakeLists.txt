@@ -22,6 +22,7 @@ add_library(mien_cli STATIC
   verb_render.cpp
   verb_rig.cpp
   verb_speak.cpp
+  verb_suggest.cpp
   verb_tracks.cpp
   verb_version.cpp
   view_option.cpp

@@ -78,6 +78,11 @@ constexpr Option kOptions[] = {
     {"check", "--werror", "", "", "treat warnings as errors"},
     {"check", "--dump-ast", "", "", "print each script's syntax tree and checked form on stdout"},
 
+    // suggest
+    {"suggest", "--apply", "", "", "write the script with the suggestions inserted (to -o NEW)"},
+    {"suggest", "--output", "-o", "NEW",
+     "the new script --apply writes ('-' for standard output); never SCRIPT itself"},
+
     // tracks
     {"tracks", "--fps", "", "N", "frames per second of --csv and --plot, up to 1000 (default 60)"},
     {"tracks", "--csv", "", "FILE",

@@ -17,6 +17,7 @@ const Verb& pose_verb();
 const Verb& render_verb();
 const Verb& rig_verb();
 const Verb& speak_verb();
+const Verb& suggest_verb();
 const Verb& tracks_verb();
 const Verb& version_verb();
 

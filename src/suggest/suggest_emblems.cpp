@@ -195,6 +195,14 @@ class Suggester {
         return "'" + std::string(script_.bare_text(script_.words[w])) + "'";
     }
 
+    // "'Of course'": the words of a phrase starting at `w`, as written.
+    std::string phrase(std::size_t w, std::size_t count) const {
+        const std::size_t end = std::min(w + count, script_.words.size());
+        const std::size_t begin = script_.words[w].span.begin + script_.words[w].leading;
+        const Word& last = script_.words[end - 1];
+        return "'" + std::string(script_.text(Span{begin, last.span.end - last.trailing})) + "'";
+    }
+
     void add(const SuggestionRule& rule, std::size_t priority, const LexiconEntry* entry,
              std::size_t word, std::string reason, SourceFilePtr file, Span span) {
         candidates_.push_back(
@@ -217,8 +225,8 @@ class Suggester {
             case SuggestionRuleKind::negation:
                 for (std::size_t w = 0; w < n; ++w) {
                     if (spoken_[w] && is_negation_at(w))
-                        add(rule, priority, rule.entry, w,
-                            quoted(w) + " is a negation: a head shake", rules_.file, rule.span);
+                        add(rule, priority, rule.entry, w, quoted(w) + " is a negation",
+                            rules_.file, rule.span);
                 }
                 break;
             case SuggestionRuleKind::affirmation:
@@ -232,11 +240,8 @@ class Suggester {
                             ++result_.negated;
                         } else {
                             add(rule, priority, rule.entry, w,
-                                quoted(w) +
-                                    (p.words.size() > 1 ? " begins an affirmation"
-                                                        : " is an affirmation") +
-                                    ": a nod",
-                                rules_.file, p.span);
+                                phrase(w, p.words.size()) + " is an affirmation", rules_.file,
+                                p.span);
                         }
                         break;
                     }
@@ -284,8 +289,7 @@ class Suggester {
             std::size_t w = first;
             while (!spoken_[w])
                 ++w;
-            add(rule, priority, rule.entry, w,
-                "the sentence ends in '!': a brow flash as the exclamation begins", rules_.file,
+            add(rule, priority, rule.entry, w, quoted(w) + " begins an exclamation", rules_.file,
                 rule.span);
             return;
         }
@@ -299,9 +303,7 @@ class Suggester {
             }
         }
         add(rule, priority, rule.entry, stressed,
-            "the sentence is a question: the brows rise on its last stressed word, " +
-                quoted(stressed),
-            rules_.file, rule.span);
+            quoted(stressed) + " is the last stressed word of a question", rules_.file, rule.span);
     }
 
     // A dictionary symbol written against a word (`great:-)`, `thanks😊`) is read as part of
@@ -323,8 +325,9 @@ class Suggester {
                     continue;
                 const LexiconEntry* entry = lexicon_.find_symbol(symbol);
                 add(rule, priority, entry, w,
-                    "'" + symbol + "' is written against the word, so it is read as text, not as " +
-                        entry->name + "'s symbol (a blank before it would make it one)",
+                    "'" + symbol + "' against " + quoted(w) +
+                        " is read as a word, not as the symbol of " + entry->name +
+                        " (a blank before it makes it the symbol)",
                     entry->file, entry->name_span);
                 break;
             }

@@ -1,6 +1,6 @@
 mien_add_tests(mien_cli_tests
   SOURCES arguments_test.cpp au_gallery_test.cpp manual_options_test.cpp option_table_test.cpp
-          output_files_test.cpp verb_capture_test.cpp verb_export_test.cpp
+          output_files_test.cpp verb_capture_test.cpp verb_export_test.cpp verb_suggest_test.cpp
           verb_rig_test.cpp verbs_test.cpp
   LIBS mien_cli)
 # Some tests run the mien program itself (signals, kills, a full disk).
