@@ -270,7 +270,8 @@ class Suggester {
     }
 
     // One sentence, words [first, end): a question's brows on its last stressed word (the last
-    // word that is not a function word), an exclamation's flash on its first word.
+    // word that is not a function word), an exclamation's flash on the first word of its last
+    // clause (after the last word with punctuation).
     void sentence(const SuggestionRule& rule, std::size_t priority, std::size_t first,
                   std::size_t end) {
         std::size_t last = end;
@@ -286,7 +287,13 @@ class Suggester {
         if (rule.kind == SuggestionRuleKind::exclamation) {
             if (!has_exclamation_mark(trailing))
                 return;
+            // The exclaimed part is the last clause: "And then we found it, right side up!"
+            // flashes at "right", "Oh, how lovely!" at "how".
             std::size_t w = first;
+            for (std::size_t j = first; j < last; ++j) {
+                if (spoken_[j] && !script_.trailing_punctuation(script_.words[j]).empty())
+                    w = j + 1;
+            }
             while (!spoken_[w])
                 ++w;
             add(rule, priority, rule.entry, w, quoted(w) + " begins an exclamation", rules_.file,
@@ -324,8 +331,10 @@ class Suggester {
                 if (!at_end && !at_start)
                     continue;
                 const LexiconEntry* entry = lexicon_.find_symbol(symbol);
+                const std::string_view rest = at_end ? text.substr(0, text.size() - symbol.size())
+                                                     : text.substr(symbol.size());
                 add(rule, priority, entry, w,
-                    "'" + symbol + "' against " + quoted(w) +
+                    "'" + symbol + "' against '" + std::string(rest) + "'" +
                         " is read as a word, not as the symbol of " + entry->name +
                         " (a blank before it makes it the symbol)",
                     entry->file, entry->name_span);

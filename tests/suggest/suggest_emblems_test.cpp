@@ -45,6 +45,9 @@ TEST(SuggestEmblems, AQuestionRaisesTheBrowsOnItsLastStressedWord) {
 TEST(SuggestEmblems, AnExclamationFlashesTheBrowsAsItBegins) {
     EXPECT_EQ(run("Well. What a day! Go home.", {K::exclamation}), Strings{"{eyebrow_flash}@What"});
     EXPECT_TRUE(run("What a day.", {K::exclamation}).empty());
+    // Its last clause is what is exclaimed.
+    EXPECT_EQ(run("We found it, floating, right side up!", {K::exclamation}),
+              Strings{"{eyebrow_flash}@right"});
 }
 
 TEST(SuggestEmblems, ANegationShakesTheHead) {
@@ -127,13 +130,13 @@ TEST(SuggestEmblems, AnExclusiveAuRuleKeepsTheEarlierRulesSuggestion) {
         parse_blend_rules(make_source("x.rules", "exclusive 1 2 vs 12 margin 20%\n"));
     ASSERT_TRUE(exclusive.ok());
     const test::CheckedText c = check_text("Were you glad?");
-    // emotive comes before question in the shipped rules: the smile stays.
+    // question comes before emotive in the shipped rules: the brows stay.
     const SuggestionResult r =
         test::suggest_text(c, only({K::emotive, K::question}), exclusive.rules);
-    EXPECT_EQ(summary(c, r), Strings{"{small_joy}@glad"});
+    EXPECT_EQ(summary(c, r), Strings{"{question_brows}@glad"});
     EXPECT_EQ(r.over_stack, 1);
     EXPECT_EQ(summary(c, test::suggest_text(c, only({K::emotive, K::question}))),
-              (Strings{"{small_joy}@glad", "{question_brows}@glad"}));
+              (Strings{"{question_brows}@glad", "{small_joy}@glad"}));
 }
 
 TEST(SuggestEmblems, ASuggestionSaysWhereAndWhy) {
