@@ -166,6 +166,10 @@ class Suggester {
     }
 
     bool is_negation_at(std::size_t w) const {
+        for (const WordPattern& p : rules_.negation_exceptions) {
+            if (matches_at(p, keys_, w))
+                return false;
+        }
         for (const WordPattern& p : rules_.negations) {
             if (matches_at(p, keys_, w))
                 return true;

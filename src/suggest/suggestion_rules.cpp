@@ -72,10 +72,19 @@ constexpr RuleStatement kRuleStatements[] = {
 };
 
 const std::vector<std::string>& statement_names() {
-    static const std::vector<std::string> names = {
-        "question",       "exclamation",     "negation",       "affirmation",
-        "emotive",        "symbol",          "negation_words", "affirmation_words",
-        "function_words", "negation_window", "stack",          "rate"};
+    static const std::vector<std::string> names = {"question",
+                                                   "exclamation",
+                                                   "negation",
+                                                   "affirmation",
+                                                   "emotive",
+                                                   "symbol",
+                                                   "negation_words",
+                                                   "negation_exceptions",
+                                                   "affirmation_words",
+                                                   "function_words",
+                                                   "negation_window",
+                                                   "stack",
+                                                   "rate"};
     return names;
 }
 
@@ -141,6 +150,8 @@ class SuggestionRulesReader {
         }
         if (head.text == "negation_words") {
             word_list(rules.negations);
+        } else if (head.text == "negation_exceptions") {
+            word_list(rules.negation_exceptions);
         } else if (head.text == "affirmation_words") {
             word_list(rules.affirmations);
         } else if (head.text == "function_words") {
@@ -157,10 +168,11 @@ class SuggestionRulesReader {
         } else {
             const std::string s = did_you_mean(closest_names(head.text, statement_names()));
             error(head.span, "unknown statement '" + std::string(head.text) + "'",
-                  s.empty() ? "statements are question, exclamation, negation, affirmation, "
-                              "emotive, symbol, negation_words, affirmation_words, "
-                              "function_words, negation_window, stack and rate"
-                            : s);
+                  s.empty()
+                      ? "statements are question, exclamation, negation, affirmation, "
+                        "emotive, symbol, negation_words, negation_exceptions, affirmation_words, "
+                        "function_words, negation_window, stack and rate"
+                      : s);
         }
     }
 

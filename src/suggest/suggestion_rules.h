@@ -52,6 +52,9 @@ struct SuggestionRules {
     // cannot both be taken (one region, an exclusive AU pair), the earlier rule's wins.
     std::vector<SuggestionRule> rules;
     std::vector<WordPattern> negations;
+    // Phrases that begin with a negation word but negate nothing ("never mind", "no doubt"):
+    // where one starts, the negation word is not one.
+    std::vector<WordPattern> negation_exceptions;
     std::vector<WordPattern> affirmations;
     // Words that are not "content words": a question's brows go on its last word not in here.
     std::unordered_set<std::string> function_words;

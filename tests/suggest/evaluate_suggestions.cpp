@@ -5,6 +5,7 @@
 //
 //     build/tests/suggest/mien_suggest_evaluation [--within N] [--stripped DIR] [SCRIPT...]
 //
+// --list also prints, per script, the author's emblems and the suggestions, word by word.
 // --stripped DIR also writes each stripped script there, to read or to give to `mien suggest`.
 //
 // Not a test of a figure (the figures are what they are); ctest runs it so that it keeps
@@ -49,11 +50,14 @@ void print_row(const std::string& name, const SuggestionScore& entry,
 int main(int argc, char** argv) {
     std::size_t within = 2;
     std::string stripped_folder;
+    bool list = false;
     std::vector<std::string> scripts;
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         if (arg == "--within" && i + 1 < argc) {
             within = static_cast<std::size_t>(std::strtoul(argv[++i], nullptr, 10));
+        } else if (arg == "--list") {
+            list = true;
         } else if (arg == "--stripped" && i + 1 < argc) {
             stripped_folder = argv[++i];
         } else {
@@ -122,6 +126,21 @@ int main(int argc, char** argv) {
         const SuggestionScore region =
             score_suggestions(result.suggestions, authored, SuggestionMatch::same_region, within);
         print_row(std::filesystem::path(path).filename().string(), entry, region);
+        if (list) {
+            const auto word = [&](std::size_t w) {
+                return w < original.script.words.size()
+                           ? std::string(original.script.bare_text(original.script.words[w]))
+                           : std::string("(end)");
+            };
+            std::printf("    author:   ");
+            for (const AuthoredEmblem& a : authored)
+                std::printf(" %s@%s", a.entry ? a.entry->name.c_str() : "(FACS)",
+                            word(a.first_word).c_str());
+            std::printf("\n    suggested:");
+            for (const Suggestion& sug : result.suggestions)
+                std::printf(" %s@%s", sug.entry->name.c_str(), word(sug.word).c_str());
+            std::printf("\n");
+        }
         total_entry += entry;
         total_region += region;
         for (const Suggestion& s : result.suggestions) {

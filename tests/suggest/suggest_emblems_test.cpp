@@ -55,6 +55,8 @@ TEST(SuggestEmblems, ANegationShakesTheHead) {
     EXPECT_EQ(run("I don’t know. Never!", {K::negation}),
               (Strings{"{shake}@don’t", "{shake}@Never"}));
     EXPECT_TRUE(run("I know.", {K::negation}).empty());
+    // An idiom that starts with a negation word negates nothing.
+    EXPECT_TRUE(run("But never mind. No doubt.", {K::negation}).empty());
 }
 
 TEST(SuggestEmblems, AnAffirmationNodsUnlessItIsNegated) {
