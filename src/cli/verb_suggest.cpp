@@ -53,12 +53,17 @@ std::string plural(std::size_t n, const char* word) {
 
 // The folder of the suggestion rules: the dictionary's own rules/ when it has suggest.rules,
 // else mien's (a user's dictionary need not write its own).
+// Named from the working folder when it lies below it, so that the notes' "from
+// lexicon/rules/suggest.rules:13:1" stays short.
 std::string rules_folder(const std::string& dictionary) {
-    const std::string own = dictionary + "/rules";
+    std::string folder = dictionary + "/rules";
     std::error_code ec;
-    if (std::filesystem::is_regular_file(own + "/suggest.rules", ec))
-        return own;
-    return default_lexicon_directory() + "/rules";
+    if (!std::filesystem::is_regular_file(folder + "/suggest.rules", ec))
+        folder = default_lexicon_directory() + "/rules";
+    const std::filesystem::path near = std::filesystem::proximate(folder, ec);
+    if (!ec && !near.empty() && *near.begin() != "..")
+        return near.string();
+    return folder;
 }
 
 int run_suggest(VerbContext& context) {
