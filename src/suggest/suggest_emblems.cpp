@@ -347,10 +347,35 @@ class Suggester {
         }
     }
 
+    // True when `{entry}` inserted at `offset` would be taken by a `{/entry}` written after it:
+    // a close pairs with the nearest open emblem of its entry before it, so the insertion would
+    // steal the author's span (its opening is before `offset`), or give a stray close an
+    // opening, perhaps in an earlier paragraph (an error). Safe only when every such close has
+    // its own opening after `offset`.
+    bool would_take_a_close(const LexiconEntry* entry, std::size_t offset) const {
+        for (const Emblem& e : script_.emblems) {
+            if (e.kind != EmblemKind::close || e.span.begin < offset ||
+                e.head_kind != HeadKind::name || lexicon_.find(script_.head(e)) != entry)
+                continue;
+            const bool opened_after = std::any_of(
+                checked_.emblems.begin(), checked_.emblems.end(), [&](const ResolvedEmblem& r) {
+                    return r.shape == EmblemShape::span && r.close_span == e.span &&
+                           r.span.begin >= offset;
+                });
+            if (!opened_after)
+                return true;
+        }
+        return false;
+    }
+
     void take(const Candidate& c) {
         const FaceRegion region = c.entry->effective_region();
         const std::size_t end = c.word + words_covered(c.entry->duration, rate_);
         const std::vector<int> aus = au_numbers(c.entry->aus);
+        if (would_take_a_close(c.entry, script_.words[c.word].span.begin)) {
+            ++result_.over_existing;
+            return;
+        }
         int on_track = 0;
         for (const Occupant& o : existing_) {
             if (!o.overlaps(c.word, end))

@@ -72,6 +72,10 @@ mien_add_fuzzer(script_check LIBS mien_script mien_lexicon SEEDS ${script_seeds}
 mien_add_fuzzer(script_performance LIBS mien_blend mien_schedule SEEDS ${script_seeds}
                 DICT script.dict)
 mien_add_fuzzer(facs_code LIBS mien_facs SEEDS tests/fuzz/seeds/facs_code/*)
+# mien suggest: its rule files, and --apply's promise that a script that checks still does.
+mien_add_fuzzer(suggestion_rules LIBS mien_suggest
+                SEEDS lexicon/rules/suggest.rules lexicon/rules/emotive.words)
+mien_add_fuzzer(suggest LIBS mien_suggest SEEDS ${script_seeds} DICT script.dict)
 
 # The dictionary and the data beside it.
 mien_add_fuzzer(lexicon_entry LIBS mien_lexicon SEEDS lexicon/*.exp tests/*.exp

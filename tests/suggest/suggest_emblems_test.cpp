@@ -109,6 +109,21 @@ TEST(SuggestEmblems, NothingOverAnEmblemOfTheSameRegion) {
     EXPECT_TRUE(run("{happy} I was so glad. {/happy}", {K::emotive}).empty());
 }
 
+// Found by the fuzz target `suggest`: {happy} inserted before "happy" became the opening of a
+// stray {/happy} in the next paragraph, an error. (Inside an author's span of the entry, which
+// it would steal the close of, the region rule holds it back already: checked here too.)
+TEST(SuggestEmblems, NoSuggestionIsTakenByAClosingWrittenAfterIt) {
+    EXPECT_TRUE(run("Are you happy?\n\nIt is {/happy} so.", {K::emotive}).empty());
+    const test::CheckedText c =
+        check_text("{happy} It was. Happy and well, and on and on and on we go {/happy} now.");
+    const SuggestionResult r = test::suggest_text(c, only({K::emotive}));
+    EXPECT_TRUE(r.suggestions.empty());
+    EXPECT_EQ(r.over_existing, 1);
+    // A close whose own opening comes after the word is no danger.
+    EXPECT_EQ(run("So happy, and on and on and on and on. {happy} Yes. {/happy}", {K::emotive}),
+              Strings{"{happy}@happy"});
+}
+
 TEST(SuggestEmblems, ARegionHoldsNoMoreThanTheBlendRulesAllow) {
     // small_joy lasts 2 s, six words at 160 wpm: "happy" would share the lower face with it.
     const test::CheckedText c = check_text("I was glad and happy.");
