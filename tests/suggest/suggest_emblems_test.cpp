@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "suggest/apply_suggestions.h"
 #include "suggest_fixture.h"
 
@@ -195,6 +197,87 @@ TEST(SuggestEmblems, AWordCoversItsDurationAtTheRate) {
     EXPECT_EQ(words_covered(std::chrono::milliseconds(2000), 160), 6u);
     EXPECT_EQ(words_covered(std::chrono::milliseconds(400), 160), 2u);
     EXPECT_EQ(words_covered(std::chrono::milliseconds(0), 160), 1u);
+}
+
+}  // namespace
+}  // namespace mien
+
+namespace mien {
+namespace {
+
+// Property: for any script that checks, the suggestions applied give a script that checks
+// (no error, no new warning), holding one emblem more per suggestion, and suggesting again on it
+// proposes nothing. Scripts are drawn from words every rule reads, emblems, spans (some stray),
+// symbols and paragraph breaks, with a fixed seed.
+TEST(SuggestEmblems, AppliedToAnyScriptThatChecksTheResultChecksAndIsComplete) {
+    const std::vector<std::string> pieces = {"happy",
+                                             "not",
+                                             "glad",
+                                             "never",
+                                             "Yes,",
+                                             "of",
+                                             "course",
+                                             "sad.",
+                                             "furious!",
+                                             "really?",
+                                             "the",
+                                             "boat?",
+                                             "don't",
+                                             "scared",
+                                             "No!",
+                                             "I",
+                                             "am",
+                                             "you",
+                                             "great:-)",
+                                             ":-)",
+                                             "{smile}",
+                                             "{/smile}",
+                                             "{happy}",
+                                             "{/happy}",
+                                             "{nod}",
+                                             "{4C}",
+                                             "{pause}",
+                                             "\n\n",
+                                             "well,",
+                                             "at",
+                                             "all",
+                                             "sure.",
+                                             "never",
+                                             "mind",
+                                             "wow",
+                                             "thanks😊",
+                                             "{question_brows}",
+                                             "{/question_brows}",
+                                             "!"};
+    std::mt19937 random(15);
+    int checked_scripts = 0;
+    for (int n = 0; n < 3000; ++n) {
+        std::string text;
+        const int length = 1 + static_cast<int>(random() % 24);
+        for (int i = 0; i < length; ++i)
+            text += pieces[random() % pieces.size()] + " ";
+        const test::CheckedText c = check_text(text);
+        if (has_errors(script_diagnostics(c.parse, c.checked)))
+            continue;
+        ++checked_scripts;
+        const SuggestionResult r = test::suggest_text(c, shipped_rules());
+        const std::string applied = apply_suggestions(text, r.suggestions);
+        const test::CheckedText again = check_text(applied);
+        const std::vector<Diagnostic> problems = script_diagnostics(again.parse, again.checked);
+        ASSERT_FALSE(has_errors(problems)) << text << "\n->\n"
+                                           << applied << "\n"
+                                           << format_diagnostics(problems);
+        ASSERT_EQ(count_severity(problems, Severity::warning),
+                  count_severity(script_diagnostics(c.parse, c.checked), Severity::warning))
+            << text << "\n->\n"
+            << applied;
+        ASSERT_EQ(again.checked.emblems.size(), c.checked.emblems.size() + r.suggestions.size())
+            << text << "\n->\n"
+            << applied;
+        const SuggestionResult second = test::suggest_text(again, shipped_rules());
+        ASSERT_TRUE(second.suggestions.empty()) << applied << "\n" << second.suggestions[0].emblem;
+    }
+    EXPECT_GT(checked_scripts, 1000);
 }
 
 }  // namespace
