@@ -47,6 +47,7 @@ add_library(mien_app STATIC
   mixer_panel.cpp
   player.cpp
   player_state.cpp
+  script_edits.cpp
   script_panel.cpp
   timeline_panel.cpp
   transport_panel.cpp

@@ -306,6 +306,12 @@ void DictionaryPanel::draw(PlayerState& state) {
         ImGui::BeginGroup();
         clicked |=
             ImGui::Selectable(entry.name.c_str(), shown, ImGuiSelectableFlags_AllowItemOverlap);
+        // Dragged onto the timeline, the entry is placed where it is dropped.
+        if (ImGui::BeginDragDropSource()) {
+            ImGui::SetDragDropPayload(kEntryPayload, entry.name.data(), entry.name.size());
+            ImGui::Text("%s: drop it on the timeline", entry.name.c_str());
+            ImGui::EndDragDropSource();
+        }
         if (clicked) {
             state.preview = frame_from_activations(entry.aus);
             state.preview_name = entry.name;

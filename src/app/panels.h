@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,9 @@
 // The player's panels: each holds only its own UI state and draws from PlayerState.
 namespace mien {
 
+// The drag-and-drop payload of a dictionary entry (its name) from the library to the timeline.
+inline constexpr const char* kEntryPayload = "MIEN_ENTRY";
+
 struct TransportPanel {
     void draw(PlayerState& state);
 };
@@ -18,6 +22,21 @@ struct TransportPanel {
 struct TimelinePanel {
     float pixels_per_second = 120.0f;
     void draw(PlayerState& state);
+
+    // A block being dragged (docs/manual.md, "Editing in the timeline"): which emblem, which part
+    // of the block was taken, where the pointer was pressed, and the emblem's times then.
+    struct BlockDrag {
+        enum class Part { body, start, end };
+        std::size_t emblem = 0;  // where the emblem begins in the text
+        Part part = Part::body;
+        ImVec2 from;
+        float a = 0, b = 0, y = 0;  // the block's rectangle at the press (left, right, top)
+        double start = 0, end = 0, intensity = 1;
+    };
+    std::optional<BlockDrag> drag;
+    std::string new_emblem;  // the box: an entry's name or a FACS code to place
+    void draw_edit_bar(PlayerState& state);
+    void handle_edit_keys(PlayerState& state);
 
     // The performance sampled every kCurveStep pixels, made once per load (or zoom), so that
     // drawing the curves does not sample the performance thousands of times a frame.

@@ -15,6 +15,7 @@
 #include "app/audio_player.h"
 #include "app/panels.h"
 #include "app/player_state.h"
+#include "app/script_edits.h"
 #include "app/viewport.h"
 #include "render/gl.h"
 #include "render/image.h"
@@ -338,6 +339,7 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
                     if (options.screenshot_path)
                         state.seek(Seconds(options.screenshot_at));
                 }
+                follow_loads_in_history(state);
                 if (state.editor_text.empty() && !session.script_text().empty() &&
                     !state.editor_dirty) {
                     state.editor_text = session.script_text();

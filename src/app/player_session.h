@@ -77,6 +77,8 @@ class PlayerSession {
     bool loading() const { return pending_.load(); }
 
     const std::string& script_path() const { return options_.script_path; }
+    // What every load asks of the pipeline (the dictionary, the allowed paths, ...).
+    const PerformRequest& request() const { return options_.performance; }
     // The text of the latest load attempt (the editor shows it).
     const std::string& script_text() const { return script_text_; }
     const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }

@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "app/player_session.h"
+#include "edit/edit_history.h"
+#include "edit/script_edit.h"
 #include "facs/au_frame.h"
 #include "render/camera.h"
 #include "render/lights.h"
@@ -60,6 +62,18 @@ struct PlayerState {
 
     // Timeline.
     std::vector<int> plotted_aus{12, 6, 1, 4};
+    // The block chosen for the keyboard's edits: where its emblem begins in the text.
+    std::optional<std::size_t> selected_emblem;
+
+    // Editing in the timeline (app/script_edits.h). One history of the script's texts, made by
+    // timeline edits, typing and saves by other programs alike; and the editor of the text the
+    // playing performance was made from, made again after every load.
+    EditHistory history;
+    bool history_started = false;  // set by the first load
+    int history_loads = 0;         // session.load_count() the history has seen
+    std::unique_ptr<ScriptEditor> script_editor;
+    std::shared_ptr<const LexiconLoad> script_editor_lexicon;  // what script_editor refers to
+    int script_editor_loads = -1;
     bool show_help = false;
 
     // Large flat areas the panels leave to the player to fill with glClear before the UI is drawn

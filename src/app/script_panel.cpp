@@ -5,7 +5,7 @@
 #include <string>
 
 #include "app/panels.h"
-#include "files/output_file.h"
+#include "app/script_edits.h"
 
 namespace mien {
 namespace {
@@ -49,20 +49,21 @@ void ScriptPanel::draw(PlayerState& state) {
     PlayerSession& session = state.session;
     ImGui::TextUnformatted(session.script_path().c_str());
     ImGui::SameLine();
+    // Ctrl+S anywhere in the window (the timeline's edits are saved with it).
     const bool save =
-        ImGui::Button("Save") ||
-        (ImGui::GetIO().KeyCtrl && ImGui::IsKeyPressed('S') && ImGui::GetIO().WantTextInput);
-    if (save) {
-        // The script is this run's input, and replacing it is the point of saving.
-        OutputOptions output;
-        output.replaces_its_input = true;
-        if (auto error = write_file_atomically(session.script_path(), state.editor_text, output)) {
-            state.status = *error;
-        } else {
-            state.editor_dirty = false;
-            state.status = "saved " + session.script_path();
-        }
-    }
+        ImGui::Button("Save") || (ImGui::GetIO().KeyCtrl && ImGui::IsKeyPressed('S', false));
+    if (save)
+        save_script(state);
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!state.history.can_undo());
+    if (ImGui::Button("Undo"))
+        undo_edit(state);
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!state.history.can_redo());
+    if (ImGui::Button("Redo"))
+        redo_edit(state);
+    ImGui::EndDisabled();
     if (session.loading()) {
         ImGui::SameLine();
         ImGui::TextDisabled("(loading)");

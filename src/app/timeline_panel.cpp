@@ -5,7 +5,13 @@
 #include <cstdio>
 #include <string>
 
+#include <GLFW/glfw3.h>
+#include <imgui_stdlib.h>
+
+#include <cmath>
+
 #include "app/panels.h"
+#include "app/script_edits.h"
 #include "facs/action_unit.h"
 
 namespace mien {
@@ -25,12 +31,239 @@ void clipped_text(ImDrawList& draw, ImVec2 at, ImU32 colour, const std::string& 
                  text.data() + text.size(), 0.0f, &clip);
 }
 
+// Edges of a block this near the pointer (pixels) take its start or end instead of the whole.
+constexpr float kEdgeGrip = 5.0f;
+// Pixels of vertical drag a percent of intensity.
+constexpr float kPixelsPerPercent = 1.0f;
+constexpr double kFrameStep = 1.0 / 30.0;
+
+// The time `step` words from the word whose start (less the anticipation) or end is nearest
+// `time`: the keyboard's moves.
+Seconds word_step(const ScriptEditor& editor, Seconds time, int step, bool ends) {
+    const auto& words = editor.words();
+    if (words.empty())
+        return time;
+    const Seconds lead = ScheduleOptions{}.anticipation;
+    auto at = [&](std::size_t w) { return ends ? words[w].end : words[w].start - lead; };
+    std::size_t nearest = 0;
+    for (std::size_t w = 0; w < words.size(); ++w)
+        if (std::abs((at(w) - time).count()) < std::abs((at(nearest) - time).count()))
+            nearest = w;
+    const long target =
+        std::clamp<long>(static_cast<long>(nearest) + step, 0, static_cast<long>(words.size()) - 1);
+    return at(static_cast<std::size_t>(target));
+}
+
+std::string seconds_text(Seconds t) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f s", t.count());
+    return text;
+}
+
+// The editor and the selected emblem's index in it, or null (with the status saying why).
+const ScriptEditor* selected(PlayerState& state, std::size_t& index) {
+    if (!state.selected_emblem)
+        return nullptr;
+    std::string why;
+    const ScriptEditor* editor = timeline_editor(state, why);
+    if (!editor) {
+        state.status = "cannot edit now: " + why;
+        return nullptr;
+    }
+    const auto i = editor->emblem_at(*state.selected_emblem);
+    if (!i) {
+        state.selected_emblem.reset();
+        return nullptr;
+    }
+    index = *i;
+    return editor;
+}
+
+// What the release of a drag does (docs/manual.md, "Editing in the timeline").
+void finish_drag(PlayerState& state, const TimelinePanel::BlockDrag& drag, ImVec2 mouse,
+                 float pixels_per_second, bool alt) {
+    std::string why;
+    const ScriptEditor* editor = timeline_editor(state, why);
+    if (!editor) {
+        state.status = "cannot edit now: " + why;
+        return;
+    }
+    const auto i = editor->emblem_at(drag.emblem);
+    if (!i)
+        return;
+    const EditableEmblem& e = editor->emblems()[*i];
+    const float dx = mouse.x - drag.from.x, dy = mouse.y - drag.from.y;
+    const Seconds dt(dx / pixels_per_second);
+    const Snap snap = alt ? Snap::free : Snap::to_words;
+    switch (drag.part) {
+        case TimelinePanel::BlockDrag::Part::body:
+            if (std::abs(dy) > 6.0f && std::abs(dy) > std::abs(dx)) {
+                const double percent = std::round(e.intensity * 100.0 - dy / kPixelsPerPercent);
+                apply_edit(state, editor->set_intensity(*i, percent),
+                           e.name + " at " + std::to_string(static_cast<int>(percent)) + "%");
+            } else if (std::abs(dx) >= 3.0f) {
+                const EditOutcome out = editor->move(*i, e.start + dt, snap);
+                apply_edit(state, out, "moved " + e.name + " to " + seconds_text(out.start));
+            }
+            break;
+        case TimelinePanel::BlockDrag::Part::start:
+            if (std::abs(dx) >= 2.0f) {
+                const EditOutcome out = editor->set_start(*i, e.start + dt, snap);
+                apply_edit(state, out, e.name + " starts at " + seconds_text(out.start));
+            }
+            break;
+        case TimelinePanel::BlockDrag::Part::end:
+            if (std::abs(dx) >= 2.0f) {
+                const EditOutcome out = editor->set_end(*i, e.end + dt, snap);
+                apply_edit(state, out, e.name + " ends at " + seconds_text(out.end));
+            }
+            break;
+    }
+}
+
+void place_new_emblem(PlayerState& state, const std::string& head, Seconds at, bool alt) {
+    std::string why;
+    const ScriptEditor* editor = timeline_editor(state, why);
+    if (!editor) {
+        state.status = "cannot edit now: " + why;
+        return;
+    }
+    const EditOutcome out = editor->insert(head, at, alt ? Snap::free : Snap::to_words);
+    apply_edit(state, out, "placed " + head + " at " + seconds_text(out.start));
+}
+
 }  // namespace
+
+// One row above the lanes: the box for a new emblem, and what the selected block is.
+void TimelinePanel::draw_edit_bar(PlayerState& state) {
+    const ImGuiIO& io = ImGui::GetIO();
+    ImGui::SetNextItemWidth(150);
+    const bool entered = ImGui::InputTextWithHint("##new emblem", "entry or FACS code", &new_emblem,
+                                                  ImGuiInputTextFlags_EnterReturnsTrue);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "a dictionary entry (smile, :-)) or a FACS code (1+2+5B); Enter or "
+            "Place puts it at the playhead's word (Alt: at the playhead)");
+    ImGui::SameLine();
+    if ((ImGui::Button("Place") || entered) && !new_emblem.empty())
+        place_new_emblem(state, new_emblem, state.time, io.KeyAlt);
+    ImGui::SameLine();
+    std::size_t index = 0;
+    std::string why;
+    const ScriptEditor* editor = state.selected_emblem ? timeline_editor(state, why) : nullptr;
+    const auto i = editor ? editor->emblem_at(*state.selected_emblem) : std::nullopt;
+    if (i) {
+        index = *i;
+        const EditableEmblem& e = editor->emblems()[index];
+        ImGui::Text("%s %d%%  %.2f - %.2f s  Del delete, D duplicate, S split", e.name.c_str(),
+                    static_cast<int>(std::lround(e.intensity * 100.0)), e.start.count(),
+                    e.end.count());
+    } else {
+        ImGui::TextDisabled(
+            "drag a block to move it, its edges to retime it, up/down for "
+            "intensity; click to select");
+    }
+    if (!state.status.empty()) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("| %s", state.status.c_str());
+    }
+}
+
+// The keyboard's edits, when no text field has the keys.
+void TimelinePanel::handle_edit_keys(PlayerState& state) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantTextInput)
+        return;
+    // Steps repeat while their key is held; undo, redo and the edits that make or take a block
+    // happen once a press.
+    auto pressed = [](int key) { return ImGui::IsKeyPressed(key); };
+    auto pressed_once = [](int key) { return ImGui::IsKeyPressed(key, false); };
+    if (io.KeyCtrl && pressed_once(GLFW_KEY_Z)) {
+        if (io.KeyShift)
+            redo_edit(state);
+        else
+            undo_edit(state);
+        return;
+    }
+    if (io.KeyCtrl && pressed_once(GLFW_KEY_Y)) {
+        redo_edit(state);
+        return;
+    }
+    if (io.KeyCtrl)
+        return;
+    if (pressed_once(GLFW_KEY_I) || pressed_once(GLFW_KEY_INSERT)) {
+        if (!new_emblem.empty())
+            place_new_emblem(state, new_emblem, state.time, io.KeyAlt);
+        return;
+    }
+    if (pressed_once(GLFW_KEY_TAB)) {
+        std::string why;
+        if (const ScriptEditor* editor = timeline_editor(state, why)) {
+            const auto& emblems = editor->emblems();
+            if (!emblems.empty()) {
+                std::size_t next = 0;
+                if (state.selected_emblem) {
+                    if (const auto at = editor->emblem_at(*state.selected_emblem))
+                        next = (*at + (io.KeyShift ? emblems.size() - 1 : 1)) % emblems.size();
+                }
+                state.selected_emblem = emblems[next].span.begin;
+            }
+        }
+        return;
+    }
+    const bool any = pressed_once(GLFW_KEY_DELETE) || pressed_once(GLFW_KEY_BACKSPACE) ||
+                     pressed_once(GLFW_KEY_D) || pressed_once(GLFW_KEY_S) ||
+                     pressed(GLFW_KEY_COMMA) || pressed(GLFW_KEY_PERIOD) ||
+                     pressed(GLFW_KEY_LEFT_BRACKET) || pressed(GLFW_KEY_RIGHT_BRACKET) ||
+                     pressed(GLFW_KEY_EQUAL) || pressed(GLFW_KEY_MINUS) ||
+                     pressed(GLFW_KEY_KP_ADD) || pressed(GLFW_KEY_KP_SUBTRACT);
+    if (!any || !state.selected_emblem)
+        return;
+    std::size_t i = 0;
+    const ScriptEditor* editor = selected(state, i);
+    if (!editor)
+        return;
+    const EditableEmblem& e = editor->emblems()[i];
+    const Snap snap = io.KeyAlt ? Snap::free : Snap::to_words;
+    auto step = [&](Seconds t, int direction, bool ends) {
+        return io.KeyAlt ? t + Seconds(direction * kFrameStep)
+                         : word_step(*editor, t, direction, ends);
+    };
+    if (pressed_once(GLFW_KEY_DELETE) || pressed_once(GLFW_KEY_BACKSPACE)) {
+        apply_edit(state, editor->remove(i), "deleted " + e.name);
+        state.selected_emblem.reset();
+    } else if (pressed_once(GLFW_KEY_D)) {
+        const EditOutcome out = editor->duplicate(i, state.time, snap);
+        apply_edit(state, out, "copied " + e.name + " to " + seconds_text(out.start));
+    } else if (pressed_once(GLFW_KEY_S)) {
+        apply_edit(state, editor->split(i, state.time), "split " + e.name);
+    } else if (pressed(GLFW_KEY_COMMA) || pressed(GLFW_KEY_PERIOD)) {
+        const int direction = pressed(GLFW_KEY_COMMA) ? -1 : 1;
+        const EditOutcome out = editor->move(i, step(e.start, direction, false), snap);
+        apply_edit(state, out, "moved " + e.name + " to " + seconds_text(out.start));
+    } else if (pressed(GLFW_KEY_LEFT_BRACKET) || pressed(GLFW_KEY_RIGHT_BRACKET)) {
+        const int direction = pressed(GLFW_KEY_LEFT_BRACKET) ? -1 : 1;
+        if (io.KeyShift) {
+            const EditOutcome out = editor->set_end(i, step(e.end, direction, true), snap);
+            apply_edit(state, out, e.name + " ends at " + seconds_text(out.end));
+        } else {
+            const EditOutcome out = editor->set_start(i, step(e.start, direction, false), snap);
+            apply_edit(state, out, e.name + " starts at " + seconds_text(out.start));
+        }
+    } else {
+        const bool up = pressed(GLFW_KEY_EQUAL) || pressed(GLFW_KEY_KP_ADD);
+        const double percent = std::round(e.intensity * 100.0) + (up ? 10.0 : -10.0);
+        apply_edit(state, editor->set_intensity(i, percent),
+                   e.name + " at " + std::to_string(static_cast<int>(percent)) + "%");
+    }
+}
 
 // Words along the top, then one lane per region with the expression instances as labelled
 // blocks (their envelope drawn inside), then the curves of the chosen AUs; the playhead over all.
 void TimelinePanel::draw(PlayerState& state) {
     const PerformResult* file = state.session.performance();
+    handle_edit_keys(state);
+    draw_edit_bar(state);
     ImGui::BeginChild("timeline scroll", ImVec2(0, 0), false, ImGuiWindowFlags_HorizontalScrollbar);
     ImDrawList* draw = ImGui::GetWindowDrawList();
     const ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -45,13 +278,33 @@ void TimelinePanel::draw(PlayerState& state) {
     auto x_of = [&](double t) {
         return origin.x + label_width + static_cast<float>(t) * pixels_per_second;
     };
+    auto time_at = [&](float x) {
+        return Seconds(std::clamp((x - origin.x - label_width) / pixels_per_second, 0.0f,
+                                  static_cast<float>(duration)));
+    };
+    const ImGuiIO& io = ImGui::GetIO();
+    // A dictionary entry dragged from the library and dropped here starts at the drop's word (or
+    // time, with Alt).
+    if (ImGui::BeginDragDropTarget()) {
+        if (const ImGuiPayload* payload = ImGui::AcceptDragDropPayload(kEntryPayload)) {
+            const std::string head(static_cast<const char*>(payload->Data),
+                                   static_cast<std::size_t>(payload->DataSize));
+            place_new_emblem(state, head, time_at(io.MousePos.x), io.KeyAlt);
+        }
+        ImGui::EndDragDropTarget();
+    }
+    // A drag let go: the edit it makes.
+    if (drag && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+        finish_drag(state, *drag, io.MousePos, pixels_per_second, io.KeyAlt);
+        drag.reset();
+    }
     // Only what is in view is drawn: a long script has thousands of words, and every vertex ImGui
     // emits costs llvmpipe time even when the scissor throws its pixels away.
     const float clip_left = ImGui::GetWindowPos().x,
                 clip_right = clip_left + ImGui::GetWindowWidth();
     auto in_view = [&](float a, float b) { return b >= clip_left && a <= clip_right; };
 
-    if (ImGui::IsItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+    if (!drag && ImGui::IsItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
         const double t = (ImGui::GetIO().MousePos.x - origin.x - label_width) / pixels_per_second;
         state.seek(Seconds(std::clamp(t, 0.0, duration)));
     }
@@ -101,17 +354,80 @@ void TimelinePanel::draw(PlayerState& state) {
                                     ImVec2(x_of(e.apex_end.count()), y + lane - 2), colour, 3.0f);
                 clipped_text(*draw, ImVec2(a + 3, y + 3), IM_COL32(255, 255, 255, 255),
                              instance.name, ImVec4(a, y, b - 2, y + lane));
-                const ImVec2 mouse = ImGui::GetIO().MousePos;
-                if (hovered && mouse.x >= a && mouse.x <= b && mouse.y >= y &&
-                    mouse.y <= y + lane) {
-                    ImGui::SetTooltip(
-                        "%s\n%.2f s - %.2f s (apex %.2f - %.2f)\nclick: seek; double-click: show "
-                        "in the script",
-                        instance.name.c_str(), e.start.count(), e.end.count(), e.apex_start.count(),
-                        e.apex_end.count());
-                    if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left))
-                        state.jump_to = instance.source.begin;
+                const bool chosen = state.selected_emblem == instance.source.begin;
+                if (chosen) {
+                    draw->AddRect(ImVec2(a, y + 1), ImVec2(b, y + lane - 1),
+                                  IM_COL32(255, 255, 255, 230), 3.0f, 0, 2.0f);
                 }
+                const ImVec2 mouse = io.MousePos;
+                if (hovered && !drag && mouse.x >= a - 2 && mouse.x <= b + 2 && mouse.y >= y &&
+                    mouse.y <= y + lane) {
+                    // Edges take the start or the end when the block is wide enough to keep
+                    // a body between them.
+                    const bool grips = b - a > 3 * kEdgeGrip;
+                    using Part = BlockDrag::Part;
+                    const Part part = grips && mouse.x <= a + kEdgeGrip   ? Part::start
+                                      : grips && mouse.x >= b - kEdgeGrip ? Part::end
+                                                                          : Part::body;
+                    if (part != Part::body)
+                        ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+                    ImGui::SetTooltip(
+                        "%s, %.0f%%\n%.2f s - %.2f s (apex %.2f - %.2f)\ndrag: move (snaps to "
+                        "words; Alt: freely); edges: start, end; up/down: intensity\n"
+                        "click: select; double-click: show in the script",
+                        instance.name.c_str(), instance.intensity * 100.0, e.start.count(),
+                        e.end.count(), e.apex_start.count(), e.apex_end.count());
+                    if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
+                        state.jump_to = instance.source.begin;
+                    } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+                        state.selected_emblem = instance.source.begin;
+                        std::string why;
+                        if (const ScriptEditor* editor = timeline_editor(state, why)) {
+                            if (const auto i = editor->emblem_at(instance.source.begin)) {
+                                const EditableEmblem& edited = editor->emblems()[*i];
+                                drag = BlockDrag{instance.source.begin,
+                                                 part,
+                                                 mouse,
+                                                 a,
+                                                 b,
+                                                 y,
+                                                 edited.start.count(),
+                                                 edited.end.count(),
+                                                 edited.intensity};
+                            }
+                        } else {
+                            state.status = "cannot edit now: " + why;
+                        }
+                    }
+                }
+            }
+        }
+        // Where the dragged block goes: its outline moved with the pointer.
+        if (drag) {
+            const ImVec2 mouse = io.MousePos;
+            const float dx = mouse.x - drag->from.x, dy = mouse.y - drag->from.y;
+            float a = drag->a, b = drag->b;
+            const bool intensity = drag->part == BlockDrag::Part::body && std::abs(dy) > 6.0f &&
+                                   std::abs(dy) > std::abs(dx);
+            if (!intensity) {
+                if (drag->part != BlockDrag::Part::end)
+                    a += dx;
+                if (drag->part != BlockDrag::Part::start)
+                    b += dx;
+            }
+            draw->AddRect(ImVec2(a, drag->y + 1), ImVec2(std::max(a + 2, b), drag->y + lane - 1),
+                          IM_COL32(255, 230, 120, 255), 3.0f, 0, 2.0f);
+            if (intensity) {
+                ImGui::SetTooltip("intensity %.0f%%",
+                                  std::round(drag->intensity * 100.0 - dy / kPixelsPerPercent));
+            } else if (std::abs(dx) >= 2.0f) {
+                const Seconds dt(dx / pixels_per_second);
+                const double start =
+                    drag->start + (drag->part == BlockDrag::Part::end ? 0 : dt.count());
+                const double end =
+                    drag->end + (drag->part == BlockDrag::Part::start ? 0 : dt.count());
+                ImGui::SetTooltip("%.2f s - %.2f s%s", start, end,
+                                  io.KeyAlt ? "" : "\nlet go: to the nearest word (Alt: here)");
             }
         }
         // The chosen AUs' curves, sampled at the panel's resolution.

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include <unistd.h>
 
 #include "app/player_session.h"
+#include "perform/perform.h"
 #include "render/camera.h"
 #include "render/headless_renderer.h"
 #include "render/image.h"
@@ -509,6 +511,96 @@ TEST_F(DrivenPlayerWindow, TheMixerOrderFollowsArrowsDragsAndReset) {
         << "Reset did not bring the file's order back";
     EXPECT_EQ(compare_images(arrowed, dragged, 8).fraction_over, 0.0)
         << "dragging past the neighbour's middle did not give the arrow's order";
+}
+
+// The text of a file, or "" when it cannot be read.
+std::string file_text(const std::string& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// The text on disk once it differs from `was`, within 20 s; `was` if it never does.
+std::string changed_file(const std::string& path, const std::string& was) {
+    for (int i = 0; i < 100; ++i) {
+        const std::string now = file_text(path);
+        if (now != was && !now.empty())
+            return now;
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+    return was;
+}
+
+// A block dragged along its track with the real pointer (issue 15): the span moves to the word
+// it is let go nearest, its close tag with its last word, and Ctrl+S writes exactly that text;
+// Ctrl+Z then Ctrl+S write the old text back. Where the words and blocks are is computed from the
+// same performance the player makes (the timeline's layout: time 0 at x 88, 120 pixels a
+// second; the lower face's lane at y 586-606).
+TEST(DrivenTimeline, DraggingABlockMovesItsEmblemInTheFileOnDisk) {
+    if (!have("Xvfb") || !have("xdotool") || !have("ffmpeg"))
+        GTEST_SKIP() << "Xvfb, xdotool or ffmpeg not installed (scripts/setup.sh installs them)";
+    const std::string script = testing::TempDir() + "/dragged.mien";
+    const std::string before =
+        "@idle off\n{smile 60%} Hello there, my friend. {/smile} How are you today? {nod} Fine.\n";
+    const std::string after =
+        "@idle off\nHello there, my friend. {smile 60%} How are you today? {/smile} {nod} Fine.\n";
+    std::ofstream(script) << before;
+    const PerformResult performed = perform_file(script);
+    ASSERT_TRUE(performed.ok());
+    const ExpressionInstance* smile = nullptr;
+    for (const ExpressionInstance& i : performed.performance.instances())
+        if (i.name == "smile")
+            smile = &i;
+    ASSERT_NE(smile, nullptr);
+    const auto& words = performed.performance.timeline().words;
+    ASSERT_GE(words.size(), 5u);
+    const auto x_of = [](double t) { return static_cast<int>(std::lround(88.0 + 120.0 * t)); };
+    const double grab_at = (smile->envelope.apex_start + smile->envelope.apex_end).count() / 2;
+    // A span's start is its apex's; let go where it would start at "How" less the anticipation.
+    const double shift = (words[4].start - Seconds(0.12) - smile->envelope.apex_start).count();
+
+    DrivenPlayer player(script);
+    ASSERT_TRUE(player.ready()) << "the player's window did not appear";
+    ASSERT_TRUE(player.wait_until_playing()) << "the face did not start to move";
+    ASSERT_EQ(player.click(38, 507), 0);  // pause
+    const int x = x_of(grab_at), y = 596;
+    // The pointer rests on the block for frames before the press (a still face drawn anew can
+    // take half a second a frame under load), as a hand's does.
+    ASSERT_EQ(player.act("mousemove " + std::to_string(x - 1) + " " + std::to_string(y)), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(600));
+    ASSERT_EQ(player.act("mousemove " + std::to_string(x) + " " + std::to_string(y)), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(600));
+    ASSERT_EQ(player.act("mousedown 1"), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    const int to = x + static_cast<int>(std::lround(120.0 * shift));
+    for (int step = 1; step <= 10; ++step) {
+        ASSERT_EQ(player.act("mousemove " + std::to_string(x + (to - x) * step / 10) + " " +
+                             std::to_string(y)),
+                  0);
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    const std::string dragging = testing::TempDir() + "/timeline-dragging.png";
+    player.face_now(dragging);  // the whole window: the drag's outline under the pointer
+    ASSERT_EQ(player.act("mouseup 1"), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(700));
+    // Unsaved until Ctrl+S (the keys go to the window given the keyboard: no window manager).
+    EXPECT_EQ(file_text(script), before);
+    // Keys are held for longer than a slow frame (a still face drawn anew after the edit's
+    // reload): a press and release between two frames goes unseen.
+    const auto hold = [&](const std::string& keys) {
+        EXPECT_EQ(player.act("keydown " + keys), 0);
+        std::this_thread::sleep_for(std::chrono::milliseconds(800));
+        EXPECT_EQ(player.act("keyup " + keys), 0);
+    };
+    ASSERT_EQ(player.act("search --name '^mien - ' windowfocus --sync"), 0);
+    hold("ctrl+s");
+    EXPECT_EQ(changed_file(script, before), after);
+    player.face_at_rest(testing::TempDir() + "/timeline-dragged.png");
+
+    hold("ctrl+z");
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    hold("ctrl+s");
+    EXPECT_EQ(changed_file(script, after), before);
 }
 
 // The player takes the performance options every verb takes, and plays what tracks plots with
