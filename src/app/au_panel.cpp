@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/panels.h"
+#include "app/script_edits.h"
 #include "facs/action_unit.h"
 
 namespace mien {
@@ -94,6 +95,14 @@ void AuPanel::draw(PlayerState& state) {
             state.session.save_entry_from_frame(frame, entry_name, entry_meaning);
         message = saved.error.empty() ? "saved " + saved.path : saved.error;
     }
+    ImGui::SameLine();
+    // The pose as a FACS code in the script, its apex at the playhead.
+    if (ImGui::Button("Key at playhead"))
+        message = key_pose(state, frame);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "writes these AUs as a FACS code emblem (6B+12@60) into the script, "
+            "reaching its apex at the playhead; Ctrl+Z undoes");
     if (!message.empty())
         ImGui::TextWrapped("%s", message.c_str());
 }

@@ -350,13 +350,8 @@ std::string PlayerSession::mixer_rules_text() const {
     return {};
 }
 
-PlayerSession::SavedEntry PlayerSession::save_entry_from_frame(const AuFrame& frame,
-                                                               const std::string& name,
-                                                               const std::string& meaning) {
-    LexiconEntry entry;
-    entry.name = name;
-    entry.meaning = meaning;
-    entry.tags = {"custom"};
+std::vector<AuActivation> PlayerSession::frame_activations(const AuFrame& frame) {
+    std::vector<AuActivation> activations;
     for (const ActionUnit& au : au_catalogue()) {
         const auto slot = static_cast<std::size_t>(au_slot(au.number));
         // Whole percent, as the seed's files hold them.
@@ -364,7 +359,7 @@ PlayerSession::SavedEntry PlayerSession::save_entry_from_frame(const AuFrame& fr
         const double right = std::round(frame.right[slot] * 100.0) / 100.0;
         auto add = [&](Side side, double value) {
             if (value > 0.0)
-                entry.aus.push_back({au.number, side, value, {}, true, 0, 0});
+                activations.push_back({au.number, side, value, {}, true, 0, 0});
         };
         if (!au.can_be_unilateral || left == right) {
             add(Side::both, std::max(left, right));
@@ -373,6 +368,17 @@ PlayerSession::SavedEntry PlayerSession::save_entry_from_frame(const AuFrame& fr
             add(Side::right, right);
         }
     }
+    return activations;
+}
+
+PlayerSession::SavedEntry PlayerSession::save_entry_from_frame(const AuFrame& frame,
+                                                               const std::string& name,
+                                                               const std::string& meaning) {
+    LexiconEntry entry;
+    entry.name = name;
+    entry.meaning = meaning;
+    entry.tags = {"custom"};
+    entry.aus = frame_activations(frame);
     if (entry.aus.empty())
         return {{}, "the face is neutral: move some sliders first"};
     std::string directory =

@@ -142,6 +142,9 @@ class PlayerSession {
     };
     SavedEntry save_entry_from_frame(const AuFrame& frame, const std::string& name,
                                      const std::string& meaning);
+    // A frame's AUs in whole percent, each side apart where they differ (none at 0): what an
+    // entry saved from it, or a FACS code keyed from it, holds.
+    static std::vector<AuActivation> frame_activations(const AuFrame& frame);
 
     const FaceModel& model() const { return *model_; }
     // Deforms the face by `frame` into the session's pose and returns it.

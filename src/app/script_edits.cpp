@@ -1,7 +1,11 @@
 #include "app/script_edits.h"
 
+#include <algorithm>
+
+#include "facs/facs_code.h"
 #include "files/output_file.h"
 #include "perform/perform.h"
+#include "schedule/emblem_placement.h"
 #include "script/check_directives.h"
 
 namespace mien {
@@ -114,6 +118,23 @@ void follow_loads_in_history(PlayerState& state) {
         return;
     }
     state.history.record(session.script_text());
+}
+
+std::string key_pose(PlayerState& state, const AuFrame& frame) {
+    const std::vector<AuActivation> activations = PlayerSession::frame_activations(frame);
+    if (activations.empty())
+        return "the face is neutral: move some sliders first";
+    std::string why;
+    const ScriptEditor* editor = timeline_editor(state, why);
+    if (!editor)
+        return "cannot key now: " + why;
+    const std::string code = format_facs_code(activations);
+    // A code rises for kFacsCodeOnsetPercent of kFacsCodeDuration before its apex.
+    const Seconds rise =
+        std::chrono::duration_cast<Seconds>(kFacsCodeDuration) * (kFacsCodeOnsetPercent / 100.0);
+    const Seconds at = std::max(Seconds(0), state.time - rise);
+    apply_edit(state, editor->insert(code, at, Snap::free), "keyed " + code);
+    return state.status;
 }
 
 void save_script(PlayerState& state) {

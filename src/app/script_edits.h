@@ -27,6 +27,10 @@ void redo_edit(PlayerState& state);
 // program, the first load) becomes its newest state.
 void follow_loads_in_history(PlayerState& state);
 
+// Writes `frame` into the script as a FACS code emblem (`6B+12@60`) that reaches its apex at
+// the playhead: the AU panel's "Key at playhead". Returns what the status line says.
+std::string key_pose(PlayerState& state, const AuFrame& frame);
+
 // Writes the editor's text to the script's file atomically (files/output_file.h).
 void save_script(PlayerState& state);
 

@@ -83,6 +83,34 @@ TEST(ScriptEdits, OneHistoryCoversEditsTypingAndTheFileAcrossReloads) {
     fs::remove_all(dir);
 }
 
+// The AU panel's "Key at playhead": the sliders' pose becomes a FACS code in the text that
+// reaches its apex at the playhead, and plays those AUs there.
+TEST(ScriptEdits, KeysTheSlidersPoseAtThePlayhead) {
+    const fs::path dir = fs::path(testing::TempDir()) / "script_edits_key";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::ofstream(dir / "a.mien") << "@idle off\nHello there, my good friend. How are you?\n";
+    PlayerSession session({(dir / "a.mien").string(), {}});
+    PlayerState state(session);
+    next_frames(state);
+    AuFrame pose;
+    pose.set(12, Side::both, 0.6f);
+    pose.set(6, Side::both, 0.3f);
+    state.time = Seconds(1.0);
+    EXPECT_EQ(key_pose(state, AuFrame{}), "the face is neutral: move some sliders first");
+    const std::string said = key_pose(state, pose);
+    EXPECT_NE(said.find("keyed"), std::string::npos) << said;
+    next_frames(state);
+    ASSERT_NE(session.performance(), nullptr);
+    EXPECT_NE(session.script_text().find("{6B+12@60 "), std::string::npos)
+        << session.script_text();
+    const auto& instances = session.performance()->performance.instances();
+    ASSERT_EQ(instances.size(), 1u);
+    EXPECT_NEAR(instances[0].envelope.apex_start.count(), 1.0, 1.0 / 30.0);
+    EXPECT_NEAR(session.sample(Seconds(1.1)).get(12, Side::both), 0.6f, 0.02f);
+    fs::remove_all(dir);
+}
+
 // A script with errors is not edited from the timeline: the editor says why.
 TEST(ScriptEdits, TheTimelineDoesNotEditAScriptWithErrors) {
     const fs::path dir = fs::path(testing::TempDir()) / "script_edits_errors";
