@@ -299,9 +299,10 @@ std::optional<std::size_t> ScriptEditor::placed_words(std::size_t emblem, std::s
     return last - first;
 }
 
-// Applies the replacements (spans of the old text, none overlapping) and checks the result: it
-// must parse and check with no error, and hold `expected_emblems`. The edited emblem is the
-// text of replacement `marker`; its times are read from the new text placed on the same words.
+// Applies the replacements (spans of the old text, none overlapping but removals) and checks the
+// result: it must parse and check with no error, and every emblem keep its shape. The edited
+// emblem is the text of replacement `marker`; its times are read from the new text placed on the
+// same words.
 EditOutcome ScriptEditor::finish(std::vector<Replacement> replacements, int point_delta,
                                  int span_delta, std::size_t marker,
                                  std::optional<std::size_t> close_marker) const {
@@ -314,24 +315,35 @@ EditOutcome ScriptEditor::finish(std::vector<Replacement> replacements, int poin
         const Span& y = replacements[b].span;
         return x.begin != y.begin ? x.begin < y.begin : x.end < y.end;
     });
+    // In text order, with removals that share a blank (`{smile} {/smile}`: each takes the blank
+    // between) made one.
+    std::vector<Replacement> merged;
+    std::optional<std::size_t> merged_marker, merged_close;
+    for (const std::size_t i : order) {
+        Replacement& r = replacements[i];
+        if (!merged.empty() && r.span.begin < merged.back().span.end) {
+            if (!r.text.empty() || !merged.back().text.empty() || i == marker)
+                return refuse("the edit overlaps itself (an internal error)");
+            merged.back().span.end = std::max(merged.back().span.end, r.span.end);
+            continue;
+        }
+        if (i == marker)
+            merged_marker = merged.size();
+        if (close_marker && i == *close_marker)
+            merged_close = merged.size();
+        merged.push_back(std::move(r));
+    }
+    replacements = std::move(merged);
     std::string out;
     std::size_t cursor = 0;
     std::size_t marker_at = std::numeric_limits<std::size_t>::max();
     std::size_t close_at = std::numeric_limits<std::size_t>::max();
-    for (const std::size_t i : order) {
+    for (std::size_t i = 0; i < replacements.size(); ++i) {
         const Replacement& r = replacements[i];
-        if (r.span.begin < cursor) {
-            // Two removals that share a blank (`{smile} {/smile}`): the second goes on from the
-            // first's end.
-            if (!r.text.empty() || i == marker)
-                return refuse("the edit overlaps itself (an internal error)");
-            cursor = std::max(cursor, r.span.end);
-            continue;
-        }
         out.append(old_text.substr(cursor, r.span.begin - cursor));
-        if (i == marker)
+        if (merged_marker && i == *merged_marker)
             marker_at = out.size();
-        if (close_marker && i == *close_marker)
+        if (merged_close && i == *merged_close)
             close_at = out.size() + (!r.text.empty() && r.text[0] == ' ' ? 1 : 0);
         out += r.text;
         cursor = r.span.end;
@@ -388,7 +400,7 @@ EditOutcome ScriptEditor::finish(std::vector<Replacement> replacements, int poin
             "the edit would pair a span's close tag with another opening of the same "
             "expression");
     EditOutcome outcome;
-    if (marker >= replacements.size()) {  // a removal: nothing left to point at
+    if (!merged_marker) {  // a removal: nothing left to point at
         outcome.text = std::move(out);
         return outcome;
     }

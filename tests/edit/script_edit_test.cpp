@@ -134,6 +134,8 @@ TEST_F(ScriptEdit, RemovesAnEmblemAndAnyLineItLeavesEmpty) {
     EXPECT_EQ(editor("Goodbye. {nod}\n")->remove(0).text, "Goodbye.\n");
     EXPECT_EQ(editor("Hi{nod} there.\n")->remove(0).text, "Hi there.\n");
     EXPECT_EQ(editor("{smile} a b {/smile} c.\n")->remove(0).text, "a b c.\n");
+    // A span that encloses nothing: the blank between its tags goes once.
+    EXPECT_EQ(editor("Hi {smile} {/smile} there.\n")->remove(0).text, "Hi there.\n");
 }
 
 TEST_F(ScriptEdit, InsertsADictionaryEntryOrAFacsCode) {
