@@ -102,8 +102,7 @@ TEST(ScriptEdits, KeysTheSlidersPoseAtThePlayhead) {
     EXPECT_NE(said.find("keyed"), std::string::npos) << said;
     next_frames(state);
     ASSERT_NE(session.performance(), nullptr);
-    EXPECT_NE(session.script_text().find("{6B+12@60 "), std::string::npos)
-        << session.script_text();
+    EXPECT_NE(session.script_text().find("{6B+12@60 "), std::string::npos) << session.script_text();
     const auto& instances = session.performance()->performance.instances();
     ASSERT_EQ(instances.size(), 1u);
     EXPECT_NEAR(instances[0].envelope.apex_start.count(), 1.0, 1.0 / 30.0);
