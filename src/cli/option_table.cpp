@@ -8,6 +8,10 @@ namespace {
 
 using G = OptionGroup;
 
+constexpr std::string_view kLexiconFolder =
+    "the dictionary's folder (default: $MIEN_LEXICON, else the lexicon/ folder that comes with "
+    "mien)";
+
 // The table. Shared rows first, by group; then each verb's own, by verb.
 constexpr Option kOptions[] = {
     // How a script becomes a performance: every verb that makes one takes all of these.
@@ -103,6 +107,60 @@ constexpr Option kOptions[] = {
     // speak
     {"speak", "--output", "-o", "FILE", "the WAVE file to write (default speech.wav)"},
     {"speak", "--voices", "", "", "list the installed voices and exit"},
+
+    // lexicon list, show, search, check, render
+    {"lexicon list", "--lexicon", "", "DIR", kLexiconFolder},
+    {"lexicon list", "--markdown", "", "",
+     "print the dictionary's picture gallery instead (docs/lexicon.md is made with it)"},
+    {"lexicon list", "--width", "", "N",
+     "cut the table to N columns (default: the terminal's width; 0: no limit)"},
+    {"lexicon show", "--lexicon", "", "DIR", kLexiconFolder},
+    {"lexicon search", "--lexicon", "", "DIR", kLexiconFolder},
+    {"lexicon search", "--width", "", "N",
+     "cut the table to N columns (default: the terminal's width; 0: no limit)"},
+    {"lexicon check", "--lexicon", "", "DIR", kLexiconFolder},
+    {"lexicon check", "--json", "", "", "print the diagnostics as JSON instead"},
+    {"lexicon render", "--lexicon", "", "DIR", kLexiconFolder},
+    {"lexicon render", "--out", "", "DIR",
+     "write every picture to DIR instead of each entry's PICTURE path (needed with --face, so "
+     "that the dictionary's own pictures stay mien's head's)"},
+    {"lexicon render", "--size", "", "WxH", "the size of each picture (default 200x200)"},
+    {"lexicon render", "--view", "", "VIEW",
+     "render only that view, as NAME.png (front, 3q-left, 3q-right, profile-left, "
+     "profile-right); default: the front as NAME.png and the subject's left three-quarter as "
+     "NAME-3q.png"},
+
+    // rig fit, rig check
+    {"rig fit", "--shapes", "", "DIR",
+     "target: a head's own sculpted shapes (DIR/*.delta or *.target, vertex_index dx dy dz), "
+     "through --mapping"},
+    {"rig fit", "--mapping", "", "FILE",
+     "with --shapes: the AU-shape mapping (assets/mappings/arkit.txt, makehuman.txt)"},
+    {"rig fit", "--shapes-face", "", "FILE",
+     "with --shapes: the head the shapes belong to (default: --face); another head's fields "
+     "are carried to the fitted one through the landmark-normalised face frame"},
+    {"rig fit", "--markers", "", "FILE",
+     "target: marker positions at rest and with one AU (docs/rigging.md)"},
+    {"rig fit", "--target-rig", "", "FILE", "target: another rig's field on the same head"},
+    {"rig fit", "--face", "", "FILE",
+     "the head whose rig is fitted (default: mien's default head)"},
+    {"rig fit", "--landmarks", "", "FILE", "its landmarks (docs/face.md)"},
+    {"rig fit", "--save-landmarks", "", "FILE", "write the landmarks used, in the sidecar format"},
+    {"rig fit", "--rig", "", "FILE", "the rig to start from (default: mien's default rig)"},
+    {"rig fit", "--aus", "", "LIST", "only these AUs (12,6,4); default: every AU the target has"},
+    {"rig fit", "--output", "-o", "FILE",
+     "the fitted rig: the start's text with the fitted AUs' numbers"},
+    {"rig fit", "--report", "", "FILE",
+     "a Markdown table per AU (residual, cosine, magnitude, iterations)"},
+    {"rig fit", "--pictures", "", "DIR",
+     "a picture per AU, target beside fit (default: the report's folder/fit-images with "
+     "--report; 'none' for no pictures)"},
+    {"rig fit", "--no-gradient", "", "", "fit psi's angles only, keeping their gradient"},
+    {"rig fit", "--robust", "", "K",
+     "the Cauchy loss's scale in multiples of the target's rms motion (default 1; 0: plain "
+     "least squares)"},
+    {"rig check", "--json", "", "",
+     "print the diagnostics as one JSON array on stdout, for an editor"},
 
     // play
     {"play", "--size", "", "WxH", "window size (default 1280x720)"},
