@@ -13,6 +13,7 @@ configure_file(default_wrinkle_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${MIEN_DEFAULT_WRINKLES})
 
 add_library(mien_face STATIC
+  au_field.cpp
   data_file.cpp
   default_head.cpp
   displacement_target.cpp
@@ -27,6 +28,7 @@ add_library(mien_face STATIC
   painted_brows.cpp
   point_grid.cpp
   rig_data.cpp
+  rig_document.cpp
   rig_fit.cpp
   rig_fit_report.cpp
   rig_lint.cpp

@@ -123,6 +123,28 @@ std::string rig_statement(const EyeMotion& m) {
     return s;
 }
 
+std::string rig_statement(const HeadMotion& m) {
+    std::string s = "head " + std::to_string(m.au);
+    if (m.yaw != 0.0f)
+        s += " yaw " + degrees(m.yaw);
+    if (m.pitch != 0.0f)
+        s += " pitch " + degrees(m.pitch);
+    if (m.roll != 0.0f)
+        s += " roll " + degrees(m.roll);
+    if (m.translation != glm::vec3(0.0f) || (m.yaw == 0.0f && m.pitch == 0.0f && m.roll == 0.0f))
+        s += " translate " + vec(m.translation, 3);
+    return s;
+}
+
+std::string rig_statement(const TongueMotion& m) {
+    std::string s = "tongue " + std::to_string(m.au);
+    if (m.translation != glm::vec3(0.0f) || m.jaw_opening == 0.0f)
+        s += " translate " + vec(m.translation, 3);
+    if (m.jaw_opening != 0.0f)
+        s += " jaw " + degrees(m.jaw_opening);
+    return s;
+}
+
 namespace {
 
 // The statements of one AU in file order: (line, text) for `data`'s statements of that AU.

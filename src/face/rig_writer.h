@@ -16,6 +16,8 @@ std::string rig_statement(const LinearTerm& term);
 std::string rig_statement(const JawMotion& motion);
 std::string rig_statement(const LidMotion& motion);
 std::string rig_statement(const EyeMotion& motion);
+std::string rig_statement(const HeadMotion& motion);
+std::string rig_statement(const TongueMotion& motion);
 
 // `text` (the file `original` was parsed from) with the statements of `aus` rewritten from
 // `fitted`: the k-th statement of an AU in the file takes the numbers of the k-th statement of

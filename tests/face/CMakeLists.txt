@@ -10,3 +10,6 @@ mien_add_tests(mien_landmark_fit_tests
 mien_add_tests(mien_rig_fit_tests
   SOURCES rig_fit_test.cpp ict_head.cpp
   LIBS mien_face)
+mien_add_tests(mien_rig_editing_tests
+  SOURCES rig_document_test.cpp au_field_test.cpp
+  LIBS mien_face)
