@@ -47,6 +47,7 @@ add_library(mien_app STATIC
   mixer_panel.cpp
   player.cpp
   player_state.cpp
+  rig_editor_panel.cpp
   script_panel.cpp
   timeline_panel.cpp
   transport_panel.cpp

@@ -62,6 +62,19 @@ struct MixerPanel {
     void draw(PlayerState& state);
 };
 
+class RigEditor;  // rig_editor_panel.cpp: the rig file open, and the editor's state
+
+// The rig editor (the Rig tab): an AU's muscle shown on the face and edited by hand.
+struct RigEditorPanel {
+    RigEditorPanel();
+    ~RigEditorPanel();
+    std::unique_ptr<RigEditor> editor;
+    void open(const std::string& rig_path);
+    // Every frame, whether the tab shows or not: the file watched, the session's rig rebuilt.
+    void update(PlayerState& state);
+    void draw(PlayerState& state);
+};
+
 struct HelpOverlay {
     void draw(PlayerState& state);
 };

@@ -148,6 +148,8 @@ struct StillFrame {
     Camera camera;
     Lights lights;
     Background background;
+    int rig_generation = 0;           // the rig editor's edits
+    const FaceModel* tint = nullptr;  // its heat map
     friend bool operator==(const StillFrame&, const StillFrame&) = default;
 };
 
@@ -299,6 +301,10 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
             AuPanel aus;
             LightPanel light;
             MixerPanel mixer;
+            RigEditorPanel rig_editor;
+            if (options.rig_path)
+                rig_editor.open(*options.rig_path);
+            const FaceModel* uploaded_tint = nullptr;
             HelpOverlay help;
             Layout layout;
             FrameStatistics statistics;
@@ -358,6 +364,8 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
                     follow_audio(*audio, state);
 
                 state.backdrops.clear();
+                state.viewport_mouse_taken = false;
+                rig_editor.update(state);
                 ImGui_ImplOpenGL3_NewFrame();
                 ImGui_ImplGlfw_NewFrame();
                 ImGui::NewFrame();
@@ -367,10 +375,13 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
                 glfwGetFramebufferSize(window, &width, &height);
                 const float w = static_cast<float>(width), h = static_cast<float>(height);
 
+                // The dictionary's pictures are taken in only while its tab shows.
+                bool dictionary_drawn = false;
                 place(0, layout.top, layout.left, h - layout.bottom - layout.top);
                 if (ImGui::Begin("Library", nullptr, kPanelFlags)) {
                     if (ImGui::BeginTabBar("library tabs")) {
                         if (ImGui::BeginTabItem("Dictionary")) {
+                            dictionary_drawn = true;
                             dictionary.draw(state);
                             ImGui::EndTabItem();
                         }
@@ -384,6 +395,14 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
                         }
                         if (ImGui::BeginTabItem("Mixer")) {
                             mixer.draw(state);
+                            ImGui::EndTabItem();
+                        }
+                        // With --rig, the editor is what the player was started for.
+                        if (ImGui::BeginTabItem("Rig", nullptr,
+                                                ImGui::GetFrameCount() <= 2 && options.rig_path
+                                                    ? ImGuiTabItemFlags_SetSelected
+                                                    : 0)) {
+                            rig_editor.draw(state);
                             ImGui::EndTabItem();
                         }
                         ImGui::EndTabBar();
@@ -421,13 +440,19 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
                                     (state.playing || io.MouseDown[0] || io.MouseDown[1] ||
                                      io.MouseDown[2] || io.MouseWheel != 0.0f);
                 // A moving default head is drawn from its light version (HeadDetail::light).
-                const bool use_light_head = moving && motion_renderer;
+                const bool use_light_head = moving && motion_renderer && !state.tinted_model;
+                if (state.tinted_model.get() != uploaded_tint) {
+                    uploaded_tint = state.tinted_model.get();
+                    renderer->upload(uploaded_tint ? *uploaded_tint : session.model());
+                }
                 Renderer& face = use_light_head ? *motion_renderer : *renderer;
                 face.set_quality(moving ? RenderQuality::interactive() : RenderQuality::still());
                 const AuFrame shown = state.face_frame();
                 face.update(use_light_head ? session.motion_pose_for(shown)
                                            : session.pose_for(shown));
                 const Camera camera = viewport_camera(state, face.framing_bounds(), view.aspect());
+                state.face_camera = camera;
+                state.face_view = {layout.left, layout.top, w - layout.right, h - layout.bottom};
                 const Lights lights = state.lights_custom ? state.lights : studio_lights(camera);
                 if (!state.lights_custom)
                     state.lights = lights;
@@ -443,7 +468,9 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
                     // A still face costs a lot to draw (soft shadows, 4x MSAA): drawn once, it
                     // is only copied into the window again until something changes, so that a
                     // paused player stays quick to answer.
-                    const StillFrame wanted{shown, camera, lights, state.background};
+                    const StillFrame wanted{
+                        shown,        camera, lights, state.background, session.rig_generation(),
+                        uploaded_tint};
                     if (last_still != wanted) {
                         still_target->bind();
                         face.draw(camera, lights, Viewport{0, 0, view.width, view.height},
@@ -460,7 +487,8 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
                 if (options.screenshot_path && shot_ready) {
                     // ImGui needs a couple of frames to size its windows before they look right.
                     // and the dictionary's pictures to be decoded, so screenshots repeat exactly.
-                    if (++settle_frames >= 3 && !dictionary.pictures_pending()) {
+                    if (++settle_frames >= 3 &&
+                        !(dictionary_drawn && dictionary.pictures_pending())) {
                         std::string error;
                         if (!write_png(read_window(width, height), *options.screenshot_path, error,
                                        options.screenshot_output)) {

@@ -33,6 +33,9 @@ struct PlayerOptions {
     bool reload_stats = false;
     // For measurements: exit after this many frames and print the frame-time statistics.
     std::optional<int> frame_limit;
+    // --rig FILE: the rig the face deforms by, open in the rig editor (the Rig tab), saved
+    // there and reloaded when it changes on disk. None: mien's rig for the face.
+    std::optional<std::string> rig_path;
     // --no-wrinkles: the skin drawn smooth, whatever the AUs (to measure what wrinkles cost).
     bool wrinkles = true;
 };

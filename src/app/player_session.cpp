@@ -411,4 +411,16 @@ const Pose& PlayerSession::motion_pose_for(const AuFrame& frame) {
     return motion_pose_;
 }
 
+bool PlayerSession::set_rig_data(const RigData& data) {
+    if (!rig_)
+        return false;
+    rig_ = std::make_shared<const FaceRig>(FaceRig::build(*model_, rig_->landmarks, data));
+    if (motion_rig_ && motion_model_) {
+        motion_rig_ = std::make_shared<const FaceRig>(
+            FaceRig::build(*motion_model_, motion_rig_->landmarks, data));
+    }
+    ++rig_generation_;
+    return true;
+}
+
 }  // namespace mien

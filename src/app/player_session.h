@@ -152,6 +152,15 @@ class PlayerSession {
     // Deforms motion_model() by `frame` (only when there is one).
     const Pose& motion_pose_for(const AuFrame& frame);
 
+    // The rig the face deforms by (null: the face has none and stays at rest).
+    const FaceRig* rig() const { return rig_.get(); }
+    // Binds the rig editor's rig to the head (and to its light version): the face deforms by
+    // it from the next pose_for(). False, and nothing changes, when the face has no rig to
+    // replace (an imported head without landmarks).
+    bool set_rig_data(const RigData& data);
+    // Changes with every set_rig_data(), so views can tell that the same frame looks otherwise.
+    int rig_generation() const { return rig_generation_; }
+
   private:
     void worker_loop();
     // Worker side, called without the lock. One look at the file (look_every): a new stamp, or
@@ -179,6 +188,7 @@ class PlayerSession {
     std::shared_ptr<const FaceModel> motion_model_;  // null: model() is drawn in motion too
     std::shared_ptr<const FaceRig> motion_rig_;
     Pose motion_pose_;
+    int rig_generation_ = 0;
 
     std::shared_ptr<const PerformResult> current_;
     std::unique_ptr<PerformanceSampler> sampler_;

@@ -1,9 +1,12 @@
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <memory>
 
 #include "app/player_session.h"
 #include "facs/au_frame.h"
@@ -70,6 +73,16 @@ struct PlayerState {
         float r, g, b;
     };
     std::vector<Backdrop> backdrops;
+
+    // The rig editor (rig_editor_panel.cpp). `tinted_model`: the head with its skin coloured
+    // by a heat map, drawn instead of the session's model while set. `face_camera` and
+    // `face_view` (window pixels, top-left origin: x0, y0, x1, y1): how the last frame showed
+    // the face, for a panel to put marks on it and to pick points of it. A panel that takes the
+    // pointer over the face sets `viewport_mouse_taken`, so that the view does not orbit.
+    std::shared_ptr<const FaceModel> tinted_model;
+    Camera face_camera;
+    std::array<float, 4> face_view{0, 0, 1, 1};
+    bool viewport_mouse_taken = false;
 
     // Messages for the status bar ("saved lexicon/x.exp").
     std::string status;

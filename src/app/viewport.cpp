@@ -31,7 +31,7 @@ Camera viewport_camera(const PlayerState& state, const Bounds& framing, float as
 void handle_viewport_input(PlayerState& state) {
     ImGuiIO& io = ImGui::GetIO();
     // Over a panel, ImGui owns the mouse; elsewhere the pointer is over the face.
-    if (io.WantCaptureMouse)
+    if (io.WantCaptureMouse || state.viewport_mouse_taken)
         return;
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
         state.orbit.yaw -= io.MouseDelta.x * 0.01f;

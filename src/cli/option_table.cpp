@@ -112,6 +112,9 @@ constexpr Option kOptions[] = {
      "with --screenshot: wait until SCRIPT's text changes on disk, then take it of the changed "
      "script"},
     {"play", "--frames", "", "N", "play N frames, print frame-time statistics and exit"},
+    {"play", "--rig", "", "FILE",
+     "the rig file the face deforms by, open in the Rig tab to edit (saved there, reloaded when "
+     "it changes on disk)"},
     {"play", "--stats", "", "",
      "print, for each reload after SCRIPT changed on disk, the time from the file written to "
      "the face showing it"},

@@ -8,6 +8,8 @@
 #include "cli/output_option.h"
 #include "cli/performance_options.h"
 #include "cli/verb_list.h"
+#include "source/limits.h"
+#include "source/source_file.h"
 
 #if MIEN_HAVE_PLAYER
 #include "app/player.h"
@@ -21,7 +23,7 @@ const VerbCommandLine& command_line() {
         "play",
         "SCRIPT",
         option_names({"--size", "--screenshot", "--at", "--after-change", "--frames", "--stats",
-                      "--no-wrinkles"},
+                      "--rig", "--no-wrinkles"},
                      {OptionGroup::performance, OptionGroup::face, OptionGroup::output}),
         "Opens a window in which the face performs SCRIPT (a .mien script, a .anim animation, BML\n"
         "or a captured AU table such as OpenFace's .csv).\n"
@@ -78,6 +80,16 @@ int run_play(VerbContext& context) {
             return kExitUsage;
         }
         player.frame_limit = count;
+    }
+    if (auto rig = args->value("--rig")) {
+        // The file must be there; what it says is the editor's to show (a rig with errors
+        // opens with its diagnostics in the Rig tab, the face keeping mien's rig).
+        std::string unreadable;
+        if (!read_source_file(*rig, input_limits::kRig, unreadable)) {
+            context.report() << "--rig: " << unreadable << '\n';
+            return kExitUsage;
+        }
+        player.rig_path = *rig;
     }
     if (!read_performance_options(*args, context, player.performance))
         return kExitUsage;

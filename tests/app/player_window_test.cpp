@@ -300,7 +300,8 @@ std::string output_of(const std::string& command) {
 // and key events through the XTEST extension (xdotool), pictures of the screen (ffmpeg's x11grab).
 class DrivenPlayer {
   public:
-    explicit DrivenPlayer(const std::string& script) {
+    // `options`: more of `mien play`'s options, such as "--rig FILE".
+    explicit DrivenPlayer(const std::string& script, const std::string& options = "") {
         // The server picks a free display number and writes it once it accepts connections.
         const std::string number_file =
             testing::TempDir() + "/driven-display-" + std::to_string(::getpid()) + ".txt";
@@ -324,9 +325,9 @@ class DrivenPlayer {
                         run(on_display("xdotool getmouselocation")) != 0;
              ++i)
             std::this_thread::sleep_for(std::chrono::milliseconds(100));
-        const std::string pid = output_of(
-            on_display(MIEN_BINARY " play " + script + " --size " + std::to_string(kWidth) + "x" +
-                       std::to_string(kHeight) + " >/dev/null 2>&1 & echo $!"));
+        const std::string pid = output_of(on_display(
+            MIEN_BINARY " play " + script + " " + options + " --size " + std::to_string(kWidth) +
+            "x" + std::to_string(kHeight) + " >/dev/null 2>&1 & echo $!"));
         player_ = std::atoi(pid.c_str());
         window_ready_ = run(on_display("timeout 60 xdotool search --sync --name '^mien - '")) == 0;
     }
@@ -388,6 +389,13 @@ class DrivenPlayer {
             now = face_now(png);
         }
         return now;
+    }
+    // The whole screen.
+    Image screen_now(const std::string& png) {
+        grab(png);
+        std::string error;
+        auto screen = read_png(png, error);
+        return screen ? std::move(*screen) : Image{};
     }
     Image face_now(const std::string& png) {
         grab(png);
@@ -552,6 +560,144 @@ TEST(PlayerWindow, PlaysThePerformanceTheRulesAndTheSeedMake) {
     EXPECT_GT(compare_images(seed_1, seed_2, 8).fraction_over, 0.0)
         << "--seed did not reach the player's idle life";
     fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace mien
+
+namespace mien {
+namespace {
+
+std::string file_text(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+
+std::vector<std::string> text_lines(const std::string& text) {
+    std::vector<std::string> lines;
+    std::size_t at = 0;
+    while (at <= text.size()) {
+        const std::size_t end = std::min(text.find('\n', at), text.size());
+        lines.push_back(text.substr(at, end - at));
+        at = end + 1;
+    }
+    return lines;
+}
+
+// Where the screen shows pixels of one colour (within 6 per channel): their mean, or nothing.
+std::optional<std::pair<int, int>> find_colour(const Image& image, int r, int g, int b, int x0 = 0,
+                                               int y0 = 0, int x1 = kWidth, int y1 = kHeight,
+                                               int* count = nullptr) {
+    long sx = 0, sy = 0, n = 0;
+    for (int y = y0; y < std::min(y1, image.height); ++y) {
+        for (int x = x0; x < std::min(x1, image.width); ++x) {
+            const std::uint8_t* p = image.pixel(x, y);
+            if (std::abs(p[0] - r) <= 6 && std::abs(p[1] - g) <= 6 && std::abs(p[2] - b) <= 6) {
+                sx += x;
+                sy += y;
+                ++n;
+            }
+        }
+    }
+    if (count)
+        *count = static_cast<int>(n);
+    if (n < 10)
+        return std::nullopt;
+    return std::make_pair(static_cast<int>(sx / n), static_cast<int>(sy / n));
+}
+
+// The rig editor (the Rig tab, `--rig FILE`) driven by hand: the selected term's centre handle
+// (its yellow disc) dragged over the face, saved with Ctrl+S: the file differs from the
+// original on that term's line alone; Ctrl+Z and Ctrl+S again give the file back byte for byte;
+// then a broken file written on disk shows its diagnostics in the panel (red text) while the
+// face keeps the last good rig.
+TEST(RigEditorWindow, DragsACentreSavesOneLineUndoesAndShowsABadFilesDiagnostics) {
+    if (!have("Xvfb") || !have("xdotool") || !have("ffmpeg"))
+        GTEST_SKIP() << "Xvfb, xdotool or ffmpeg not installed (scripts/setup.sh installs them)";
+    const std::string dir = testing::TempDir();
+    const std::string script = dir + "/rig-editor.mien";
+    const std::string rig = dir + "/rig-editor-rig.txt";
+    std::ofstream(script) << "@idle off\nHello there.\n";
+    const std::string original = MIEN_SOURCE_DIR "/assets/rig/default_rig.txt";
+    const std::string before = file_text(original);
+    std::ofstream(rig, std::ios::binary) << before;
+    DrivenPlayer player(script, "--rig " + rig);
+    ASSERT_TRUE(player.ready()) << "the player's window did not appear";
+
+    // The handle of AU12's first term (the editor opens on AU12): a yellow disc on the face.
+    std::optional<std::pair<int, int>> handle;
+    for (int i = 0; i < 75 && !handle; ++i) {
+        handle = find_colour(player.screen_now(dir + "/rig-editor-start.png"), 255, 220, 40, kLeft,
+                             0, kWidth - kRight, kHeight - kBottom);
+        if (!handle)
+            std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    }
+    ASSERT_TRUE(handle) << "no centre handle on the face";
+    const Image face_before = player.face_at_rest(dir + "/rig-editor-before.png");
+    auto [hx, hy] = *handle;
+    ASSERT_EQ(player.act("mousemove " + std::to_string(hx) + " " + std::to_string(hy)), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    ASSERT_EQ(player.act("mousedown 1"), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    for (int step = 1; step <= 8; ++step) {
+        ASSERT_EQ(player.act("mousemove " + std::to_string(hx + 3 * step) + " " +
+                             std::to_string(hy - 4 * step)),
+                  0);
+        std::this_thread::sleep_for(std::chrono::milliseconds(120));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    ASSERT_EQ(player.act("mouseup 1"), 0);
+    const Image face_moved = player.face_at_rest(dir + "/rig-editor-moved.png");
+    auto save_with_keys = [&](const std::string& keys) {
+        EXPECT_EQ(player.act("mousemove 600 300 search --name '^mien - ' windowfocus --sync"), 0);
+        EXPECT_EQ(player.act("keydown " + keys), 0);
+        std::this_thread::sleep_for(std::chrono::milliseconds(250));
+        EXPECT_EQ(player.act("keyup " + keys), 0);
+        std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    };
+    save_with_keys("ctrl+s");
+    std::string saved;
+    for (int i = 0; i < 50 && (saved = file_text(rig)) == before; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    const auto old_lines = text_lines(before), new_lines = text_lines(saved);
+    ASSERT_EQ(old_lines.size(), new_lines.size());
+    std::vector<std::size_t> changed;
+    for (std::size_t i = 0; i < old_lines.size(); ++i)
+        if (old_lines[i] != new_lines[i])
+            changed.push_back(i);
+    ASSERT_EQ(changed.size(), 1u) << "the save changed other lines than the dragged term's";
+    EXPECT_TRUE(old_lines[changed[0]].starts_with("term 12 mirror centre"))
+        << old_lines[changed[0]];
+    EXPECT_TRUE(new_lines[changed[0]].starts_with("term 12 mirror centre"))
+        << new_lines[changed[0]];
+    EXPECT_GT(compare_images(face_before, face_moved, 30).fraction_over, 0.002)
+        << "moving the centre did not change the face";
+
+    // Undo, save: the file is back, byte for byte.
+    save_with_keys("ctrl+z");
+    save_with_keys("ctrl+s");
+    std::string undone;
+    for (int i = 0; i < 50 && (undone = file_text(rig)) != before; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    EXPECT_EQ(undone, before) << "undo and save did not give the file back";
+    const Image face_undone = player.face_at_rest(dir + "/rig-editor-undone.png");
+    EXPECT_LT(compare_images(face_before, face_undone, 30).fraction_over, 0.002)
+        << "undo did not bring the face back";
+
+    // A broken rig written on disk: its diagnostics in the panel, in red; the face unchanged.
+    std::string broken = before;
+    broken.replace(broken.find("term 12 mirror centre"), 21, "term 12 mirror centr");
+    std::ofstream(rig, std::ios::binary) << broken;
+    int red = 0;
+    for (int i = 0; i < 40 && red < 50; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        find_colour(player.screen_now(dir + "/rig-editor-bad.png"), 255, 115, 102, 0, 48, kLeft,
+                    kHeight - kBottom, &red);
+    }
+    EXPECT_GE(red, 50) << "no diagnostics shown for the broken file";
+    const Image face_bad = player.face_at_rest(dir + "/rig-editor-bad-face.png");
+    EXPECT_LT(compare_images(face_before, face_bad, 30).fraction_over, 0.002)
+        << "the face did not keep the last good rig";
 }
 
 }  // namespace
