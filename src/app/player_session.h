@@ -154,6 +154,8 @@ class PlayerSession {
 
     // The rig the face deforms by (null: the face has none and stays at rest).
     const FaceRig* rig() const { return rig_.get(); }
+    // The same, shared: for work that outlives the next set_rig_data() (a fit on a thread).
+    std::shared_ptr<const FaceRig> shared_rig() const { return rig_; }
     // Binds the rig editor's rig to the head (and to its light version): the face deforms by
     // it from the next pose_for(). False, and nothing changes, when the face has no rig to
     // replace (an imported head without landmarks).

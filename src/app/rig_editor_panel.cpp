@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -17,7 +18,10 @@
 
 #include "app/panels.h"
 #include "face/au_field.h"
+#include "face/marker_file.h"
 #include "face/rig_document.h"
+#include "face/rig_fit.h"
+#include "face/rig_writer.h"
 #include "facs/action_unit.h"
 #include "files/file_stamp.h"
 #include "files/output_file.h"
@@ -147,6 +151,16 @@ class RigEditor {
 
     bool drawn = false;  // the tab was drawn last frame
 
+    // A fit of the AU (rig_fit.h) to a marker file or to another rig file, from the document's
+    // numbers, on a thread; its result shown on the face until accepted (one undo step) or
+    // discarded.
+    std::string fit_path;
+    int fit_kind = 0;  // 0: marker file, 1: another rig file
+    std::future<AuFit> fitting;
+    std::optional<AuFit> fitted;
+    int fit_generation = -1;  // the document's, when the fit started
+    std::vector<Diagnostic> fit_diagnostics;
+
     void open(const std::string& file) {
         path = file;
         std::string error;
@@ -222,8 +236,18 @@ class RigEditor {
 
     void update(PlayerState& state) {
         watch_file();
+        if (fitting.valid() &&
+            fitting.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+            fitted = fitting.get();
+            if (fitted->report.fitted_anything) {
+                rebuild(state, fitted->data);  // shown on the face until accepted or discarded
+            } else {
+                message = "nothing fitted: " + fitted->report.note;
+                fitted.reset();
+            }
+        }
         if (document && document->text_ok() && document->generation() != built_generation &&
-            dragging == Handle::none) {
+            dragging == Handle::none && !fitted) {
             rebuild(state, document->data());
             built_generation = document->generation();
         }
@@ -653,6 +677,7 @@ class RigEditor {
             if (picked.empty())
                 ImGui::TextDisabled("no AU moves it");
         }
+        draw_fit(state);
         ImGui::Separator();
         ImGui::BeginChild("statements");
         draw_terms(state);
@@ -824,6 +849,81 @@ class RigEditor {
                 commit(document->set_tongue(i, m));
             }
             ImGui::PopID();
+        }
+    }
+
+    void start_fit(PlayerState& state) {
+        fit_diagnostics.clear();
+        const std::shared_ptr<const FaceRig> rig_now = state.session.shared_rig();
+        if (!rig_now || !document || !document->text_ok())
+            return;
+        DisplacementTarget target;
+        if (fit_kind == 0) {
+            const MarkerFileResult markers = load_marker_file(fit_path);
+            fit_diagnostics = markers.diagnostics;
+            if (!markers.ok())
+                return;
+            if (markers.markers.au != au)
+                select_au(markers.markers.au);  // the markers say which AU they show
+            target = marker_target(markers.markers, fit_path);
+        } else {
+            RigDataResult other = load_rig_data(fit_path);
+            fit_diagnostics = other.diagnostics;
+            if (!other.ok())
+                return;
+            const FaceRig other_rig =
+                FaceRig::build(state.session.model(), rig_now->landmarks, other.data);
+            target = rig_target(*rig_now, other_rig, au);
+            target.source = fit_path;
+        }
+        fit_generation = document->generation();
+        message = "fitting AU" + std::to_string(target.au) + "...";
+        fitting = std::async(std::launch::async, [rig_now, target = std::move(target)] {
+            return fit_au(*rig_now, target);
+        });
+    }
+
+    void draw_fit(PlayerState& state) {
+        if (!ImGui::CollapsingHeader("Fit to a target"))
+            return;
+        ImGui::RadioButton("markers", &fit_kind, 0);
+        ImGui::SameLine();
+        ImGui::RadioButton("another rig", &fit_kind, 1);
+        ImGui::SetNextItemWidth(-70);
+        ImGui::InputText("target", &fit_path);
+        ImGui::BeginDisabled(fitting.valid() || fitted.has_value() || fit_path.empty());
+        if (ImGui::Button(("Fit AU" + std::to_string(au)).c_str()))
+            start_fit(state);
+        ImGui::EndDisabled();
+        if (fitting.valid())
+            ImGui::TextDisabled("fitting...");
+        if (!fit_diagnostics.empty())
+            ImGui::TextWrapped("%s", format_diagnostics(fit_diagnostics).c_str());
+        if (!fitted)
+            return;
+        const AuFitReport& r = fitted->report;
+        ImGui::Text("AU%d, %zu points (%zu moving)", r.au, r.points, r.moving);
+        ImGui::Text("residual %.2f -> %.2f mm of %.2f", r.start.residual_rms_mm,
+                    r.fitted.residual_rms_mm, r.target_rms_mm);
+        ImGui::Text("cos %.2f -> %.2f, magnitude %.2f -> %.2f", r.start.direction_cosine,
+                    r.fitted.direction_cosine, r.start.magnitude_ratio, r.fitted.magnitude_ratio);
+        ImGui::TextDisabled("the face shows the fit");
+        if (ImGui::Button("Accept")) {
+            if (document->generation() != fit_generation) {
+                message = "the rig changed during the fit: fit again";
+            } else {
+                const int aus[] = {r.au};
+                commit(document->replace_text(
+                    replace_au_statements(document->text(), document->data(), fitted->data, aus)));
+                message = "fit accepted (Ctrl+Z undoes it)";
+            }
+            fitted.reset();
+            built_generation = -1;
+        }
+        ImGui::SameLine();
+        if (ImGui::Button("Discard")) {
+            fitted.reset();
+            built_generation = -1;  // the document's rig again
         }
     }
 
