@@ -239,6 +239,7 @@ class RigEditor {
         if (fitting.valid() &&
             fitting.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
             fitted = fitting.get();
+            message = "fitted AU" + std::to_string(fitted->report.au) + ": accept or discard";
             if (fitted->report.fitted_anything) {
                 rebuild(state, fitted->data);  // shown on the face until accepted or discarded
             } else {
@@ -432,10 +433,17 @@ class RigEditor {
             click_pending = false;
             if (distance(mouse, glm::vec2(press_at.x, press_at.y)) < 4.0f && over_face) {
                 picked_vertex = vertex_under(*r, map, mouse);
-                picked = picked_vertex >= 0
-                             ? aus_moving_vertex(*r, field.part,
-                                                 static_cast<std::uint32_t>(picked_vertex))
-                             : std::vector<AuAtVertex>{};
+                picked.clear();
+                if (picked_vertex >= 0) {
+                    // The head's turns move every point: the muscles that move this one are
+                    // what a pick asks for.
+                    for (const AuAtVertex& a : aus_moving_vertex(
+                             *r, field.part, static_cast<std::uint32_t>(picked_vertex))) {
+                        const ActionUnit* info = find_au(a.au);
+                        if (info && info->region != FaceRegion::head)
+                            picked.push_back(a);
+                    }
+                }
             }
         }
     }
