@@ -12,7 +12,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <glm/geometric.hpp>
+
 #include "app/player_session.h"
+#include "face/rig_document.h"
 #include "render/camera.h"
 #include "render/headless_renderer.h"
 #include "render/image.h"
@@ -607,8 +610,9 @@ std::optional<std::pair<int, int>> find_colour(const Image& image, int r, int g,
 }
 
 // The rig editor (the Rig tab, `--rig FILE`) driven by hand: the selected term's centre handle
-// (its yellow disc) dragged over the face, saved with Ctrl+S: the file differs from the
-// original on that term's line alone; Ctrl+Z and Ctrl+S again give the file back byte for byte;
+// (its yellow disc) dragged over the face and its X radius handle (red) outward, saved with
+// Ctrl+S: the file differs from the original on that term's line alone, centre and radius
+// changed; Ctrl+Z twice and Ctrl+S give the file back byte for byte;
 // then a broken file written on disk shows its diagnostics in the panel (red text) while the
 // face keeps the last good rig.
 TEST(RigEditorWindow, DragsACentreSavesOneLineUndoesAndShowsABadFilesDiagnostics) {
@@ -647,6 +651,28 @@ TEST(RigEditorWindow, DragsACentreSavesOneLineUndoesAndShowsABadFilesDiagnostics
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     ASSERT_EQ(player.act("mouseup 1"), 0);
+    // Then its X radius handle (red) dragged outward: the same term, the same line.
+    std::optional<std::pair<int, int>> radius;
+    for (int i = 0; i < 25 && !radius; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(400));
+        radius = find_colour(player.screen_now(dir + "/rig-editor-radius.png"), 255, 80, 80, kLeft,
+                             0, kWidth - kRight, kHeight - kBottom);
+    }
+    ASSERT_TRUE(radius) << "no radius handle on the face";
+    ASSERT_EQ(player.act("mousemove " + std::to_string(radius->first) + " " +
+                         std::to_string(radius->second)),
+              0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    ASSERT_EQ(player.act("mousedown 1"), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    for (int step = 1; step <= 6; ++step) {
+        ASSERT_EQ(player.act("mousemove " + std::to_string(radius->first + 5 * step) + " " +
+                             std::to_string(radius->second)),
+                  0);
+        std::this_thread::sleep_for(std::chrono::milliseconds(120));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    ASSERT_EQ(player.act("mouseup 1"), 0);
     const Image face_moved = player.face_at_rest(dir + "/rig-editor-moved.png");
     auto save_with_keys = [&](const std::string& keys) {
         EXPECT_EQ(player.act("mousemove 600 300 search --name '^mien - ' windowfocus --sync"), 0);
@@ -670,16 +696,33 @@ TEST(RigEditorWindow, DragsACentreSavesOneLineUndoesAndShowsABadFilesDiagnostics
         << old_lines[changed[0]];
     EXPECT_TRUE(new_lines[changed[0]].starts_with("term 12 mirror centre"))
         << new_lines[changed[0]];
+    // Both the centre and the radii were rewritten (the X radius grew).
+    RigDocument was("was", before), now("now", saved);
+    ASSERT_TRUE(now.text_ok()) << format_diagnostics(now.diagnostics());
+    const LinearTerm* term_was = nullptr;
+    const LinearTerm* term_now = nullptr;
+    for (const LinearTerm& t : was.data().terms)
+        if (t.line == static_cast<int>(changed[0]) + 1 && !t.mirror_copy)
+            term_was = &t;
+    for (const LinearTerm& t : now.data().terms)
+        if (t.line == static_cast<int>(changed[0]) + 1 && !t.mirror_copy)
+            term_now = &t;
+    ASSERT_TRUE(term_was && term_now);
+    EXPECT_GT(glm::distance(term_was->centre, term_now->centre), 0.02f);
+    EXPECT_LT(term_now->precision[0][0], 0.9f * term_was->precision[0][0]) << "radius not scaled";
+    EXPECT_NEAR(term_now->precision[1][1], term_was->precision[1][1],
+                0.01f * term_was->precision[1][1]);
     EXPECT_GT(compare_images(face_before, face_moved, 30).fraction_over, 0.002)
         << "moving the centre did not change the face";
 
     // Undo, save: the file is back, byte for byte.
-    save_with_keys("ctrl+z");
+    save_with_keys("ctrl+z");  // the radius
+    save_with_keys("ctrl+z");  // the centre
     save_with_keys("ctrl+s");
     std::string undone;
     for (int i = 0; i < 50 && (undone = file_text(rig)) != before; ++i)
         std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    EXPECT_EQ(undone, before) << "undo and save did not give the file back";
+    EXPECT_TRUE(undone == before) << "undo and save did not give the file back";
     const Image face_undone = player.face_at_rest(dir + "/rig-editor-undone.png");
     EXPECT_LT(compare_images(face_before, face_undone, 30).fraction_over, 0.002)
         << "undo did not bring the face back";
