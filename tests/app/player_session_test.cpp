@@ -10,6 +10,8 @@
 #include <thread>
 
 #include "cli/verb.h"
+#include "face/default_head.h"
+#include "face/rig_document.h"
 #include "support/file_text.h"
 
 namespace mien {
@@ -464,6 +466,51 @@ TEST(PlayerSession, MixerOrderChangesTheFaceLiveWhereChannelsConflict) {
     settle(session);
     EXPECT_FALSE(session.mixer_order_edited());
     EXPECT_EQ(session.mixer_order(), (PlayerSession::MixerOrder{{0, 1}, {0}}));
+}
+
+// The rig editor's face is the saved file's face: a rig edited in a RigDocument, bound to the
+// session (set_rig_data), deforms the head exactly as the rig read back from the saved file.
+TEST(PlayerSession, TheEditorsRigIsTheSavedFilesRig) {
+    TempDir dir("session_rig");
+    const fs::path rig_path = dir.path / "rig.txt";
+    write(rig_path, std::string(default_rig_text()));
+    RigDocument document(rig_path.string(), std::string(default_rig_text()));
+    std::size_t term = 0;
+    while (document.data().terms[term].au != 12)
+        ++term;
+    ASSERT_TRUE(document.move_centre(term, glm::vec3(0.55f, -1.05f, 0.2f)));
+    ASSERT_TRUE(document.scale_radii(term, glm::vec3(1.3f, 1.0f, 1.0f)));
+    ASSERT_EQ(document.save(), std::nullopt);
+
+    const fs::path script = dir.path / "s.mien";
+    write(script, "@idle off\nHello.\n");
+    PlayerSession session({script.string(), {}});
+    settle(session);
+    AuFrame frame;
+    frame.set(12, Side::both, 1.0f);
+    const std::vector<glm::vec3> before = session.pose_for(frame).positions[0];
+    const int generation = session.rig_generation();
+    ASSERT_TRUE(session.set_rig_data(document.data()));
+    EXPECT_NE(session.rig_generation(), generation);
+    const Pose edited = session.pose_for(frame);
+
+    const RigDataResult saved = load_rig_data(rig_path.string());
+    ASSERT_TRUE(saved.ok()) << format_diagnostics(saved.diagnostics);
+    const FaceRig from_file = FaceRig::build(session.model(), session.rig()->landmarks, saved.data);
+    Pose expected = make_pose(from_file);
+    deform(from_file, frame, expected);
+    ASSERT_EQ(edited.positions.size(), expected.positions.size());
+    for (std::size_t p = 0; p < edited.positions.size(); ++p)
+        EXPECT_EQ(edited.positions[p], expected.positions[p]) << "part " << p;
+    EXPECT_NE(before, edited.positions[0]) << "the edit did not change the face";
+    // The light head, drawn while the face moves, follows the edit too.
+    ASSERT_NE(session.motion_model(), nullptr);
+    const Pose& light = session.motion_pose_for(frame);
+    const FaceRig light_from_file = FaceRig::build(
+        *session.motion_model(), default_head(HeadDetail::light).landmarks, saved.data);
+    Pose light_expected = make_pose(light_from_file);
+    deform(light_from_file, frame, light_expected);
+    EXPECT_EQ(light.positions[0], light_expected.positions[0]);
 }
 
 }  // namespace
