@@ -86,7 +86,7 @@ int run_play(VerbContext& context) {
         // opens with its diagnostics in the Rig tab, the face keeping mien's rig).
         std::string unreadable;
         if (!read_source_file(*rig, input_limits::kRig, unreadable)) {
-            context.report() << "--rig: " << unreadable << '\n';
+            context.report() << "--rig " << *rig << ": " << unreadable << '\n';
             return kExitUsage;
         }
         player.rig_path = *rig;
