@@ -676,10 +676,12 @@ TEST(RigEditorWindow, DragsACentreSavesOneLineUndoesAndShowsABadFilesDiagnostics
     const Image face_moved = player.face_at_rest(dir + "/rig-editor-moved.png");
     auto save_with_keys = [&](const std::string& keys) {
         EXPECT_EQ(player.act("mousemove 600 300 search --name '^mien - ' windowfocus --sync"), 0);
+        // Held for longer than a frame takes under load (a rebuilt rig can cost half a second
+        // there), then the face left to settle, so that the next key lands on a new frame.
         EXPECT_EQ(player.act("keydown " + keys), 0);
-        std::this_thread::sleep_for(std::chrono::milliseconds(250));
+        std::this_thread::sleep_for(std::chrono::milliseconds(800));
         EXPECT_EQ(player.act("keyup " + keys), 0);
-        std::this_thread::sleep_for(std::chrono::milliseconds(400));
+        player.face_at_rest(dir + "/rig-editor-keys.png");
     };
     save_with_keys("ctrl+s");
     std::string saved;
