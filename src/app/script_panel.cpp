@@ -49,9 +49,10 @@ void ScriptPanel::draw(PlayerState& state) {
     PlayerSession& session = state.session;
     ImGui::TextUnformatted(session.script_path().c_str());
     ImGui::SameLine();
-    // Ctrl+S anywhere in the window (the timeline's edits are saved with it).
-    const bool save =
-        ImGui::Button("Save") || (ImGui::GetIO().KeyCtrl && ImGui::IsKeyPressed('S', false));
+    // Ctrl+S anywhere in the window (the timeline's edits are saved with it), but for the Rig
+    // tab, where it saves the rig.
+    const bool save = ImGui::Button("Save") || (!state.rig_editor_shown && ImGui::GetIO().KeyCtrl &&
+                                                ImGui::IsKeyPressed('S', false));
     if (save)
         save_script(state);
     ImGui::SameLine();

@@ -178,6 +178,8 @@ void TimelinePanel::handle_edit_keys(PlayerState& state) {
     // happen once a press.
     auto pressed = [](int key) { return ImGui::IsKeyPressed(key); };
     auto pressed_once = [](int key) { return ImGui::IsKeyPressed(key, false); };
+    if (io.KeyCtrl && state.rig_editor_shown)
+        return;  // the rig editor's undo and redo
     if (io.KeyCtrl && pressed_once(GLFW_KEY_Z)) {
         if (io.KeyShift)
             redo_edit(state);
