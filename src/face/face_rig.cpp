@@ -431,9 +431,9 @@ glm::mat3 to_model(const FaceRig& rig, const glm::mat3& in_frame) {
 
 // The non-linear stages, shared by the fast and the naive evaluation; `weights` supplies the
 // jaw, lid and neck weights (precomputed lists or evaluated afresh).
-template <typename JawPass, typename LidPass, typename NeckWeight>
+template <typename JawPass, typename LidPass, typename NeckWeight, typename PartIn>
 void apply_motions(const FaceRig& rig, const FrameMotions& m, Pose& out, JawPass jaw_pass,
-                   LidPass lid_pass, NeckWeight neck_weight) {
+                   LidPass lid_pass, NeckWeight neck_weight, PartIn part_in) {
     const float scale = rig.frame.scale;
     // Jaw: rotation about the jaw axis through the pivot, then translation, blended by weight.
     if (m.jaw_rotation != 0.0f || m.jaw_translation != vec3(0.0f)) {
@@ -459,7 +459,8 @@ void apply_motions(const FaceRig& rig, const FrameMotions& m, Pose& out, JawPass
         });
     }
     // Tongue: its own motion, out of the jaw it rides on (in the opened jaw's frame).
-    if (rig.tongue_part >= 0 && m.tongue_translation != vec3(0.0f)) {
+    if (rig.tongue_part >= 0 && part_in(static_cast<std::size_t>(rig.tongue_part)) &&
+        m.tongue_translation != vec3(0.0f)) {
         const glm::mat3 r = to_model(rig, rotation_x(m.jaw_rotation));
         const vec3 t = r * rig.frame.direction_to_model(m.tongue_translation) * scale;
         for (vec3& p : out.positions[static_cast<std::size_t>(rig.tongue_part)])
@@ -468,7 +469,8 @@ void apply_motions(const FaceRig& rig, const FrameMotions& m, Pose& out, JawPass
     // Lids: each lid point turns about its eye centre, so it slides over the eyeball at a constant
     // distance (never through it); a closing upper lid lifts slightly to ride over the lower one.
     const vec3 axis = rig.frame.axes[0];
-    for (int e = 0; e < 2; ++e) {
+    for (int e = 0; e < 2 && rig.skin_part >= 0 && part_in(static_cast<std::size_t>(rig.skin_part));
+         ++e) {
         const vec3 c = rig.eyes[static_cast<std::size_t>(e)].centre;
         for (int upper = 0; upper < 2; ++upper) {
             const float closure = upper ? m.upper_closure[static_cast<std::size_t>(e)]
@@ -491,7 +493,7 @@ void apply_motions(const FaceRig& rig, const FrameMotions& m, Pose& out, JawPass
     if (m.eye_yaw != 0.0f || m.eye_pitch != 0.0f) {
         const glm::mat3 r = to_model(rig, rotation_y(m.eye_yaw) * rotation_x(-m.eye_pitch));
         for (const FaceRig::Eye& eye : rig.eyes) {
-            if (eye.part < 0)
+            if (eye.part < 0 || !part_in(static_cast<std::size_t>(eye.part)))
                 continue;
             for (vec3& p : out.positions[static_cast<std::size_t>(eye.part)])
                 p = eye.centre + r * (p - eye.centre);
@@ -505,6 +507,8 @@ void apply_motions(const FaceRig& rig, const FrameMotions& m, Pose& out, JawPass
         const vec3 pivot = rig.landmarks[L::head_pivot];
         const vec3 t = rig.frame.direction_to_model(m.head_translation) * scale;
         for (std::size_t part = 0; part < out.positions.size(); ++part) {
+            if (!part_in(part))
+                continue;
             std::vector<vec3>& ps = out.positions[part];
             for (std::size_t i = 0; i < ps.size(); ++i) {
                 const float w = neck_weight(part, i);
@@ -716,13 +720,16 @@ Pose make_pose(const FaceRig& rig) {
     return pose;
 }
 
-void deform_positions(const FaceRig& rig, const AuFrame& frame, Pose& out) {
+void copy_rest_pose(const FaceRig& rig, Pose& out) {
     copy_rest(rig, out);
-    shape_wrinkles(rig.wrinkles, frame, out.wrinkles);
+}
+
+void add_linear_terms(const FaceRig& rig, const AuFrame& frame, Pose& out, const PartMask& parts) {
+    auto part_in = [&](std::size_t p) { return parts.empty() || parts[p] != 0; };
     bool skin_moved = false;
     for (const FaceRig::SparseTerm& t : rig.terms) {
         const float tau = intensity(frame, t.slot, t.side);
-        if (tau == 0.0f)
+        if (tau == 0.0f || !part_in(static_cast<std::size_t>(t.part)))
             continue;
         skin_moved = skin_moved || t.part == rig.skin_part;
         vec3* ps = out.positions[static_cast<std::size_t>(t.part)].data();
@@ -737,11 +744,17 @@ void deform_positions(const FaceRig& rig, const AuFrame& frame, Pose& out) {
                 guard_point(eye, rig.rest_positions[skin][g.vertex], g.rest_radius,
                             out.positions[skin][g.vertex]);
     }
+}
+
+void apply_rig_motions(const FaceRig& rig, const AuFrame& frame, Pose& out, const PartMask& parts) {
+    auto part_in = [&](std::size_t p) { return parts.empty() || parts[p] != 0; };
     const FrameMotions m = frame_motions(rig, frame);
     apply_motions(
         rig, m, out,
         [&](auto&& move) {
             for (std::size_t p = 0; p < rig.jaw.size(); ++p) {
+                if (!part_in(p))
+                    continue;
                 std::vector<vec3>& ps = out.positions[p];
                 for (const FaceRig::Weighted& w : rig.jaw[p])
                     move(ps[w.vertex], w.weight);
@@ -756,7 +769,15 @@ void deform_positions(const FaceRig& rig, const AuFrame& frame, Pose& out) {
         },
         [&](std::size_t part, std::size_t i) {
             return rig.neck[part].empty() ? 1.0f : rig.neck[part][i];
-        });
+        },
+        part_in);
+}
+
+void deform_positions(const FaceRig& rig, const AuFrame& frame, Pose& out) {
+    copy_rest(rig, out);
+    shape_wrinkles(rig.wrinkles, frame, out.wrinkles);
+    add_linear_terms(rig, frame, out);
+    apply_rig_motions(rig, frame, out);
 }
 
 void deform_positions_naive(const FaceRig& rig, const AuFrame& frame, Pose& out) {
@@ -816,7 +837,8 @@ void deform_positions_naive(const FaceRig& rig, const AuFrame& frame, Pose& out)
         [&](std::size_t part, std::size_t i) {
             return neck_weight(rig.kinds[part], rig.frame.to_frame(rig.rest_positions[part][i]),
                                rig.frame_landmarks);
-        });
+        },
+        [](std::size_t) { return true; });
 }
 
 void update_normals(const FaceRig& rig, Pose& pose) {

@@ -137,6 +137,20 @@ Pose make_pose(const FaceRig& rig);
 // buffers are reused: no allocation). The same frame always gives the same pose.
 void deform(const FaceRig& rig, const AuFrame& frame, Pose& out);
 
+// Which parts of a pose a stage touches: parts[p] != 0 for part p; empty means every part.
+using PartMask = std::vector<std::uint8_t>;
+
+// deform_positions' stages one at a time, each on the parts `parts` marks, for a face whose own
+// sculpted shapes take some AUs from the rig on some of its parts (face/own_shapes.h): the rest
+// pose; the linear terms (and the eyeball guard, when the skin is among the parts); the motions
+// (jaw, tongue, lids, eyes, head). deform_positions is the three on every part, with the
+// frame's wrinkles. None allocates.
+void copy_rest_pose(const FaceRig& rig, Pose& out);
+void add_linear_terms(const FaceRig& rig, const AuFrame& frame, Pose& out,
+                      const PartMask& parts = {});
+void apply_rig_motions(const FaceRig& rig, const AuFrame& frame, Pose& out,
+                       const PartMask& parts = {});
+
 // The two halves of deform(), for callers (and benchmarks) that need only one.
 void deform_positions(const FaceRig& rig, const AuFrame& frame, Pose& out);
 void update_normals(const FaceRig& rig, Pose& pose);

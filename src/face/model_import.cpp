@@ -382,12 +382,8 @@ Span reference_span(const std::string& text, const std::string& requested,
     return {};
 }
 
-// JSON nested deeper than this is refused before Assimp sees it: its JSON parser (RapidJSON)
-// recurses once per level, and a glTF of a million '[' overflows the stack. Real glTF files
-// nest a dozen levels.
-constexpr int kMaxJsonDepth = 256;
+}  // namespace
 
-// The offset of the first bracket nested deeper than kMaxJsonDepth in `json`, if any.
 std::optional<std::size_t> too_deep_json(std::string_view json) {
     int depth = 0;
     bool in_string = false;
@@ -409,6 +405,8 @@ std::optional<std::size_t> too_deep_json(std::string_view json) {
     }
     return std::nullopt;
 }
+
+namespace {
 
 // OFF and PLY headers declare how many vertices and faces follow, and Assimp 5.2 reserves memory
 // for them before reading any: a damaged count (assimp-testmodels' invalid/OutOfMemory.off

@@ -67,6 +67,14 @@ std::optional<PartKind> guess_part_kind(std::string_view names);
 // hide the eyes, draw black rings round them or clothe the head.
 bool is_helper_part(std::string_view names);
 
+// JSON nested deeper than this is refused before a reader sees it: Assimp's JSON parser
+// (RapidJSON) and tinygltf's (nlohmann) recurse once per level, and a glTF of a million '['
+// overflows the stack. Real glTF files nest a dozen levels.
+inline constexpr int kMaxJsonDepth = 256;
+
+// The offset of the first bracket nested deeper than kMaxJsonDepth in `json`, if any.
+std::optional<std::size_t> too_deep_json(std::string_view json);
+
 // File extensions Assimp can read, lower case with the dot (".obj").
 std::vector<std::string> importable_extensions();
 

@@ -1,6 +1,7 @@
 #include "face/shape_mapping.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <set>
 
@@ -231,6 +232,43 @@ std::vector<Diagnostic> check_shape_names(const ShapeMapping& mapping,
             hint = "the shapes are the files in " + where;
         out.push_back(make_error(mapping.source, l.shape_span,
                                  "no shape '" + l.shape + "' in " + where, hint));
+    }
+    return out;
+}
+
+std::string shape_name_key(std::string_view name) {
+    std::string key;
+    for (const char c : name) {
+        if (c == '_' || c == '-' || c == '.' || c == ' ')
+            continue;
+        key += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+    auto ends_with = [&](std::string_view end) {
+        return key.size() > end.size() &&
+               key.compare(key.size() - end.size(), end.size(), end) == 0;
+    };
+    if (ends_with("left"))
+        key.replace(key.size() - 4, 4, "l");
+    else if (ends_with("right"))
+        key.replace(key.size() - 5, 5, "r");
+    return key;
+}
+
+std::vector<std::string> resolve_shape_names(const ShapeMapping& mapping,
+                                             const std::vector<std::string>& available) {
+    std::map<std::string, std::string, std::less<>> by_key;
+    for (const std::string& name : available)
+        by_key.emplace(shape_name_key(name), name);  // the first of a key wins: a fixed choice
+    const std::set<std::string, std::less<>> exact(available.begin(), available.end());
+    std::vector<std::string> out;
+    out.reserve(mapping.links.size());
+    for (const ShapeLink& l : mapping.links) {
+        if (exact.count(l.shape)) {
+            out.push_back(l.shape);
+            continue;
+        }
+        const auto it = by_key.find(shape_name_key(l.shape));
+        out.push_back(it == by_key.end() ? std::string() : it->second);
     }
     return out;
 }

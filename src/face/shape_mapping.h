@@ -2,6 +2,7 @@
 
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "facs/au_frame.h"
@@ -60,6 +61,17 @@ ShapeMappingResult load_shape_mapping(const std::string& path);
 std::vector<Diagnostic> check_shape_names(const ShapeMapping& mapping,
                                           const std::vector<std::string>& available,
                                           const std::string& where);
+
+// The key two spellings of one shape name share, so that a mapping written with ICT's and Apple's
+// raw names (mouthSmile_L) finds the same shape in a file that spells it as ARKit's API and Live
+// Link Face do (mouthSmileLeft, MouthSmileLeft): lower case, without '_', '-', '.' and spaces, a
+// final "left"/"right" written "l"/"r".
+std::string shape_name_key(std::string_view name);
+
+// For each of the mapping's links, the name among `available` with the same key (the exact name
+// first), or "" when none has it.
+std::vector<std::string> resolve_shape_names(const ShapeMapping& mapping,
+                                             const std::vector<std::string>& available);
 
 // The weight of each shape for a frame: Σ over links of the AU's intensity on the link's side
 // (`both`: the larger side) × the link's weight. Shapes that no active AU names are absent.

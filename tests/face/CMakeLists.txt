@@ -10,3 +10,7 @@ mien_add_tests(mien_landmark_fit_tests
 mien_add_tests(mien_rig_fit_tests
   SOURCES rig_fit_test.cpp ict_head.cpp
   LIBS mien_face)
+find_package(TinyGLTF REQUIRED)
+mien_add_tests(mien_own_shapes_tests
+  SOURCES own_shapes_test.cpp gltf_shapes_test.cpp gltf_face.cpp
+  LIBS mien_face TinyGLTF::TinyGLTF)
