@@ -269,8 +269,8 @@ int run_player(const PlayerOptions& options, std::ostream& out, std::ostream& er
             err << format_diagnostics(diagnostics);
             code = 4;
         } else {
-            PlayerSession session(
-                {options.script_path, options.performance, options.face, options.face_rig});
+            PlayerSession session({options.script_path, options.performance, options.face,
+                                   options.face_rig, options.face_shapes});
             PlayerState state(session);
             // Screenshots and frame counts are for tests and figures: they make no sound.
             std::string why_silent = "off for screenshots and --frames";

@@ -7,6 +7,7 @@
 
 #include "face/face_model.h"
 #include "face/face_rig.h"
+#include "face/own_shapes.h"
 #include "files/output_file.h"
 #include "perform/perform.h"
 
@@ -20,6 +21,8 @@ struct PlayerOptions {
     // --face: another head and the rig carried to it (null: mien's default head).
     std::shared_ptr<const FaceModel> face;
     std::shared_ptr<const FaceRig> face_rig;
+    // Its own shapes, when it has them (face/own_shapes.h; null: the rig alone moves it).
+    std::shared_ptr<const OwnShapes> face_shapes;
     // --screenshot FILE --at T: render the window at T seconds, save it as PNG and exit.
     std::optional<std::string> screenshot_path;
     OutputOptions screenshot_output;  // how the screenshot may replace a file (--no-clobber)

@@ -67,6 +67,7 @@ PlayerSession::PlayerSession(Options options) : options_(std::move(options)) {
     if (options_.face) {
         model_ = options_.face;
         rig_ = options_.face_rig;
+        shapes_ = options_.face_shapes;
     } else {
         const DefaultHead& head = default_head();
         model_ = std::shared_ptr<const FaceModel>(&head.model, [](const FaceModel*) {});
@@ -400,7 +401,9 @@ PlayerSession::SavedEntry PlayerSession::save_entry_from_frame(const AuFrame& fr
 }
 
 const Pose& PlayerSession::pose_for(const AuFrame& frame) {
-    if (rig_)
+    if (rig_ && shapes_)
+        deform_with_own_shapes(*rig_, *shapes_, frame, pose_);
+    else if (rig_)
         deform(*rig_, frame, pose_);
     return pose_;
 }

@@ -14,6 +14,7 @@
 #include "blend/performance_sampler.h"
 #include "face/default_head.h"
 #include "face/face_rig.h"
+#include "face/own_shapes.h"
 #include "facs/au_frame.h"
 #include "files/file_stamp.h"
 #include "perform/perform.h"
@@ -46,6 +47,8 @@ class PlayerSession {
         // landmarks and is shown at rest). Null `face` means mien's default head.
         std::shared_ptr<const FaceModel> face = nullptr;
         std::shared_ptr<const FaceRig> face_rig = nullptr;
+        // Its own shapes, driven through a mapping with the rig for the rest (null: none).
+        std::shared_ptr<const OwnShapes> face_shapes = nullptr;
         // How long a changed stamp must hold for its load to count (`settle` above): long
         // enough for an editor to finish an in-place write, short enough not to be felt (a load
         // takes about as long, and runs meanwhile).
@@ -174,7 +177,8 @@ class PlayerSession {
 
     Options options_;
     std::shared_ptr<const FaceModel> model_;
-    std::shared_ptr<const FaceRig> rig_;  // null: the face stays at rest
+    std::shared_ptr<const FaceRig> rig_;       // null: the face stays at rest
+    std::shared_ptr<const OwnShapes> shapes_;  // null: the rig alone moves it
     Pose pose_;
     std::shared_ptr<const FaceModel> motion_model_;  // null: model() is drawn in motion too
     std::shared_ptr<const FaceRig> motion_rig_;

@@ -11,7 +11,9 @@
 
 #include "cli/output_option.h"
 #include "face/default_head.h"
+#include "face/gltf_shapes.h"
 #include "face/landmark_fit.h"
+#include "face/mapping_presets.h"
 #include "face/model_import.h"
 #include "face/painted_brows.h"
 #include "face/rig_data.h"
@@ -35,8 +37,101 @@ void ChosenFace::pose_for(const AuFrame& frame, Pose& pose) const {
     }
     if (pose.positions.size() != rig->rest_positions.size())
         pose = make_pose(*rig);
-    deform(*rig, frame, pose);
+    if (shapes)
+        deform_with_own_shapes(*rig, *shapes, frame, pose);
+    else
+        deform(*rig, frame, pose);
 }
+
+FaceShapeSource load_face_shapes(const std::string& face,
+                                 const std::optional<std::string>& shapes_dir,
+                                 float metres_per_unit) {
+    FaceShapeSource out;
+    SculptedShapesLoad load;
+    if (shapes_dir) {
+        load = load_sculpted_shapes(face, *shapes_dir, metres_per_unit);
+    } else if (is_gltf_path(face)) {
+        load = load_gltf_shapes(face, metres_per_unit);
+        // A glTF without targets is a face like any other: the rig moves it.
+        if (!load.ok() && load.diagnostics.size() == 1 &&
+            load.diagnostics[0].message == "the face model has no morph targets") {
+            out.note = "it has no morph targets of its own";
+            return out;
+        }
+    } else {
+        return out;
+    }
+    out.diagnostics = std::move(load.diagnostics);
+    out.shapes = std::move(load.shapes);
+    return out;
+}
+
+namespace {
+
+// Binds the face's own shapes through --mapping or the preset their names match; false when the
+// verb must stop (an error was reported).
+bool bind_face_shapes(const Arguments& args, VerbContext& context, ChosenFace& chosen,
+                      int& exit_code) {
+    const std::string& face = chosen.name;
+    const auto mapping_file = args.value("--mapping");
+    FaceShapeSource source = load_face_shapes(face, args.value("--shapes"), chosen.metres_per_unit);
+    context.err << format_diagnostics(source.diagnostics, {context.colour, true});
+    if (has_errors(source.diagnostics)) {
+        exit_code = kExitInputErrors;
+        return false;
+    }
+    if (!source.shapes) {
+        if (mapping_file) {
+            context.report() << "--mapping drives a face's own shapes, and " << face << " has none"
+                             << (source.note.empty() ? "" : " (" + source.note + ")")
+                             << "; give a glTF with morph targets, or --shapes DIR\n";
+            exit_code = kExitUsage;
+            return false;
+        }
+        return true;
+    }
+    const std::vector<std::string> names = source.shapes->names();
+    ShapeMapping mapping;
+    std::string mapping_name;
+    if (mapping_file) {
+        ShapeMappingResult loaded = load_shape_mapping(*mapping_file);
+        context.err << format_diagnostics(loaded.diagnostics, {context.colour, true});
+        if (!loaded.ok()) {
+            exit_code = kExitInputErrors;
+            return false;
+        }
+        mapping = std::move(loaded.mapping);
+        mapping_name = *mapping_file;
+    } else {
+        const std::optional<PresetMatch> preset = choose_mapping_preset(names);
+        if (!preset) {
+            const std::vector<PresetMatch> all = match_mapping_presets(names);
+            context.report() << "note: the " << names.size() << " shapes of " << face
+                             << " match no mapping preset";
+            if (!all.empty())
+                context.err << " (best: " << all.front().name << ", " << all.front().matched
+                            << " of its " << all.front().total << " names)";
+            context.err << "; give --mapping FILE to drive the face by them. The rig moves it.\n";
+            return true;
+        }
+        mapping = *mapping_preset(preset->name);
+        mapping_name = preset->name + " (" + std::to_string(preset->matched) + " of its " +
+                       std::to_string(preset->total) + " names)";
+    }
+    OwnShapesBinding bound = bind_own_shapes(chosen.model, *source.shapes, mapping, mapping_name,
+                                             mapping_file.has_value());
+    context.err << format_diagnostics(bound.diagnostics, {context.colour, true});
+    if (!bound.ok()) {
+        exit_code = kExitInputErrors;
+        return false;
+    }
+    chosen.shapes = std::move(bound.shapes);
+    context.out << "shapes: " << names.size() << " of its own, mapping " << mapping_name << "; "
+                << describe_au_drivers(au_drivers(&*chosen.rig, &*chosen.shapes)) << "\n";
+    return true;
+}
+
+}  // namespace
 
 HeadsMadeAhead::HeadsMadeAhead(const Arguments& args, bool light_caster) {
     if (args.value("--face"))
@@ -78,7 +173,8 @@ void ChosenFace::caster_pose_for(const AuFrame& frame, Pose& pose) const {
 }
 
 std::optional<ChosenFace> choose_face(const Arguments& args, VerbContext& context,
-                                      bool expression_shown, int& exit_code) {
+                                      bool expression_shown, int& exit_code,
+                                      OwnShapesUse own_shapes) {
     const RigDataResult& rig_data = default_rig_data();
     if (!rig_data.ok()) {
         context.err << format_diagnostics(rig_data.diagnostics, {context.colour, true});
@@ -87,6 +183,13 @@ std::optional<ChosenFace> choose_face(const Arguments& args, VerbContext& contex
     }
     ChosenFace chosen;
     const auto face = args.value("--face");
+    if (own_shapes == OwnShapesUse::drive && !face &&
+        (args.value("--shapes") || args.value("--mapping"))) {
+        context.report() << "--shapes and --mapping drive an imported face by its own shapes; "
+                            "give the face with --face FILE\n";
+        exit_code = kExitUsage;
+        return std::nullopt;
+    }
     if (!face) {
         const DefaultHead& head = default_head();
         chosen.model = head.model;
@@ -121,7 +224,7 @@ std::optional<ChosenFace> choose_face(const Arguments& args, VerbContext& contex
         // say so instead of pretending.
         if (expression_shown) {
             context.report() << "note: no landmarks for this face, so the AU rig cannot be carried "
-                                "to it; it is shown at rest\n";
+                                "to it (nor its own shapes driven); it is shown at rest\n";
         }
         return chosen;
     }
@@ -173,6 +276,8 @@ std::optional<ChosenFace> choose_face(const Arguments& args, VerbContext& contex
         context.report() << "note: this face has no " << chosen.lacking
                          << "; the rig moves its skin only (and what it has)\n";
     }
+    if (own_shapes == OwnShapesUse::drive && !bind_face_shapes(args, context, chosen, exit_code))
+        return std::nullopt;
     return chosen;
 }
 

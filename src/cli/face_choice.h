@@ -9,6 +9,7 @@
 #include "cli/verb.h"
 #include "face/face_model.h"
 #include "face/face_rig.h"
+#include "face/own_shapes.h"
 #include "facs/au_frame.h"
 
 // The face a rendering verb shows: mien's default head, or the model given with `--face FILE`
@@ -23,6 +24,9 @@ struct ChosenFace {
     std::string name;              // "mien's default head" or the file
     std::string lacking;           // what the rig cannot move on it: "eyeballs, teeth"
     float metres_per_unit = 1.0f;  // of the model's file (1 for the default head)
+    // The face's own shapes (its glTF morph targets, or --shapes DIR) bound through a mapping:
+    // they move the AUs the mapping covers, the rig the rest (face/own_shapes.h). Only with a rig.
+    std::optional<OwnShapes> shapes;
 
     // The face showing `frame` (at rest without a rig). `pose` is reused between calls.
     void pose_for(const AuFrame& frame, Pose& pose) const;
@@ -69,11 +73,28 @@ inline constexpr std::string_view kFaceOptionsUsage =
 // A verb's usage text with its "%FACE%" line replaced by kFaceOptionsUsage.
 std::string with_face_options(std::string_view usage);
 
-// Reads --face, --landmarks and --save-landmarks. Reports what it found on context.out and
-// problems with context.report(); nullopt with `exit_code` set when the
-// face cannot be had. `expression_shown` says whether the pictures show an expression at all
-// (notes about a rig that cannot move are left out of neutral pictures).
+// Whether a verb drives the face by its own shapes (every verb that shows a performance) or only
+// wants its rig (`mien rig fit`, whose --shapes are the fit's targets).
+enum class OwnShapesUse { drive, ignore };
+
+// Reads --face, --landmarks and --save-landmarks, and --shapes and --mapping. Reports what it found
+// on context.out and problems with context.report(); nullopt with `exit_code` set when the face
+// cannot be had. `expression_shown` says whether the pictures show an expression at all (notes
+// about a rig that cannot move are left out of neutral pictures).
 std::optional<ChosenFace> choose_face(const Arguments& args, VerbContext& context,
-                                      bool expression_shown, int& exit_code);
+                                      bool expression_shown, int& exit_code,
+                                      OwnShapesUse own_shapes = OwnShapesUse::drive);
+
+// The face's own shapes as they load: from its glTF morph targets, or `shapes_dir` beside a
+// neutral OBJ; nullopt with no diagnostic for a face that has none (a glTF without targets, an
+// OBJ without --shapes), with `note` saying so.
+struct FaceShapeSource {
+    std::optional<SculptedShapes> shapes;
+    std::vector<Diagnostic> diagnostics;
+    std::string note;
+};
+FaceShapeSource load_face_shapes(const std::string& face,
+                                 const std::optional<std::string>& shapes_dir,
+                                 float metres_per_unit);
 
 }  // namespace mien::cli

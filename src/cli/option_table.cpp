@@ -66,6 +66,17 @@ constexpr Option kOptions[] = {
      G::face},
     {"", "--save-landmarks", "", "FILE", "write the landmarks used, in the sidecar format",
      G::face},
+    {"", "--shapes", "", "DIR",
+     "the face's own sculpted shapes, for a neutral OBJ given with --face: DIR/*.delta or "
+     "*.target (vertex_index dx dy dz, the OBJ's units); a glTF face's morph targets are used "
+     "without it. The face then moves by its own shapes for the AUs the mapping covers and by "
+     "the carried rig for the rest",
+     G::face},
+    {"", "--mapping", "", "FILE",
+     "the AU → shape mapping that drives the face's own shapes (docs/face.md, \"Faces with "
+     "their own shapes\"); default: the preset (assets/mappings/: arkit, makehuman) whose names "
+     "the shapes have",
+     G::face},
 
     // What happens to the files written.
     {"", "--no-clobber", "", "",

@@ -89,6 +89,8 @@ int run_play(VerbContext& context) {
         player.face = std::make_shared<const FaceModel>(std::move(face->model));
         if (face->rig)
             player.face_rig = std::make_shared<const FaceRig>(std::move(*face->rig));
+        if (face->shapes)
+            player.face_shapes = std::make_shared<const OwnShapes>(std::move(*face->shapes));
     }
     return run_player(player, context.out, context.err);
 #else

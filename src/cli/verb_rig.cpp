@@ -189,7 +189,8 @@ int run_fit(VerbContext& context, const Arguments& args) {
         return kExitInputErrors;
 
     int exit_code = kExitOk;
-    std::optional<ChosenFace> face = choose_face(args, context, true, exit_code);
+    std::optional<ChosenFace> face =
+        choose_face(args, context, true, exit_code, OwnShapesUse::ignore);
     if (!face)
         return exit_code;
     if (!face->rig) {
