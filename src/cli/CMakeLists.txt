@@ -15,6 +15,7 @@ add_library(mien_cli STATIC
   verb_check.cpp
   verb_convert.cpp
   verb_export.cpp
+  verb_face.cpp
   verb_help.cpp
   verb_lexicon.cpp
   verb_play.cpp

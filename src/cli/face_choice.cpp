@@ -118,6 +118,8 @@ bool bind_face_shapes(const Arguments& args, VerbContext& context, ChosenFace& c
         mapping_name = preset->name + " (" + std::to_string(preset->matched) + " of its " +
                        std::to_string(preset->total) + " names)";
     }
+    if (!chosen.rig)
+        return true;  // the face stays at rest, as the note said
     OwnShapesBinding bound = bind_own_shapes(chosen.model, *source.shapes, mapping, mapping_name,
                                              mapping_file.has_value());
     context.err << format_diagnostics(bound.diagnostics, {context.colour, true});
@@ -226,6 +228,10 @@ std::optional<ChosenFace> choose_face(const Arguments& args, VerbContext& contex
             context.report() << "note: no landmarks for this face, so the AU rig cannot be carried "
                                 "to it (nor its own shapes driven); it is shown at rest\n";
         }
+        // Its shapes and mapping are still read, so that their mistakes are told.
+        if (own_shapes == OwnShapesUse::drive &&
+            !bind_face_shapes(args, context, chosen, exit_code))
+            return std::nullopt;
         return chosen;
     }
     context.out << "landmarks: ";

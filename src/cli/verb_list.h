@@ -10,6 +10,7 @@ const Verb& batch_verb();
 const Verb& check_verb();
 const Verb& convert_verb();
 const Verb& export_verb();
+const Verb& face_verb();
 const Verb& help_verb();
 const Verb& lexicon_verb();
 const Verb& play_verb();

@@ -15,9 +15,9 @@ std::ostream& report_to(std::ostream& err, std::string_view verb) {
 std::span<const Verb> verbs() {
     // The order is the order of `mien help`.
     static const std::vector<Verb> all = {
-        play_verb(),    render_verb(), check_verb(),   tracks_verb(), speak_verb(),
-        convert_verb(), export_verb(), batch_verb(),   aus_verb(),    lexicon_verb(),
-        pose_verb(),    rig_verb(),    version_verb(), help_verb(),
+        play_verb(),    render_verb(), check_verb(), tracks_verb(),  speak_verb(),
+        convert_verb(), export_verb(), batch_verb(), aus_verb(),     lexicon_verb(),
+        pose_verb(),    face_verb(),   rig_verb(),   version_verb(), help_verb(),
     };
     return all;
 }

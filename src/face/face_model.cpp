@@ -4,6 +4,28 @@
 
 namespace mien {
 
+const char* part_kind_name(PartKind kind) {
+    switch (kind) {
+        case PartKind::skin:
+            return "skin";
+        case PartKind::eye_left:
+            return "eye_left";
+        case PartKind::eye_right:
+            return "eye_right";
+        case PartKind::teeth_upper:
+            return "teeth_upper";
+        case PartKind::teeth_lower:
+            return "teeth_lower";
+        case PartKind::tongue:
+            return "tongue";
+        case PartKind::mouth_cavity:
+            return "mouth_cavity";
+        case PartKind::other:
+            break;
+    }
+    return "other";
+}
+
 std::size_t FaceModel::vertex_count() const {
     std::size_t n = 0;
     for (const MeshPart& p : parts)

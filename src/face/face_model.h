@@ -21,6 +21,9 @@ enum class PartKind {
     other,         // anything an imported model brings that mien does not drive
 };
 
+// "skin", "eye_left", ..., as docs/face.md and `mien face info` name the kinds.
+const char* part_kind_name(PartKind kind);
+
 struct Material {
     glm::vec3 base_colour{0.8f, 0.65f, 0.55f};  // linear RGB 0..1
     float roughness = 0.6f;

@@ -192,16 +192,28 @@ std::array<AuDriver, kAuCount> au_drivers(const FaceRig* rig, const OwnShapes* s
             if (slot >= 0)
                 out[static_cast<std::size_t>(slot)] = AuDriver::rig;
         };
+        // An AU the rig has a motion for drives only what the face has: no eyeballs, no gaze.
+        const bool jaw = std::any_of(rig->jaw.begin(), rig->jaw.end(),
+                                     [](const auto& list) { return !list.empty(); });
+        const bool lids = std::any_of(rig->eyes.begin(), rig->eyes.end(), [](const auto& e) {
+            return !e.upper.empty() || !e.lower.empty();
+        });
+        const bool eyeballs = rig->eyes[0].part >= 0 || rig->eyes[1].part >= 0;
         for (const FaceRig::SparseTerm& t : rig->terms)
-            out[static_cast<std::size_t>(t.slot)] = AuDriver::rig;
+            if (t.count > 0)
+                out[static_cast<std::size_t>(t.slot)] = AuDriver::rig;
         for (const auto& j : rig->data.jaw)
-            mark(j.au);
+            if (jaw)
+                mark(j.au);
         for (const auto& t : rig->data.tongue)
-            mark(t.au);
+            if (rig->tongue_part >= 0 || (jaw && t.jaw_opening != 0.0f))
+                mark(t.au);
         for (const auto& l : rig->data.lids)
-            mark(l.au);
+            if (lids)
+                mark(l.au);
         for (const auto& e : rig->data.eyes)
-            mark(e.au);
+            if (eyeballs)
+                mark(e.au);
         for (const auto& h : rig->data.head)
             mark(h.au);
     }
