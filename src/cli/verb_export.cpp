@@ -18,6 +18,7 @@
 #include "cli/verb_list.h"
 #include "export/au_morph_targets.h"
 #include "export/glb_file.h"
+#include "export/own_shape_targets.h"
 #include "export/weight_track.h"
 #include "files/output_file.h"
 #include "mien_version.h"
@@ -127,9 +128,16 @@ int run_export(VerbContext& context) {
     if (!face)
         return exit_code;
 
+    // A face with its own shapes is written with them (and the rig's targets for what they
+    // leave it); any other with mien's per-AU targets.
     AuMorphTargets targets;
-    if (face->rig)
+    OwnShapeMorphTargets own;
+    if (face->rig && face->shapes) {
+        own = build_own_shape_targets(*face->rig, *face->shapes);
+        targets.targets = std::move(own.targets);
+    } else if (face->rig) {
         targets = build_au_morph_targets(*face->rig);
+    }
     // Without targets there is no animation to write, so nothing to sample.
     WeightTrack track;
     if (!targets.targets.empty()) {
@@ -152,7 +160,8 @@ int run_export(VerbContext& context) {
         const PerformanceSampler sampler = file.sampler();
         const std::vector<AuFrame> frames =
             sample_frames(sampler, file.performance.duration(), fps);
-        track = au_weight_track(targets, frames, fps);
+        track = face->shapes ? own_shape_weight_track(own, frames, fps)
+                             : au_weight_track(targets, frames, fps);
         if (tolerance_text)
             track = drop_redundant_keys(track, static_cast<float>(tolerance));
     }

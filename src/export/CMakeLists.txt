@@ -6,6 +6,7 @@ find_package(TinyGLTF REQUIRED)
 add_library(mien_export STATIC
   au_morph_targets.cpp
   glb_file.cpp
+  own_shape_targets.cpp
   weight_track.cpp
 )
 target_include_directories(mien_export PUBLIC ${MIEN_SOURCE_ROOT}/src)

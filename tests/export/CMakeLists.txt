@@ -1,6 +1,7 @@
 find_package(TinyGLTF REQUIRED)
 mien_add_tests(mien_export_tests
   SOURCES au_morph_targets_test.cpp weight_track_test.cpp glb_file_test.cpp
+          own_shape_targets_test.cpp ../face/gltf_face.cpp
   LIBS mien_export mien_face TinyGLTF::TinyGLTF)
 
 # The GLB as other programs see it: the Khronos glTF-Validator and three.js, in Node (npm ci into
