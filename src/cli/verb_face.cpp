@@ -15,8 +15,8 @@ namespace {
 
 const VerbCommandLine& command_line() {
     static const VerbCommandLine verb{VerbOptions{
-        "face",
-        "info FILE",
+        "face info",
+        "FILE",
         {"--shapes", "--mapping", "--landmarks"},
         "Tells what mien makes of a face model (any file --face takes): its parts with their "
         "kinds\n"
@@ -107,8 +107,13 @@ int run_face(VerbContext& context) {
 }  // namespace
 
 const Verb& face_verb() {
-    static const Verb verb{"face", "tell what mien makes of a face model: parts, shapes, AUs",
-                           command_line().help, run_face, &command_line().options};
+    static const VerbOptions* const sub_commands[] = {&command_line().options};
+    static const Verb verb{"face",
+                           "tell what mien makes of a face model: parts, shapes, AUs",
+                           command_line().help,
+                           run_face,
+                           nullptr,
+                           sub_commands};
     return verb;
 }
 
