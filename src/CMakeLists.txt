@@ -9,9 +9,11 @@ add_subdirectory(speech)
 add_subdirectory(timing)
 add_subdirectory(schedule)
 add_subdirectory(blend)
+# The face before the pipeline: perform reads its AU-shape mappings (ARKit takes); the face
+# needs only facs and source.
+add_subdirectory(face)
 add_subdirectory(perform)
 add_subdirectory(batch)
-add_subdirectory(face)
 add_subdirectory(export)
 add_subdirectory(render)
 

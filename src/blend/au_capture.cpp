@@ -13,6 +13,7 @@
 #include <set>
 
 #include "blend/csv_line.h"
+#include "blend/live_link_csv.h"
 #include "blend/openface_csv.h"
 #include "schedule/animation_performance.h"
 
@@ -734,7 +735,7 @@ bool has_capture_extension(std::string_view path) {
 }
 
 bool is_capture_table(std::string_view path, std::string_view text) {
-    if (has_capture_extension(path))
+    if (has_capture_extension(path) || is_live_link_table(text))
         return true;
     if (text.substr(0, 3) == "\xEF\xBB\xBF")
         text.remove_prefix(3);

@@ -39,6 +39,9 @@ struct CaptureOptions {
     double min_confidence = 0.5;  // 0..1: rows below it are left out
     Seconds smoothing{0};         // a centred moving average this wide over every curve; 0 off
     double fps = 30;              // frames per second of a table without timestamps
+    // Whether `fps` was asked for (--capture-fps): then it is also the rate of a Live Link Face
+    // take's timecodes, which is otherwise found from them (blend/live_link_csv.h).
+    bool fps_given = false;
 };
 
 // The rotations of AUs 51-56 and 61-64 at intensity 1: the default rig's
@@ -65,10 +68,10 @@ CaptureRead read_au_capture(const SourceFilePtr& file, const CaptureOptions& opt
 // True for names ending in .csv (any case).
 bool has_capture_extension(std::string_view path);
 
-// True when the file is to be read as a captured AU table: by its name, or by its text (the
-// first line a header of column names, the next line as many cells, and either one of the names
-// an AU column (AU12_r, AU12_c, AU12) or every cell of that line a number), so that a table
-// renamed .txt is never spoken as a script.
+// True when the file is to be read as a captured AU table: by its name, or by its text (a Live
+// Link Face take, blend/live_link_csv.h; or the first line a header of column names, the next
+// line as many cells, and either one of the names an AU column (AU12_r, AU12_c, AU12) or every
+// cell of that line a number), so that a table renamed .txt is never spoken as a script.
 bool is_capture_table(std::string_view path, std::string_view text);
 
 }  // namespace mien

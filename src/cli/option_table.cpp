@@ -45,7 +45,8 @@ constexpr Option kOptions[] = {
      "a captured AU table: a moving average MS milliseconds wide over every AU (default 0, off)",
      G::performance},
     {"", "--capture-fps", "", "N",
-     "a captured AU table without a timestamp column: its frames per second (default 30)",
+     "a captured AU table without a timestamp column: its frames per second (default 30); a "
+     "Live Link Face take: the rate of its timecodes (default: found from them)",
      G::performance},
 
     // How a face is drawn.
@@ -79,12 +80,18 @@ constexpr Option kOptions[] = {
     {"check", "--dump-ast", "", "", "print each script's syntax tree and checked form on stdout"},
 
     // tracks
-    {"tracks", "--fps", "", "N", "frames per second of --csv and --plot, up to 1000 (default 60)"},
+    {"tracks", "--fps", "", "N",
+     "frames per second of --csv, --arkit, --arkit-json and --plot, up to 1000 (default 60)"},
     {"tracks", "--csv", "", "FILE",
      "one row per frame, OpenFace-compatible columns (docs/csv-columns.md); '-' writes to "
      "standard output"},
     {"tracks", "--plot", "", "FILE",
      "an SVG picture: expression bars, words, one curve per active AU"},
+    {"tracks", "--arkit", "", "FILE",
+     "one row per frame in Live Link Face's CSV layout: the 52 ARKit weights through "
+     "assets/mappings/arkit.txt, head and eye rotations (docs/arkit.md); '-' writes to standard "
+     "output"},
+    {"tracks", "--arkit-json", "", "FILE", "the same frames as --arkit, as JSON (docs/arkit.md)"},
     {"tracks", "--words", "", "", "with the summary, also list every word with its times"},
     {"tracks", "--blinks", "", "", "with the summary, also list every blink"},
 

@@ -1,6 +1,7 @@
 #include <charconv>
 #include <ostream>
 
+#include "blend/live_link_csv.h"
 #include "blend/openface_csv.h"
 #include "blend/performance_sampler.h"
 #include "blend/tracks_svg.h"
@@ -10,6 +11,7 @@
 #include "cli/output_option.h"
 #include "cli/performance_options.h"
 #include "cli/verb_list.h"
+#include "perform/arkit_mapping.h"
 #include "perform/perform.h"
 #include "schedule/performance_summary.h"
 
@@ -20,12 +22,13 @@ const VerbCommandLine& command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "tracks",
         "FILE",
-        option_names({"--fps", "--csv", "--plot", "--words", "--blinks"},
+        option_names({"--fps", "--csv", "--arkit", "--arkit-json", "--plot", "--words", "--blinks"},
                      {OptionGroup::performance, OptionGroup::output}),
         "Schedules a script (.mien), an animation (.anim), BML (.xml) or a captured AU table\n"
-        "(.csv: OpenFace, py-feat, mien's own) and shows the action-unit tracks the face will\n"
-        "perform. Without --csv or --plot, prints every expression instance with its start, apex\n"
-        "start, apex end, end and region (seconds), and every key-frame curve.\n",
+        "(.csv: OpenFace, py-feat, mien's own, a Live Link Face take) and shows the action-unit\n"
+        "tracks the face will perform. Without --csv, --arkit, --arkit-json or --plot, prints\n"
+        "every expression instance with its start, apex start, apex end, end and region\n"
+        "(seconds), and every key-frame curve.\n",
     }};
     return verb;
 }
@@ -67,7 +70,9 @@ int run_tracks(VerbContext& context) {
 
     const auto csv = args->value("--csv");
     const auto plot = args->value("--plot");
-    if (!csv && !plot) {
+    const auto arkit = args->value("--arkit");
+    const auto arkit_json = args->value("--arkit-json");
+    if (!csv && !plot && !arkit && !arkit_json) {
         SummaryOptions summary;
         summary.words = args->has("--words");
         summary.idle_instances = args->has("--blinks");
@@ -80,6 +85,23 @@ int run_tracks(VerbContext& context) {
     if (csv && !write_output(context, *csv, output,
                              [&](std::ostream& out) { write_openface_csv(out, frames, fps); })) {
         return kExitIo;
+    }
+    if (arkit || arkit_json) {
+        const ShapeMappingResult mapping = default_arkit_mapping();
+        std::vector<ArkitFrame> weights;
+        weights.reserve(frames.size());
+        for (const AuFrame& frame : frames)
+            weights.push_back(arkit_frame(mapping.mapping, frame));
+        if (arkit && !write_output(context, *arkit, output, [&](std::ostream& out) {
+                write_live_link_csv(out, weights, fps);
+            })) {
+            return kExitIo;
+        }
+        if (arkit_json && !write_output(context, *arkit_json, output, [&](std::ostream& out) {
+                write_arkit_json(out, weights, fps);
+            })) {
+            return kExitIo;
+        }
     }
     if (plot && !write_output(context, *plot, output, [&](std::ostream& out) {
             write_tracks_svg(out, loaded.performance, frames, fps);

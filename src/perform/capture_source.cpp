@@ -1,6 +1,10 @@
-// A captured face (an OpenFace, py-feat or mien AU table): its AU columns become key-frame
-// curves on the expression channel (blend/au_capture.h).
+// A captured face (an OpenFace, py-feat or mien AU table, or a Live Link Face take): its AU
+// columns, or its ARKit weights turned back into AUs, become key-frame curves on the expression
+// channel (blend/au_capture.h, perform/arkit_capture.h).
 #include "blend/au_capture.h"
+#include "blend/live_link_csv.h"
+#include "perform/arkit_capture.h"
+#include "perform/arkit_mapping.h"
 #include "perform/source_kinds.h"
 
 namespace mien {
@@ -12,7 +16,15 @@ Staged draft_capture(Staged staged, const SourceFilePtr& file, const PerformRequ
     if (!read_dictionary(staged, request.lexicon_directory.value_or(default_lexicon_directory()),
                          inputs))
         return staged;
-    CaptureRead read = read_au_capture(file, request.capture);
+    CaptureRead read;
+    if (is_live_link_table(file->text())) {
+        // The mapping is mien's own, compiled in: it parses, or mien's tests fail.
+        const ShapeMappingResult mapping = default_arkit_mapping();
+        staged.add(mapping.diagnostics);
+        read = read_arkit_capture(file, mapping.mapping, request.capture);
+    } else {
+        read = read_au_capture(file, request.capture);
+    }
     staged.add(read.diagnostics);
     if (!read.draft)
         return staged;

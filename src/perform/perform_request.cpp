@@ -67,6 +67,7 @@ std::string set_perform_option(std::string_view name, std::string_view value,
         if (!parse_number(value, fps) || !(fps >= 1 && fps <= 1000))
             return "the capture's frame rate is 1 to 1000 frames per second, not '" + text + "'";
         request.capture.fps = fps;
+        request.capture.fps_given = true;
     } else {
         return "unknown option '" + std::string(name) + "'";
     }

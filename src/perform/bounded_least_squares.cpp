@@ -1,0 +1,105 @@
+#include "perform/bounded_least_squares.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+namespace mien {
+
+std::vector<double> BoundedLeastSquares::solve(const std::vector<double>& y) const {
+    const auto n = static_cast<Eigen::Index>(columns.size());
+    const auto m = static_cast<Eigen::Index>(y.size());
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(m, n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+        const auto& column = columns[static_cast<std::size_t>(j)];
+        for (Eigen::Index k = 0; k < m && k < static_cast<Eigen::Index>(column.size()); ++k)
+            a(k, j) = column[static_cast<std::size_t>(k)];
+    }
+    const Eigen::VectorXd target = Eigen::Map<const Eigen::VectorXd>(y.data(), m);
+    Eigen::MatrixXd q = a.transpose() * a;
+    for (Eigen::Index j = 0; j < n; ++j)
+        q(j, j) += ridge[static_cast<std::size_t>(j)];
+    const Eigen::VectorXd b = a.transpose() * target;
+
+    const auto lo = [&](Eigen::Index j) { return low[static_cast<std::size_t>(j)]; };
+    const auto hi = [&](Eigen::Index j) { return high[static_cast<std::size_t>(j)]; };
+    // Start with every unknown held at its lower bound: a feasible point.
+    Eigen::VectorXd x(n);
+    std::vector<bool> free(static_cast<std::size_t>(n), false);
+    for (Eigen::Index j = 0; j < n; ++j)
+        x(j) = lo(j);
+    // Each step frees one unknown or holds one: 4n + 8 steps are far more than any mapping's
+    // problem takes; the cap only bounds a degenerate case.
+    for (Eigen::Index step = 0; step < 4 * n + 8; ++step) {
+        std::vector<Eigen::Index> f;
+        for (Eigen::Index j = 0; j < n; ++j) {
+            if (free[static_cast<std::size_t>(j)])
+                f.push_back(j);
+        }
+        if (!f.empty()) {
+            const auto nf = static_cast<Eigen::Index>(f.size());
+            Eigen::MatrixXd qff(nf, nf);
+            Eigen::VectorXd rhs(nf);
+            for (Eigen::Index r = 0; r < nf; ++r) {
+                rhs(r) = b(f[r]);
+                for (Eigen::Index j = 0; j < n; ++j) {
+                    if (!free[static_cast<std::size_t>(j)])
+                        rhs(r) -= q(f[r], j) * x(j);
+                }
+                for (Eigen::Index c = 0; c < nf; ++c)
+                    qff(r, c) = q(f[r], f[c]);
+            }
+            const Eigen::VectorXd z = qff.ldlt().solve(rhs);
+            // The longest step toward z that stays in the box, and the unknown that stops it.
+            double alpha = 1;
+            Eigen::Index blocking = -1;
+            bool blocked_low = false;
+            for (Eigen::Index r = 0; r < nf; ++r) {
+                const Eigen::Index j = f[r];
+                const double d = z(r) - x(j);
+                if (d < 0 && z(r) < lo(j)) {
+                    const double t = (lo(j) - x(j)) / d;
+                    if (t < alpha) {
+                        alpha = t;
+                        blocking = j;
+                        blocked_low = true;
+                    }
+                } else if (d > 0 && z(r) > hi(j)) {
+                    const double t = (hi(j) - x(j)) / d;
+                    if (t < alpha) {
+                        alpha = t;
+                        blocking = j;
+                        blocked_low = false;
+                    }
+                }
+            }
+            for (Eigen::Index r = 0; r < nf; ++r)
+                x(f[r]) = std::clamp(x(f[r]) + alpha * (z(r) - x(f[r])), lo(f[r]), hi(f[r]));
+            if (blocking >= 0) {
+                x(blocking) = blocked_low ? lo(blocking) : hi(blocking);
+                free[static_cast<std::size_t>(blocking)] = false;
+                continue;
+            }
+        }
+        // At the minimum over the free unknowns: free the held unknown whose gradient most
+        // wants it inside the box, if any does.
+        const Eigen::VectorXd gradient = q * x - b;
+        Eigen::Index release = -1;
+        double most = 1e-12;
+        for (Eigen::Index j = 0; j < n; ++j) {
+            if (free[static_cast<std::size_t>(j)] || !(hi(j) > lo(j)))
+                continue;
+            const double want = x(j) <= lo(j) ? -gradient(j) : gradient(j);
+            if (want > most) {
+                most = want;
+                release = j;
+            }
+        }
+        if (release < 0)
+            break;
+        free[static_cast<std::size_t>(release)] = true;
+    }
+    return {x.data(), x.data() + n};
+}
+
+}  // namespace mien
