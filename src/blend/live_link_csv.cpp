@@ -132,16 +132,20 @@ class LiveLinkReader {
         if (!read_header())
             return std::move(result_);
         read_rows();
-        if (has_errors(result_.diagnostics))
+        report();
+        if (has_errors(result_.diagnostics)) {
+            sort_diagnostics(result_.diagnostics);
             return std::move(result_);
+        }
         if (rows_.empty()) {
             result_.diagnostics.push_back(
                 make_error(file_, table_.header, "this take has a header but no frames"));
             return std::move(result_);
         }
-        if (!times())
+        if (!times()) {
+            sort_diagnostics(result_.diagnostics);
             return std::move(result_);
-        report();
+        }
         result_.table = std::move(table_);
         sort_diagnostics(result_.diagnostics);
         return std::move(result_);
@@ -230,8 +234,8 @@ class LiveLinkReader {
             seen = true;
             columns_[i] = column;
         }
-        if (has_errors(result_.diagnostics))
-            return false;
+        // Unknown and repeated names are errors, but the rows are still read (their columns
+        // left out), so that one run reports every broken cell.
         table_.has_head = has_rotation[0] && has_rotation[1] && has_rotation[2];
         table_.has_eyes = has_rotation[3] && has_rotation[4] && has_rotation[6] && has_rotation[7];
         std::vector<std::string> missing;
@@ -312,6 +316,8 @@ class LiveLinkReader {
                     "the values are read by their columns' names"));
             }
             for (std::size_t i = 2; i < width_; ++i) {
+                if (!columns_[i])
+                    continue;
                 const Column column = *columns_[i];
                 const CsvCell& cell = cells.cells[i];
                 const std::string_view name = column.kind == Column::shape

@@ -1,6 +1,9 @@
 #include "perform/source_check.h"
 
 #include "blend/au_capture.h"
+#include "blend/live_link_csv.h"
+#include "perform/arkit_capture.h"
+#include "perform/arkit_mapping.h"
 #include "perform/speech_channel.h"
 #include "perform/staged.h"
 #include "schedule/script_performance.h"
@@ -9,6 +12,9 @@
 namespace mien {
 
 std::vector<Diagnostic> check_capture(const SourceFilePtr& file, const PerformRequest& request) {
+    if (is_live_link_table(file->text()))
+        return read_arkit_capture(file, default_arkit_mapping().mapping, request.capture)
+            .diagnostics;
     return read_au_capture(file, request.capture).diagnostics;
 }
 

@@ -14,8 +14,9 @@ namespace mien {
 // what comes with a script, or stands in for one, run as `perform_file` runs them but without
 // timing, speaking or building anything, so that check reports what tracks and render would.
 
-// A captured AU table (blend/au_capture.h) read with the request's capture options: its notes
-// (missing columns, faces, rows left out), warnings and located errors.
+// A captured AU table (blend/au_capture.h) or a Live Link Face take (perform/arkit_capture.h)
+// read with the request's capture options: its notes (missing columns, faces, rows left out),
+// warnings and located errors.
 std::vector<Diagnostic> check_capture(const SourceFilePtr& file, const PerformRequest& request);
 
 // A checked script's recording (`@audio`, `@timing`): the alignment read and its words matched

@@ -120,5 +120,21 @@ TEST(SourceCheck, ACaptureIsCheckedAsItWouldBePlayed) {
         << problems(checked);
 }
 
+TEST(SourceCheck, ALiveLinkFaceTakeIsCheckedAsItWouldBePlayed) {
+    PerformRequest request;
+    const SourceFilePtr file =
+        make_source("take.txt",
+                    "Timecode,BlendShapeCount,JawOpen,MouthSmilLeft\n00:00:00:00.000,2,0.5,0\n"
+                    "00:00:00:01.000,2,inf,0\n");
+    const std::vector<Diagnostic> checked = check_capture(file, request);
+    EXPECT_EQ(problems(checked), problems(perform_source(file, request).diagnostics));
+    EXPECT_NE(problems(checked).find("take.txt:1:34: error: 'MouthSmilLeft' is no ARKit shape"),
+              std::string::npos)
+        << problems(checked);
+    EXPECT_NE(problems(checked).find("take.txt:3:19: error: 'inf' is not a finite number"),
+              std::string::npos)
+        << problems(checked);
+}
+
 }  // namespace
 }  // namespace mien
