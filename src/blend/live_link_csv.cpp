@@ -23,7 +23,9 @@ constexpr double kSecondsPerDay = 86400;
 // The rates a take's timecodes are counted in, for a take that does not say (its JSON sidecar
 // does; the CSV does not).
 constexpr double kUsualRates[] = {24, 25, 30, 48, 50, 60, 100, 120, 240};
-constexpr double kLiveLinkDefaultRate = 60;  // the app's recording rate
+constexpr double kLiveLinkDefaultRate = 60;      // the app's recording rate
+constexpr std::size_t kLongestSuggestible = 32;  // characters; the longest name has 19
+constexpr std::size_t kMostSuggested = 4;        // unknown names given a "did you mean"
 
 std::string lower(std::string_view text) {
     std::string out(text);
@@ -207,6 +209,7 @@ class LiveLinkReader {
             known.emplace_back(name);
         std::array<bool, kLiveLinkRotationCount> has_rotation{};
         columns_.assign(width_, std::nullopt);
+        std::size_t suggested = 0;
         for (std::size_t i = 2; i < width_; ++i) {
             const CsvCell& cell = header.cells[i];
             const Span span = cell_span(begin, cell);
@@ -216,12 +219,18 @@ class LiveLinkReader {
             } else if (const auto rotation = live_link_rotation_index(cell.text)) {
                 column = {Column::rotation, *rotation};
             } else {
+                // A name much longer than any of the 61 is no typo of one, and past the first
+                // few unknown names the rest are no typos either: no suggestion, and no edit
+                // distances over a long header of garbage.
+                const bool suggest =
+                    cell.text.size() <= kLongestSuggestible && ++suggested <= kMostSuggested;
+                const std::string suggestion =
+                    suggest ? did_you_mean(closest_names(cell.text, known)) : std::string();
                 result_.diagnostics.push_back(make_error(
                     file_, span, "'" + std::string(cell.text) + "' is no ARKit shape or rotation",
-                    did_you_mean(closest_names(cell.text, known)).empty()
-                        ? std::string("Live Link Face's columns: EyeBlinkLeft ... TongueOut, "
-                                      "HeadYaw ... RightEyeRoll")
-                        : did_you_mean(closest_names(cell.text, known))));
+                    suggestion.empty() ? std::string("Live Link Face's columns: EyeBlinkLeft ... "
+                                                     "TongueOut, HeadYaw ... RightEyeRoll")
+                                       : suggestion));
                 continue;
             }
             bool& seen = column.kind == Column::shape ? table_.has_shape[column.index]

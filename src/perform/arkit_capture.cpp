@@ -72,8 +72,9 @@ CaptureRead read_arkit_capture(const SourceFilePtr& file, const ShapeMapping& ma
             values.assign(n, 0.0);
         return values;
     };
+    std::vector<double> warm;  // the solve's unknowns, from frame to frame
     for (std::size_t i = 0; i < n; ++i) {
-        AuFrame frame = solver.solve(table.frames[i], !table.has_eyes);
+        AuFrame frame = solver.solve(table.frames[i], !table.has_eyes, &warm);
         set_rotation_aus(table.frames[i].rotations, table.has_head, table.has_eyes, frame);
         for (const ActionUnit& unit : au_catalogue()) {
             const float left = frame.get(unit.number, Side::left);

@@ -139,12 +139,17 @@ ArkitSolver::ArkitSolver(const ShapeMapping& mapping) {
             problem->high.push_back(off ? 0.0 : most);
             problem->ridge.push_back(group.one_sided ? kOneSidedRidge : kBothSidesRidge);
         }
+        problem->prepare();
     }
 }
 
-AuFrame ArkitSolver::solve(const ArkitFrame& frame, bool eye_shapes) const {
+AuFrame ArkitSolver::solve(const ArkitFrame& frame, bool eye_shapes,
+                           std::vector<double>* warm) const {
     const std::vector<double> y(frame.shapes.begin(), frame.shapes.end());
-    const std::vector<double> amounts = (eye_shapes ? with_eyes_ : without_eyes_).solve(y);
+    const std::vector<double> amounts =
+        (eye_shapes ? with_eyes_ : without_eyes_).solve(y, warm && !warm->empty() ? warm : nullptr);
+    if (warm)
+        *warm = amounts;
     AuFrame out;
     for (std::size_t g = 0; g < groups_.size(); ++g) {
         double left = amounts[g];

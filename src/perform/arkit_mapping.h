@@ -39,8 +39,11 @@ class ArkitSolver {
     explicit ArkitSolver(const ShapeMapping& mapping);
 
     // The AUs of a frame's weights; with `eye_shapes` false the eyes' look shapes are not read
-    // (a take's eye rotations give AUs 61-64 instead).
-    AuFrame solve(const ArkitFrame& frame, bool eye_shapes = true) const;
+    // (a take's eye rotations give AUs 61-64 instead). `warm`, when given, carries the solve's
+    // unknowns from one frame to the next (empty at the first): the answer is the same, found in
+    // fewer steps.
+    AuFrame solve(const ArkitFrame& frame, bool eye_shapes = true,
+                  std::vector<double>* warm = nullptr) const;
 
     // The ARKit shapes some AU of the mapping drives, and the AUs the shapes can give.
     const std::array<bool, kArkitShapeCount>& read_shapes() const { return read_shapes_; }

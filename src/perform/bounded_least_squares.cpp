@@ -6,28 +6,46 @@
 
 namespace mien {
 
-std::vector<double> BoundedLeastSquares::solve(const std::vector<double>& y) const {
+void BoundedLeastSquares::prepare() {
+    const std::size_t n = columns.size();
+    gram_.assign(n * n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t j = i; j < n; ++j) {
+            double dot = 0;
+            for (std::size_t k = 0; k < columns[i].size() && k < columns[j].size(); ++k)
+                dot += columns[i][k] * columns[j][k];
+            gram_[i * n + j] = gram_[j * n + i] = dot;
+        }
+        gram_[i * n + i] += ridge[i];
+    }
+}
+
+std::vector<double> BoundedLeastSquares::solve(const std::vector<double>& y,
+                                               const std::vector<double>* start) const {
     const auto n = static_cast<Eigen::Index>(columns.size());
-    const auto m = static_cast<Eigen::Index>(y.size());
-    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(m, n);
+    const Eigen::Map<const Eigen::MatrixXd> q(gram_.data(), n, n);
+    Eigen::VectorXd b(n);
     for (Eigen::Index j = 0; j < n; ++j) {
         const auto& column = columns[static_cast<std::size_t>(j)];
-        for (Eigen::Index k = 0; k < m && k < static_cast<Eigen::Index>(column.size()); ++k)
-            a(k, j) = column[static_cast<std::size_t>(k)];
+        double dot = 0;
+        for (std::size_t k = 0; k < y.size() && k < column.size(); ++k)
+            dot += column[k] * y[k];
+        b(j) = dot;
     }
-    const Eigen::VectorXd target = Eigen::Map<const Eigen::VectorXd>(y.data(), m);
-    Eigen::MatrixXd q = a.transpose() * a;
-    for (Eigen::Index j = 0; j < n; ++j)
-        q(j, j) += ridge[static_cast<std::size_t>(j)];
-    const Eigen::VectorXd b = a.transpose() * target;
 
     const auto lo = [&](Eigen::Index j) { return low[static_cast<std::size_t>(j)]; };
     const auto hi = [&](Eigen::Index j) { return high[static_cast<std::size_t>(j)]; };
-    // Start with every unknown held at its lower bound: a feasible point.
+    // Start at a feasible point: every unknown held at its lower bound, or the start given,
+    // clamped, its unknowns inside their bounds free.
     Eigen::VectorXd x(n);
     std::vector<bool> free(static_cast<std::size_t>(n), false);
-    for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index j = 0; j < n; ++j) {
         x(j) = lo(j);
+        if (start && static_cast<Eigen::Index>(start->size()) == n) {
+            x(j) = std::clamp((*start)[static_cast<std::size_t>(j)], lo(j), hi(j));
+            free[static_cast<std::size_t>(j)] = x(j) > lo(j) && x(j) < hi(j);
+        }
+    }
     // Each step frees one unknown or holds one: 4n + 8 steps are far more than any mapping's
     // problem takes; the cap only bounds a degenerate case.
     for (Eigen::Index step = 0; step < 4 * n + 8; ++step) {

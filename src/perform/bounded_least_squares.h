@@ -19,7 +19,16 @@ struct BoundedLeastSquares {
     std::vector<double> low, high;  // one per column; low <= high
     std::vector<double> ridge;      // one per column, > 0
 
-    std::vector<double> solve(const std::vector<double>& y) const;
+    // Forms AᵀA + ridge once: call after setting the fields, before solving.
+    void prepare();
+    // `start`, when given (one value per column, e.g. the last frame's answer), is where the
+    // search begins: the unknowns inside their bounds there start free. Frames of a take change
+    // little, so a start near the answer saves most of the steps.
+    std::vector<double> solve(const std::vector<double>& y,
+                              const std::vector<double>* start = nullptr) const;
+
+  private:
+    std::vector<double> gram_;  // AᵀA + ridge, n × n, column-major
 };
 
 }  // namespace mien

@@ -98,6 +98,9 @@ mien_add_fuzzer(wav LIBS mien_speech SEEDS tests/*.wav DICT wav.dict MAX_LEN 409
 mien_add_fuzzer(csv_table LIBS mien_blend SHARED openface MAX_LEN 65536)
 mien_add_fuzzer(au_capture LIBS mien_blend mien_schedule DICT au_capture.dict SHARED openface
                 MAX_LEN 65536)
+# Live Link Face takes, and their weights turned back into AUs through the ARKit mapping.
+mien_add_fuzzer(live_link_csv LIBS mien_perform SEEDS tests/blend/takes/*.csv DICT live_link_csv.dict
+                MAX_LEN 65536)
 
 # BML: the XML reader, and the realiser with the check of the script it makes.
 mien_add_fuzzer(xml_read LIBS mien_bml DICT xml.dict SHARED bml)

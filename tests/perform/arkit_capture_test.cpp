@@ -15,6 +15,7 @@
 #include "blend/live_link_csv.h"
 #include "perform/arkit_mapping.h"
 #include "perform/perform.h"
+#include "support/built_performance.h"
 
 namespace mien {
 namespace {
@@ -150,7 +151,7 @@ TEST(ArkitCapture, ATakeInTheAppsLayoutPlays) {
     const CaptureRead read =
         read_arkit_capture(make_source("take.csv", text.str()), default_arkit_mapping().mapping);
     ASSERT_TRUE(read.draft) << formatted(read.diagnostics);
-    const Performance performance = Performance::build(std::move(*read.draft));
+    const Performance performance = test::built(std::move(*read.draft));
     const PerformanceSampler sampler(performance, BlendRules{});
     // Frame 3 (20:39:27:00.502, 0.0834 s after the first): JawOpen 0.5, smiles 0.6 and 0.3,
     // blinks 0.95.

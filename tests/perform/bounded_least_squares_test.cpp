@@ -16,6 +16,7 @@ BoundedLeastSquares problem(std::vector<std::vector<double>> columns, double hig
     p.low.assign(p.columns.size(), 0.0);
     p.high.assign(p.columns.size(), high);
     p.ridge.assign(p.columns.size(), 1e-12);
+    p.prepare();
     return p;
 }
 
@@ -38,6 +39,7 @@ TEST(BoundedLeastSquares, TheCheaperUnknownExplainsWhatBothCould) {
     // Column 0 is columns 1 and 2 together: the ridge decides.
     BoundedLeastSquares p = problem({{1, 1}, {1, 0}, {0, 1}});
     p.ridge = {1e-9, 1e-5, 1e-5};
+    p.prepare();
     std::vector<double> x = p.solve({0.8, 0.8});
     EXPECT_NEAR(x[0], 0.8, 1e-4);
     EXPECT_NEAR(x[1], 0.0, 1e-4);
@@ -60,10 +62,18 @@ TEST(BoundedLeastSquares, RandomProblemsEndAtAMinimum) {
         }
         BoundedLeastSquares p = problem(columns);
         p.ridge.assign(n, 1e-6);
+        p.prepare();
         std::vector<double> y(m);
         for (double& v : y)
             v = target(random);
+        // From the lower bounds, and from a start elsewhere: the same minimum.
+        std::vector<double> start(n);
+        for (double& v : start)
+            v = target(random);
         const std::vector<double> x = p.solve(y);
+        const std::vector<double> again = p.solve(y, &start);
+        for (std::size_t j = 0; j < n; ++j)
+            ASSERT_NEAR(again[j], x[j], 1e-9) << "trial " << trial;
         // Karush-Kuhn-Tucker: the gradient is 0 where x is inside, points out where it is held.
         std::vector<double> residual(m);
         for (std::size_t k = 0; k < m; ++k) {
