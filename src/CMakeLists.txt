@@ -10,10 +10,12 @@ add_subdirectory(timing)
 add_subdirectory(schedule)
 add_subdirectory(edit)
 add_subdirectory(blend)
+# The face before the pipeline: perform reads its AU-shape mappings (ARKit takes); the face
+# needs only facs, source and files.
+add_subdirectory(face)
 add_subdirectory(suggest)
 add_subdirectory(perform)
 add_subdirectory(batch)
-add_subdirectory(face)
 add_subdirectory(export)
 add_subdirectory(render)
 
