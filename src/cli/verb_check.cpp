@@ -103,8 +103,9 @@ class CheckRun {
         return result;
     }
 
-    // "1 script", "6 BML files", "2 scripts and 1 AU table": what was given, by kind (a file
-    // that could not be read by its extension), so that a table is not called a script.
+    // "1 script", "6 BML files", "2 scripts and 1 capture" (an AU table or an ARKit take): what
+    // was given, by kind (a file that could not be read by its extension), so that a table is
+    // not called a script.
     std::string kinds_checked() const {
         std::vector<std::string> parts;
         if (scripts_ > 0 || (bml_files_ == 0 && tables_ == 0))
@@ -112,7 +113,7 @@ class CheckRun {
         if (bml_files_ > 0)
             parts.push_back(plural(bml_files_, "BML file"));
         if (tables_ > 0)
-            parts.push_back(plural(tables_, "AU table"));
+            parts.push_back(plural(tables_, "capture"));
         std::string text = parts[0];
         for (std::size_t i = 1; i < parts.size(); ++i)
             text += (i + 1 == parts.size() ? " and " : ", ") + parts[i];

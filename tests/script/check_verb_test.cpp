@@ -78,10 +78,10 @@ TEST_F(CheckVerb, TheSummaryNamesEachKindOfFile) {
     const std::string bml =
         write("turn.xml", "<bml id=\"b\"><speech id=\"s\"><text>Hello.</text></speech></bml>\n");
     const VerbRun one = run({"check", "--lexicon", lexicon(), table});
-    EXPECT_EQ(one.out, "checked 1 AU table: 0 errors, 0 warnings\n") << one.err;
+    EXPECT_EQ(one.out, "checked 1 capture: 0 errors, 0 warnings\n") << one.err;
     const VerbRun all = run({"check", "--lexicon", lexicon(), write("a.mien", "ok\n"), bml, table,
                              write("b.mien", "ok\n")});
-    EXPECT_EQ(all.out, "checked 2 scripts, 1 BML file and 1 AU table: 0 errors, 0 warnings\n")
+    EXPECT_EQ(all.out, "checked 2 scripts, 1 BML file and 1 capture: 0 errors, 0 warnings\n")
         << all.err;
 }
 
