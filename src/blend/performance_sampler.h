@@ -25,6 +25,9 @@ class PerformanceSampler {
   public:
     PerformanceSampler(const Performance& performance, const BlendRules& rules)
         : performance_(performance), rules_(rules) {}
+    // A temporary would be gone before the first sample (found by ASan in a test).
+    PerformanceSampler(const Performance&, BlendRules&&) = delete;
+    PerformanceSampler(Performance&&, const BlendRules&) = delete;
 
     // Adds a source to a channel (not owned).
     void add_source(Channel channel, const ChannelSource& source);

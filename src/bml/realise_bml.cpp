@@ -527,14 +527,26 @@ class Realiser {
         // offset in it is its offset in the file.
         const std::string_view raw = file_->text().substr(node.span.begin, node.span.size());
         const bool exact = raw == text;
+        // Control characters (XML allows U+007F and, as references, others) separate words like
+        // blanks: a script may not hold them, and they are not spoken.
+        auto gap = [](char c) {
+            const auto u = static_cast<unsigned char>(c);
+            return u <= 0x20 || u == 0x7F;
+        };
+        bool warned = false;
         std::size_t i = 0;
         while (i < text.size()) {
-            while (i < text.size() &&
-                   (text[i] == ' ' || text[i] == '\t' || text[i] == '\n' || text[i] == '\r'))
+            while (i < text.size() && gap(text[i])) {
+                const auto u = static_cast<unsigned char>(text[i]);
+                if (!warned && u != ' ' && u != '\t' && u != '\n' && u != '\r') {
+                    warn(exact ? Span{node.span.begin + i, node.span.begin + i + 1} : node.span,
+                         "a control character in the text is not spoken: left out");
+                    warned = true;
+                }
                 ++i;
+            }
             const std::size_t begin = i;
-            while (i < text.size() && text[i] != ' ' && text[i] != '\t' && text[i] != '\n' &&
-                   text[i] != '\r')
+            while (i < text.size() && !gap(text[i]))
                 ++i;
             if (i == begin)
                 continue;

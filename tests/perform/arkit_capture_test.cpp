@@ -152,7 +152,8 @@ TEST(ArkitCapture, ATakeInTheAppsLayoutPlays) {
         read_arkit_capture(make_source("take.csv", text.str()), default_arkit_mapping().mapping);
     ASSERT_TRUE(read.draft) << formatted(read.diagnostics);
     const Performance performance = test::built(std::move(*read.draft));
-    const PerformanceSampler sampler(performance, BlendRules{});
+    const BlendRules rules;
+    const PerformanceSampler sampler(performance, rules);
     // Frame 3 (20:39:27:00.502, 0.0834 s after the first): JawOpen 0.5, smiles 0.6 and 0.3,
     // blinks 0.95.
     const AuFrame frame = sampler.sample(Seconds{(60.502 - 57.498) / 60});
