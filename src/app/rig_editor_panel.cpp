@@ -82,26 +82,6 @@ glm::vec3 heat(float t) {
     return t < 0.5f ? glm::mix(low, mid, t * 2.0f) : glm::mix(mid, high, t * 2.0f - 1.0f);
 }
 
-glm::vec3 radii_of(const LinearTerm& t) {
-    return {1.0f / std::sqrt(std::max(1e-12f, t.precision[0][0])),
-            1.0f / std::sqrt(std::max(1e-12f, t.precision[1][1])),
-            1.0f / std::sqrt(std::max(1e-12f, t.precision[2][2]))};
-}
-
-const char* side_name(const LinearTerm& t) {
-    if (t.mirrored)
-        return "mirror";
-    switch (t.side) {
-        case RigSide::left:
-            return "left";
-        case RigSide::right:
-            return "right";
-        case RigSide::both:
-            return "both";
-    }
-    return "both";
-}
-
 std::string au_label(int au) {
     const ActionUnit* info = find_au(au);
     return "AU" + std::to_string(au) + (info ? " " + std::string(info->name) : std::string());
@@ -358,7 +338,7 @@ class RigEditor {
         std::optional<glm::vec3> centre, x, y;
     };
     Handles handles(const FaceRig& r, const ScreenMap& map, const LinearTerm& t) const {
-        const glm::vec3 radii = radii_of(t);
+        const glm::vec3 radii = term_radii(t);
         return {map.project(r.frame.to_model(t.centre)),
                 map.project(r.frame.to_model(t.centre + glm::vec3(radii.x, 0, 0))),
                 map.project(r.frame.to_model(t.centre + glm::vec3(0, radii.y, 0)))};
@@ -700,7 +680,8 @@ class RigEditor {
             if (t.au != au || t.mirror_copy)
                 continue;
             ImGui::PushID(static_cast<int>(i));
-            const std::string row = "term, line " + std::to_string(t.line) + ", " + side_name(t);
+            const std::string row =
+                "term, line " + std::to_string(t.line) + ", " + rig_side_word(t);
             if (ImGui::Selectable(row.c_str(), term == static_cast<int>(i)))
                 term = static_cast<int>(i);
             ImGui::PopID();
@@ -713,7 +694,7 @@ class RigEditor {
             ImGui::SetNextItemWidth(-70);
             if (ImGui::InputFloat3("centre", &centre.x, "%.3f", kEnter))
                 commit(document->move_centre(index, centre));
-            glm::vec3 radii = radii_of(*t);
+            glm::vec3 radii = term_radii(*t);
             const glm::vec3 old_radii = radii;
             ImGui::SetNextItemWidth(-70);
             if (ImGui::InputFloat3("radii", &radii.x, "%.3f", kEnter) && radii.x > 0 &&

@@ -48,7 +48,9 @@ bool diagonal(const glm::mat3& m) {
     return true;
 }
 
-const char* side_word(const LinearTerm& t) {
+}  // namespace
+
+const char* rig_side_word(const LinearTerm& t) {
     if (t.mirrored)
         return "mirror";
     switch (t.side) {
@@ -62,17 +64,19 @@ const char* side_word(const LinearTerm& t) {
     return "both";
 }
 
-}  // namespace
+glm::vec3 term_radii(const LinearTerm& t) {
+    return {1.0f / std::sqrt(std::max(1e-12f, t.precision[0][0])),
+            1.0f / std::sqrt(std::max(1e-12f, t.precision[1][1])),
+            1.0f / std::sqrt(std::max(1e-12f, t.precision[2][2]))};
+}
 
 std::string rig_statement(const LinearTerm& t) {
     if (t.mirror_copy)
         return {};
     std::string s =
-        "term " + std::to_string(t.au) + " " + side_word(t) + " centre " + vec(t.centre) + "  ";
+        "term " + std::to_string(t.au) + " " + rig_side_word(t) + " centre " + vec(t.centre) + "  ";
     if (diagonal(t.precision)) {
-        s += "radii " +
-             vec(glm::vec3(1.0f / std::sqrt(t.precision[0][0]), 1.0f / std::sqrt(t.precision[1][1]),
-                           1.0f / std::sqrt(t.precision[2][2])));
+        s += "radii " + vec(term_radii(t));
     } else {
         s += "precision";
         for (int r = 0; r < 3; ++r)

@@ -10,6 +10,12 @@
 // fitted rig is a file a person can read, diff and edit like the hand-made one.
 namespace mien {
 
+// The word a term's side is written with: left, right, both, or mirror (the left term of a
+// mirrored pair).
+const char* rig_side_word(const LinearTerm& term);
+// A term's radii as `radii RX RY RZ` writes them: one over the root of its precision's diagonal.
+glm::vec3 term_radii(const LinearTerm& term);
+
 // One statement, without a newline. A term written `mirror` (LinearTerm::mirrored) prints as one
 // `mirror` line; its copy (mirror_copy) prints nothing (an empty string).
 std::string rig_statement(const LinearTerm& term);
