@@ -5,6 +5,7 @@
 
 #include "cli/face_choice.h"
 #include "face/face_rig.h"
+#include "face/gaze.h"
 #include "source/diagnostic.h"
 
 #if MIEN_HAVE_GRAPHICS
@@ -78,7 +79,10 @@ Image HeadStills::render(const AuFrame& frame, const StillOptions& options) {
 }
 
 Image HeadStills::render(const AuFrame& frame, const StillOptions& options, const Camera& camera) {
-    pose_for(frame);
+    // Stills are portraits: the eyes look at the camera unless the frame turns them.
+    AuFrame shown = frame;
+    look_toward(*state_->face.rig, camera.eye - camera.target, shown);
+    pose_for(shown);
     return state_->renderer->render(options, camera, studio_lights(camera));
 }
 

@@ -59,6 +59,9 @@ constexpr Option kOptions[] = {
      "profile-left, profile-right; named after the side of the face the camera sees",
      G::view},
     {"", "--no-wrinkles", "", "", "draw the skin smooth, without the AUs' wrinkles", G::view},
+    {"pose", "--gaze", "", "WHERE",
+     "camera (default): the eyes look at the camera, as in a portrait (unless the expression "
+     "turns them); ahead: they look where the head faces"},
 
     // Which face.
     {"", "--face", "", "FILE",

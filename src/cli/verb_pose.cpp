@@ -14,6 +14,7 @@
 #include "face/default_head.h"
 #include "face/face_model.h"
 #include "face/face_rig.h"
+#include "face/gaze.h"
 #include "face/landmark_fit.h"
 #include "face/model_import.h"
 #include "face/rig_data.h"
@@ -36,7 +37,7 @@ const VerbCommandLine& command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "pose",
         "CODE|NAME",
-        option_names({"--output", "--size", "--samples", "--supersample"},
+        option_names({"--output", "--size", "--samples", "--supersample", "--gaze"},
                      {OptionGroup::view, OptionGroup::face, OptionGroup::output}),
         "Renders a still of the face showing an expression, without a display (offscreen EGL).\n"
         "CODE is a FACS code (6+12, 1+2+5B+26, R12A); NAME is a dictionary entry (smile) or one "
@@ -120,6 +121,11 @@ int run_pose(VerbContext& context) {
     if (!read_view_option(*args, context, view))
         return kExitUsage;
 #endif
+    const std::string gaze = args->value("--gaze").value_or("camera");
+    if (gaze != "camera" && gaze != "ahead") {
+        context.report() << "--gaze wants camera or ahead, not '" << gaze << "'\n";
+        return kExitUsage;
+    }
 
     AuFrame frame;
     std::string description;
@@ -139,7 +145,10 @@ int run_pose(VerbContext& context) {
     const FaceModel* model = &face->model;
     const std::string& face_name = face->name;
     Pose pose;
-    face->pose_for(frame, pose);
+    AuFrame shown = frame;
+    if (face->rig && gaze == "camera")
+        look_toward(*face->rig, towards_camera(view), shown);
+    face->pose_for(shown, pose);
 
     std::vector<Diagnostic> diagnostics;
     auto renderer = HeadlessRenderer::create(diagnostics);

@@ -25,6 +25,7 @@ add_library(mien_face STATIC
   displacement_target.cpp
   face_model.cpp
   face_rig.cpp
+  gaze.cpp
   gltf_shapes.cpp
   head_sculpt.cpp
   landmarks.cpp

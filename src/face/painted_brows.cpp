@@ -34,10 +34,12 @@ float smoothstep(float edge0, float edge1, float x) {
 }  // namespace
 
 // A stroke along the quadratic through the three points (through the middle one at its half
-// way), followed as 8 chords. Keep in step with brow_cover in src/render/shaders.cpp.
+// way), followed as 8 chords: hair, with soft edges, a soft head and a thinning tail.
+// Keep in step with brow_cover in src/render/shaders.cpp.
 float brow_cover(const PaintedBrow& b, glm::vec3 r) {
     const glm::vec3 c = 2.0f * b.middle - 0.5f * (b.inner + b.outer);
     float nearest = 1e9f;
+    float nearest_along = 0.0f;
     glm::vec3 from = b.inner;
     for (int i = 1; i <= 8; ++i) {
         const float u = float(i) / 8.0f;
@@ -48,10 +50,17 @@ float brow_cover(const PaintedBrow& b, glm::vec3 r) {
             std::clamp(glm::dot(r - from, e) / std::max(glm::dot(e, e), 1e-12f), 0.0f, 1.0f);
         const float along = (float(i - 1) + t) / 8.0f;  // 0 at the inner end, 1 at the tail
         const float half = b.inner_half_width + (b.outer_half_width - b.inner_half_width) * along;
-        nearest = std::min(nearest, glm::length(r - (from + t * e)) / std::max(half, 1e-9f));
+        const float d = glm::length(r - (from + t * e)) / std::max(half, 1e-9f);
+        if (d < nearest) {
+            nearest = d;
+            nearest_along = along;
+        }
         from = to;
     }
-    return b.opacity * smoothstep(1.3f, 0.8f, nearest);
+    const float across = smoothstep(1.4f, 0.55f, nearest);
+    const float ends = smoothstep(-0.05f, 0.08f, nearest_along) *
+                       (1.0f - 0.35f * smoothstep(0.75f, 1.0f, nearest_along));
+    return b.opacity * across * ends;
 }
 
 std::vector<glm::vec3> colours_with_brows(const MeshPart& skin,

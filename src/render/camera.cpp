@@ -110,16 +110,20 @@ Bounds head_bounds(const FaceModel& model, const Pose& pose) {
     return cut.empty() ? all : cut;
 }
 
-Camera frame_view(const Bounds& bounds, ViewPreset view, float aspect, float margin) {
-    Camera camera;
+glm::vec3 towards_camera(ViewPreset view) {
     float yaw = 0.0f;
     for (const PresetInfo& p : kPresets) {
         if (p.view == view)
             yaw = glm::radians(p.yaw_degrees);
     }
     const float elevation = glm::radians(kElevationDegrees);
-    const glm::vec3 towards_camera(std::sin(yaw) * std::cos(elevation), std::sin(elevation),
-                                   std::cos(yaw) * std::cos(elevation));
+    return {std::sin(yaw) * std::cos(elevation), std::sin(elevation),
+            std::cos(yaw) * std::cos(elevation)};
+}
+
+Camera frame_view(const Bounds& bounds, ViewPreset view, float aspect, float margin) {
+    Camera camera;
+    const glm::vec3 towards_camera = mien::towards_camera(view);
     const glm::vec3 target = bounds.empty() ? glm::vec3(0.0f) : bounds.centre();
     const glm::vec3 forward = -towards_camera;
     const glm::vec3 right = glm::normalize(glm::cross(forward, glm::vec3(0.0f, 1.0f, 0.0f)));

@@ -46,6 +46,10 @@ std::optional<ViewPreset> parse_view_preset(std::string_view name);
 std::string_view view_preset_name(ViewPreset view);
 std::vector<std::string> view_preset_names();  // for usage text and "did you mean"
 
+// The unit direction from the head toward the camera of `view` (model coordinates: the face looks
+// down +Z), for turning the eyes to it (face/gaze.h).
+glm::vec3 towards_camera(ViewPreset view);
+
 // A perspective camera.
 struct Camera {
     glm::vec3 eye{0.0f, 0.0f, 1.0f};

@@ -210,6 +210,14 @@ std::unique_ptr<Renderer> Renderer::create(std::vector<Diagnostic>& diagnostics)
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
     }
     glBindTexture(GL_TEXTURE_2D, 0);
+    glGenSamplers(1, &r->depth_sampler_);
+    glSamplerParameteri(r->depth_sampler_, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glSamplerParameteri(r->depth_sampler_, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glSamplerParameteri(r->depth_sampler_, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+    glSamplerParameteri(r->depth_sampler_, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+    const float far_border[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+    glSamplerParameterfv(r->depth_sampler_, GL_TEXTURE_BORDER_COLOR, far_border);
+    glSamplerParameteri(r->depth_sampler_, GL_TEXTURE_COMPARE_MODE, GL_NONE);
     // Storage of the smallest size, to ask the driver whether it can draw into such a map: the
     // real storage comes with the first frame, at the quality then chosen (ensure_shadow_maps),
     // so that a video does not first pay for a still's large maps.
@@ -312,6 +320,7 @@ Renderer::~Renderer() {
     glDeleteVertexArrays(1, &empty_vertex_array_);
     glDeleteFramebuffers(2, shadow_framebuffers_);
     glDeleteTextures(2, shadow_textures_);
+    glDeleteSamplers(1, &depth_sampler_);
 }
 
 void Renderer::release_caster() {
@@ -641,6 +650,7 @@ void Renderer::draw_scene(const Camera& camera, const Lights& lights, const View
             glActiveTexture(GL_TEXTURE0);
             glBindTexture(GL_TEXTURE_2D, shadow_textures_[shadow_current_]);
             glUniform1i(location(program, "u_shadow_map"), 0);
+            glUniform1i(location(program, "u_shadow_depths"), 1);
             glUniform1f(location(program, "u_shadow_texel"),
                         2.0f * radius / float(quality_.shadow_map_size));
             glUniform1f(location(program, "u_shadow_softness"), std::max(radius * 0.02f, 1e-4f));
@@ -673,6 +683,9 @@ void Renderer::draw_scene(const Camera& camera, const Lights& lights, const View
             slots > 0 ? mesh_program_for(quality_.shadow_taps, false, slots) : per_pixel;
         const GLuint skin_per_vertex =
             slots > 0 && motion ? mesh_program_for(quality_.shadow_taps, true, slots) : per_vertex;
+        glActiveTexture(GL_TEXTURE1);
+        glBindTexture(GL_TEXTURE_2D, shadow_textures_[shadow_current_]);
+        glBindSampler(1, depth_sampler_);
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, shadow_textures_[shadow_current_]);
         for (const GpuPart& p : parts_) {
@@ -696,6 +709,10 @@ void Renderer::draw_scene(const Camera& camera, const Lights& lights, const View
             glDrawElements(GL_TRIANGLES, p.index_count, GL_UNSIGNED_INT, nullptr);
         }
         glBindTexture(GL_TEXTURE_2D, 0);
+        glActiveTexture(GL_TEXTURE1);
+        glBindSampler(1, 0);
+        glBindTexture(GL_TEXTURE_2D, 0);
+        glActiveTexture(GL_TEXTURE0);
         set_culling(false);
     }
     glBindVertexArray(0);

@@ -144,6 +144,9 @@ class Renderer {
     unsigned depth_program_ = 0, background_program_ = 0;
     unsigned empty_vertex_array_ = 0;
     unsigned shadow_framebuffers_[2] = {}, shadow_textures_[2] = {};
+    // Reads the shadow maps' depths without comparing them: the stills' search for the casters
+    // that decides how wide a penumbra is (a sampler object, so the maps keep their comparison).
+    unsigned depth_sampler_ = 0;
     int shadow_maps_ = 1, shadow_current_ = 0;
     RenderQuality quality_;
     int allocated_shadow_maps_ = 0, allocated_shadow_size_ = 0;

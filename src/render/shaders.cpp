@@ -75,6 +75,9 @@ uniform mat4 u_light_view_projection;
 uniform float u_shadow_texel;     // one shadow-map texel, in metres
 uniform float u_shadow_softness;  // penumbra radius, in metres (a soft box, not a bare bulb)
 uniform float u_shadow_depth;     // metres covered by the shadow map's depth range
+#if SHADOW_TAPS != 4
+uniform sampler2D u_shadow_depths;  // the same map, its depths read without comparison
+#endif
 
 const float PI = 3.14159265;
 // The share of the key light that reaches skin in its full shadow, scattered under the surface
@@ -134,6 +137,24 @@ float key_visibility(vec3 geometric_normal, vec3 l) {
     h ^= h >> 15u;
     float angle = float(h & 1023u) * (6.2831853 / 1024.0);
     mat2 turn = mat2(cos(angle), sin(angle), -sin(angle), cos(angle));
+    // A soft box's penumbra widens with the distance from the caster to the point: the nostril's
+    // shadow on the lip stays crisp, the jaw's on the neck is soft. So first the casters over a
+    // wide disc, and how far above the point they lie on average (in metres); then the filter as
+    // wide as a light of that spread makes it. With one width for every shadow the jaw's shadow
+    // was a hard line across the neck.
+    float gap = 0.0, casters = 0.0;
+    for (int i = 0; i < 8; ++i) {
+        vec2 o = turn * kPoisson[i * 2 + 1] * radius * 7.0;
+        float reference = s.z + dot(plane, o) - bias;
+        float caster = texture(u_shadow_depths, s.xy + o).r;
+        if (caster < reference) {
+            gap += reference - caster;
+            casters += 1.0;
+        }
+    }
+    if (casters == 0.0) return 1.0;
+    float spread = clamp(gap / casters * u_shadow_depth * 0.2 / u_shadow_softness, 1.0, 7.0);
+    radius *= spread;
     float sum = 0.0;
     // The tap count is compiled in: llvmpipe runs both sides of a branch, even on a uniform, so
     // a loop bounded by a uniform costs as much as its longest run.
@@ -147,11 +168,14 @@ float key_visibility(vec3 geometric_normal, vec3 l) {
 
 // How much of brow b covers the rest point r, 0..1: a stroke along the curve through its three
 // points (a quadratic through the middle one, followed as 8 chords), thinning from the inner end
-// to the tail, with soft edges. Keep in step with brow_cover in src/face/painted_brows.cpp.
+// to the tail. Hair, not paint: its edges fade over half its width, its head begins softly and
+// its tail thins out. (Strands drawn as crossing waves along it looked knitted, a rope, not
+// hair.) Keep in step with brow_cover in src/face/painted_brows.cpp.
 float brow_cover(int b, vec3 r) {
     vec3 a = u_brow[b * 4].xyz, m = u_brow[b * 4 + 1].xyz, z = u_brow[b * 4 + 2].xyz;
     vec3 c = 2.0 * m - 0.5 * (a + z);
     float nearest = 1e9;
+    float nearest_along = 0.0;
     vec3 from = a;
     for (int i = 1; i <= 8; ++i) {
         float u = float(i) / 8.0;
@@ -160,10 +184,17 @@ float brow_cover(int b, vec3 r) {
         float t = clamp(dot(r - from, e) / max(dot(e, e), 1e-12), 0.0, 1.0);
         float along = (float(i - 1) + t) / 8.0;
         float half_width = mix(u_brow[b * 4].w, u_brow[b * 4 + 1].w, along);
-        nearest = min(nearest, length(r - (from + t * e)) / max(half_width, 1e-9));
+        float d = length(r - (from + t * e)) / max(half_width, 1e-9);
+        if (d < nearest) {
+            nearest = d;
+            nearest_along = along;
+        }
         from = to;
     }
-    return u_brow[b * 4 + 2].w * smoothstep(1.3, 0.8, nearest);
+    float across = smoothstep(1.4, 0.55, nearest);
+    float ends = smoothstep(-0.05, 0.08, nearest_along) *
+                 (1.0 - 0.35 * smoothstep(0.75, 1.0, nearest_along));
+    return u_brow[b * 4 + 2].w * across * ends;
 }
 
 #if WRINKLES > 0
@@ -204,9 +235,11 @@ vec4 wrinkle_relief(vec3 rest) {
         gradient += a.w * (slope_q.x * b.xyz + slope_q.y * c.xyz + slope_q.z * d.xyz);
         floor_mm += d.w * envelope * profile;
     }
-    // A crease a millimetre deep is about a third darker in its floor: the light that reaches
-    // it comes from a narrow slot of sky.
-    float dark = clamp(max(floor_mm, 0.0) * 0.35, 0.0, 0.6);
+    // A crease's floor sees less of the room, so it is a little darker: about a tenth per
+    // millimetre, never more than a fifth. Most of what shows must be the light on its slopes: at
+    // a third per millimetre (up to 0.6) folds and furrows were dark lines drawn on the skin,
+    // paint rather than relief.
+    float dark = clamp(max(floor_mm, 0.0) * 0.10, 0.0, 0.2);
     return vec4(gradient, dark);
 }
 #endif
@@ -259,16 +292,22 @@ void main() {
 #endif
     vec3 geometric_normal = n;
     vec3 albedo = v_colour;
+    float hair = 0.0;  // how much of the point brows cover: hair is matte
     if (u_paint_brows == 1) {
-        for (int b = 0; b < 2; ++b)
-            albedo = mix(albedo, u_brow[b * 4 + 3].rgb, brow_cover(b, v_rest));
+        for (int b = 0; b < 2; ++b) {
+            float cover = brow_cover(b, v_rest);
+            albedo = mix(albedo, u_brow[b * 4 + 3].rgb, cover);
+            hair = max(hair, cover);
+        }
     }
 #if WRINKLES > 0
     // The skin's normal tilts with the creases' slopes (the surface sunk by their depth along
     // it), and their floors are darker. The shadow keeps the smooth surface's normal.
     vec4 relief = wrinkle_relief(v_rest);
     vec3 tangential = relief.xyz - n * dot(relief.xyz, n);
-    n = normalize(n + tangential);
+    // Slopes saturate (at most 45 degrees of tilt): skin folds round over, and a crease's
+    // steepest wall turned fully away from the light is a black line with a hard edge.
+    n = normalize(n + tangential / sqrt(1.0 + dot(tangential, tangential)));
     albedo *= 1.0 - relief.w;
 #endif
     float n_dot_v = max(dot(n, v), 1e-4);
@@ -318,7 +357,7 @@ void main() {
             float n_dot_h = max(dot(n, h), 0.0);
             float f = fresnel(dot(v, h), u_f0);
             specular = vec3(ggx(n_dot_h, alpha) * visibility(n_dot_v, n_dot_l, alpha) * f *
-                            n_dot_l);
+                            n_dot_l) * (1.0 - 0.85 * hair);
         }
 
         vec3 light_visibility = vec3(1.0);
