@@ -142,9 +142,12 @@ float key_visibility(vec3 geometric_normal, vec3 l) {
     // wide disc, and how far above the point they lie on average (in metres); then the filter as
     // wide as a light of that spread makes it. With one width for every shadow the jaw's shadow
     // was a hard line across the neck.
+    // The search's taps do not turn from pixel to pixel: neighbours then agree on how wide their
+    // penumbra is (turned, the estimate was speckled behind the ear).
+    // The first tap is the point's own: a thin caster (the ear) can slip between the others.
     float gap = 0.0, casters = 0.0;
-    for (int i = 0; i < 8; ++i) {
-        vec2 o = turn * kPoisson[i * 2 + 1] * radius * 7.0;
+    for (int i = 0; i < 9; ++i) {
+        vec2 o = i == 0 ? vec2(0.0) : kPoisson[i * 2 - 1] * radius * 6.0;
         float reference = s.z + dot(plane, o) - bias;
         float caster = texture(u_shadow_depths, s.xy + o).r;
         if (caster < reference) {
@@ -152,8 +155,9 @@ float key_visibility(vec3 geometric_normal, vec3 l) {
             casters += 1.0;
         }
     }
-    if (casters == 0.0) return 1.0;
-    float spread = clamp(gap / casters * u_shadow_depth * 0.2 / u_shadow_softness, 1.0, 7.0);
+    float spread = casters > 0.0
+                       ? clamp(gap / casters * u_shadow_depth * 0.2 / u_shadow_softness, 1.0, 4.0)
+                       : 1.0;
     radius *= spread;
     float sum = 0.0;
     // The tap count is compiled in: llvmpipe runs both sides of a branch, even on a uniform, so

@@ -190,20 +190,22 @@ void expect_code(const Lexicon& lexicon, const std::string& name, const std::str
 
 // The seven basic emotions as mien shows them: the EMFACS prototypes of ../shared/data/FACS.md
 // adjusted until each read as its emotion on mien's head at 512 px, front and three-quarter
-// (issue 12; every entry's comment says what changed and why).
+// (issue 12; every entry's comment says what changed and why). Fear and surprise were each
+// other's second choice in a blind test: fear's brows now go straight (2 at 70, 4 at 50) over
+// tensed lower lids (7) and a stretched slot; surprise's round brows over a dropped oval (27).
 TEST_F(RepositoryLexicon, SevenBasicEmotionsAreMiensReadingsOfThePrototypes) {
     expect_code(lexicon(), "happy", "6+12+25B");
     expect_code(lexicon(), "sad", "1+4@80+15+17@40+64@25");
-    expect_code(lexicon(), "surprise", "1+2+5@60+26");
-    expect_code(lexicon(), "fear", "1D+2+4@25+5+20+25+26@40");
+    expect_code(lexicon(), "surprise", "1+2+5@60+26+27@25");
+    expect_code(lexicon(), "fear", "1+2@70+4@50+5+7@40+20+25+26@25");
     expect_code(lexicon(), "anger", "4+5@60+7+17@60+23");
     expect_code(lexicon(), "disgust", "4B+9+10@70+15B+17@60");
     expect_code(lexicon(), "contempt", "R12@50+R14+53@25");
 }
 
 // Each keeps its prototype's action units from the table in ../shared/data/FACS.md, on the same
-// side, except the two that made it read as another emotion on mien's head: disgust's 16 (an
-// open mouth: surprise) and fear's 7 (narrowed eyes).
+// side, except the one that made it read as another emotion on mien's head: disgust's 16 (an
+// open mouth: surprise).
 TEST_F(RepositoryLexicon, BasicEmotionsKeepTheirPrototypesActionUnits) {
     std::ifstream in(std::string(MIEN_SHARED_DIR) + "/data/FACS.md");
     if (!in)
@@ -237,7 +239,7 @@ TEST_F(RepositoryLexicon, BasicEmotionsKeepTheirPrototypesActionUnits) {
         const FacsCode prototype = parse_facs_code(trim(code));
         ASSERT_TRUE(prototype.ok());
         for (const AuActivation& a : prototype.activations) {
-            if ((e->name == "disgust" && a.au == 16) || (e->name == "fear" && a.au == 7))
+            if (e->name == "disgust" && a.au == 16)
                 continue;
             const bool kept = std::any_of(e->aus.begin(), e->aus.end(), [&](const AuActivation& b) {
                 return b.au == a.au && b.side == a.side && b.intensity > 0.0;

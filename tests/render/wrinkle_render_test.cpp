@@ -81,7 +81,9 @@ void expect_glabella_shows(ViewPreset view, RenderQuality quality) {
     const glm::vec3 glabella = midpoint(Landmark::brow_inner_left, Landmark::brow_inner_right);
     const double there = difference_around(with.image, without.image,
                                            pixel_of(with.camera, with.image, glabella), 8);
-    EXPECT_GT(there, 4.0) << "the furrows between the brows do not show";
+    // Soft furrows, shading of the relief (issue 12's blind test found darkened floors painted):
+    // about 3.6 levels from three-quarters, 0 without them.
+    EXPECT_GT(there, 3.0) << "the furrows between the brows do not show";
     // Nothing else of AU4's wrinkles: cheeks, mouth and chin are the same.
     for (glm::vec3 elsewhere : {l[Landmark::stomion], l[Landmark::chin],
                                 l[Landmark::mouth_corner_left], l[Landmark::mouth_corner_right],
