@@ -195,8 +195,13 @@ TEST(Wrinkles, DefaultWrinklesLieOnTheSkinWhereFacsPutsThem) {
         } else if (n == "nose_bridge") {
             EXPECT_GT(at.y, f[L::nose_tip].y);
             EXPECT_NEAR(at.x, 0.0f, 1e-4f);
-        } else if (n == "chin_boss") {
+        } else if (n == "nasolabial_cheek") {
+            // The cheek rounding over the fold lies outside it.
+            EXPECT_GT(at.x * side, f[L::nose_wing_left].x + 0.1f);
+            EXPECT_LT(at.y, f[L::nose_wing_left].y);
+        } else if (n == "mentolabial_furrow") {
             EXPECT_LT(at.y, f[L::lip_lower].y);
+            EXPECT_GT(at.y, f[L::chin].y);
         } else if (n == "dimple") {
             EXPECT_GT(at.x * side, f[L::mouth_corner_left].x);
         }
