@@ -418,6 +418,24 @@ EditOutcome ScriptEditor::finish(std::vector<Replacement> replacements, int poin
     return outcome;
 }
 
+std::vector<ScriptEditor::Replacement> ScriptEditor::opening_before_word(
+    const EditableEmblem& e, std::size_t word, const std::string& opening) const {
+    if (e.first_word && *e.first_word == word)
+        return {{e.span, opening}};
+    return {{Span{words_[word].source.begin, words_[word].source.begin}, opening + " "},
+            {removal_of(text(), e.span), ""}};
+}
+
+EditOutcome ScriptEditor::finish_keeping_close_tag(const EditableEmblem& e,
+                                                   std::vector<Replacement> replacements) const {
+    replacements.push_back({e.close_span, std::string(parse_->script.text(e.close_span))});
+    // Named before the vector is moved: the order in which arguments are evaluated is the
+    // compiler's (g++ and clang differ), so `replacements.size()` beside `std::move(replacements)`
+    // would read a moved-from vector under clang.
+    const std::size_t close_marker = replacements.size() - 1;
+    return finish(std::move(replacements), 0, 0, 0, close_marker);
+}
+
 EditOutcome ScriptEditor::move(std::size_t emblem, Seconds start, Snap snap) const {
     if (!ok())
         return refuse(problem_);
@@ -430,15 +448,7 @@ EditOutcome ScriptEditor::move(std::size_t emblem, Seconds start, Snap snap) con
     const long long offset = snap == Snap::free ? rounded_ms(start - word_start_time(to)) : 0;
     const std::string opening = rewritten(script, ast_emblem(e.span), e.span,
                                           {std::nullopt, std::nullopt, offset_text(offset)});
-    std::vector<Replacement> replacements;
-    const bool same_word = e.first_word && *e.first_word == to;
-    if (same_word) {
-        replacements.push_back({e.span, opening});
-    } else {
-        replacements.push_back(
-            {Span{words_[to].source.begin, words_[to].source.begin}, opening + " "});
-        replacements.push_back({removal_of(old_text, e.span), ""});
-    }
+    std::vector<Replacement> replacements = opening_before_word(e, to, opening);
     if (e.shape == EmblemShape::span) {
         std::size_t first = 0, last = 0;
         const auto length = placed_words(emblem, first, last);
@@ -450,10 +460,10 @@ EditOutcome ScriptEditor::move(std::size_t emblem, Seconds start, Snap snap) con
             replacements.push_back({Span{words_[new_last].source.end, words_[new_last].source.end},
                                     " " + std::string(script.text(e.close_span))});
             replacements.push_back({removal_of(old_text, e.close_span), ""});
-            return finish(std::move(replacements), 0, 0, 0, replacements.size() - 2);
+            const std::size_t close_marker = replacements.size() - 2;
+            return finish(std::move(replacements), 0, 0, 0, close_marker);
         }
-        replacements.push_back({e.close_span, std::string(script.text(e.close_span))});
-        return finish(std::move(replacements), 0, 0, 0, replacements.size() - 1);
+        return finish_keeping_close_tag(e, std::move(replacements));
     }
     return finish(std::move(replacements), 0, 0, 0);
 }
@@ -488,18 +498,9 @@ EditOutcome ScriptEditor::set_start(std::size_t emblem, Seconds start, Snap snap
         changes.duration = milliseconds_text(length, "~");
     }
     const std::string opening = rewritten(script, ast_emblem(e.span), e.span, changes);
-    std::vector<Replacement> replacements;
-    if (e.first_word && *e.first_word == to) {
-        replacements.push_back({e.span, opening});
-    } else {
-        replacements.push_back(
-            {Span{words_[to].source.begin, words_[to].source.begin}, opening + " "});
-        replacements.push_back({removal_of(text(), e.span), ""});
-    }
-    if (e.shape == EmblemShape::span) {
-        replacements.push_back({e.close_span, std::string(script.text(e.close_span))});
-        return finish(std::move(replacements), 0, 0, 0, replacements.size() - 1);
-    }
+    std::vector<Replacement> replacements = opening_before_word(e, to, opening);
+    if (e.shape == EmblemShape::span)
+        return finish_keeping_close_tag(e, std::move(replacements));
     return finish(std::move(replacements), 0, 0, 0);
 }
 

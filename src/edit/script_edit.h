@@ -124,6 +124,13 @@ class ScriptEditor {
     EditOutcome finish(std::vector<Replacement> replacements, int point_delta, int span_delta,
                        std::size_t marker,
                        std::optional<std::size_t> close_marker = std::nullopt) const;
+    // The emblem's opening `opening` before word `word`: rewritten in place when it stays before
+    // the same word, else inserted there and removed from where it was.
+    std::vector<Replacement> opening_before_word(const EditableEmblem& e, std::size_t word,
+                                                 const std::string& opening) const;
+    // finish() for a span whose close tag stays where it is (its text is the close marker).
+    EditOutcome finish_keeping_close_tag(const EditableEmblem& e,
+                                         std::vector<Replacement> replacements) const;
     EditOutcome refuse(std::string why) const;
     // The word whose (start - anticipation) is nearest `start`, among words [from, to].
     std::size_t nearest_start(Seconds start, std::size_t from, std::size_t to) const;
