@@ -29,3 +29,4 @@ find_package(TinyGLTF REQUIRED)
 mien_add_benchmark(bench_own_shapes SOURCES bench_own_shapes.cpp ${MIEN_SOURCE_ROOT}/tests/face/gltf_face.cpp
   LIBS mien_face TinyGLTF::TinyGLTF)
 target_include_directories(bench_own_shapes PRIVATE ${MIEN_SOURCE_ROOT}/tests)
+mien_add_benchmark(bench_suggested_blocks SOURCES bench_suggested_blocks.cpp LIBS mien_edit mien_blend)

@@ -33,6 +33,7 @@ void HelpOverlay::draw(PlayerState& state) {
             {"Del, D, S", "delete it; duplicate it / split it at the playhead"},
             {"I, Place", "place the box's entry or FACS code at the playhead's word"},
             {"drag an entry", "from the dictionary onto the timeline: place it there"},
+            {"click / right-click +name", "accept / reject a suggested (outlined) block"},
             {"Ctrl+Z, Ctrl+Shift+Z", "undo, redo (edits and typing alike)"},
             {"Esc", "back to the performance after a preview"},
             {"Ctrl+S", "save the script (atomically)"},

@@ -3,7 +3,9 @@
 #include <array>
 #include <chrono>
 #include <optional>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <memory>
@@ -11,9 +13,11 @@
 #include "app/player_session.h"
 #include "edit/edit_history.h"
 #include "edit/script_edit.h"
+#include "edit/suggested_blocks.h"
 #include "facs/au_frame.h"
 #include "render/camera.h"
 #include "render/lights.h"
+#include "suggest/suggestion_files.h"
 
 namespace mien {
 
@@ -78,6 +82,20 @@ struct PlayerState {
     std::shared_ptr<const LexiconLoad> script_editor_lexicon;  // what script_editor refers to
     int script_editor_loads = -1;
     bool show_help = false;
+
+    // Suggestions shown as ghost blocks (app/script_edits.h), made again after every load from
+    // the editor's text. A rejected one stays hidden (by its word and emblem) for the session.
+    struct Ghosts {
+        bool shown = true;
+        int loads = -1;                              // session.load_count() they were made at
+        std::shared_ptr<const LexiconLoad> lexicon;  // what `files` were read against
+        std::optional<SuggestionFiles> files;        // the dictionary's suggestion rules
+        SuggestionResult result;  // what was suggested; blocks are made of it a few a frame
+        std::size_t made = 0;     // how many of result.suggestions have been looked at
+        SuggestedBlocks blocks;
+        std::string problem;                                     // why there are none to show
+        std::set<std::pair<std::size_t, std::string>> rejected;  // word, emblem
+    } ghosts;
 
     // Large flat areas the panels leave to the player to fill with glClear before the UI is drawn
     // (window coordinates, top-left origin; RGB): llvmpipe blends big ImGui rectangles slowly.

@@ -1,12 +1,15 @@
 #include "app/script_edits.h"
 
 #include <algorithm>
+#include <chrono>
 
 #include "facs/facs_code.h"
 #include "files/output_file.h"
 #include "perform/perform.h"
 #include "schedule/emblem_placement.h"
 #include "script/check_directives.h"
+#include "suggest/suggest_emblems.h"
+#include "suggest/suggestion_files.h"
 
 namespace mien {
 namespace {
@@ -26,6 +29,9 @@ CheckOptions check_options(const PerformRequest& request, const SourceFilePtr& f
     }
     return options;
 }
+
+// What making ghost blocks may take of one frame.
+constexpr std::chrono::milliseconds kGhostTimePerFrame{6};
 
 void load_text(PlayerState& state, const std::string& text) {
     state.editor_text = text;
@@ -135,6 +141,107 @@ std::string key_pose(PlayerState& state, const AuFrame& frame) {
     const Seconds at = std::max(Seconds(0), state.time - rise);
     apply_edit(state, editor->insert(code, at, Snap::free), "keyed " + code);
     return state.status;
+}
+
+const SuggestedBlocks* suggestion_ghosts(PlayerState& state, std::string& why) {
+    PlayerState::Ghosts& ghosts = state.ghosts;
+    if (!ghosts.shown) {
+        why = "suggestions are switched off";
+        return nullptr;
+    }
+    const ScriptEditor* editor = timeline_editor(state, why);
+    if (!editor)
+        return nullptr;
+    PlayerSession& session = state.session;
+    if (ghosts.loads != session.load_count()) {
+        ghosts.loads = session.load_count();
+        ghosts.blocks = {};
+        ghosts.problem.clear();
+        if (ghosts.lexicon != state.script_editor_lexicon || !ghosts.files) {
+            ghosts.lexicon = state.script_editor_lexicon;
+            const std::string dictionary =
+                check_options(session.request(),
+                              make_source(session.script_path(), session.script_text()))
+                    .directives.dictionary_directory;
+            ghosts.files = load_suggestion_files(dictionary, ghosts.lexicon->lexicon);
+        }
+        ghosts.result = {};
+        ghosts.made = 0;
+        if (!ghosts.files->ok()) {
+            ghosts.problem = "the suggestion rules have errors ('mien suggest' shows them)";
+        } else {
+            ghosts.result =
+                suggest_emblems(editor->checked(), ghosts.lexicon->lexicon, ghosts.files->rules,
+                                ghosts.files->words, session.performance()->rules);
+        }
+    }
+    // Each block checks the whole text once (bench_suggested_blocks: 160 in a 6.7 kB script take
+    // 44 ms), so a long script's appear over a few frames rather than stall one.
+    const auto began = std::chrono::steady_clock::now();
+    while (ghosts.made < ghosts.result.suggestions.size() &&
+           std::chrono::steady_clock::now() - began < kGhostTimePerFrame) {
+        if (auto block = suggested_block(*editor, ghosts.result.suggestions[ghosts.made]))
+            ghosts.blocks.blocks.push_back(std::move(*block));
+        else
+            ++ghosts.blocks.refused;
+        ++ghosts.made;
+    }
+    if (!ghosts.problem.empty()) {
+        why = ghosts.problem;
+        return nullptr;
+    }
+    return &ghosts.blocks;
+}
+
+bool ghosts_pending(const PlayerState& state) {
+    return state.ghosts.made < state.ghosts.result.suggestions.size();
+}
+
+bool ghost_rejected(const PlayerState& state, const SuggestedBlock& ghost) {
+    return state.ghosts.rejected.count({ghost.suggestion.word, ghost.suggestion.emblem}) > 0;
+}
+
+void accept_ghost(PlayerState& state, const SuggestedBlock& ghost) {
+    // Copied: the edit's reload makes the ghosts again.
+    const EditOutcome accepted = ghost.accepted;
+    apply_edit(state, accepted, "accepted " + ghost.suggestion.emblem);
+}
+
+void reject_ghost(PlayerState& state, const SuggestedBlock& ghost) {
+    state.ghosts.rejected.insert({ghost.suggestion.word, ghost.suggestion.emblem});
+    state.status = "rejected " + ghost.suggestion.emblem;
+}
+
+void accept_all_ghosts(PlayerState& state) {
+    std::string why;
+    const SuggestedBlocks* ghosts = suggestion_ghosts(state, why);
+    while (ghosts && ghosts_pending(state))  // all of them: the user asked for it
+        ghosts = suggestion_ghosts(state, why);
+    const ScriptEditor* editor = timeline_editor(state, why);
+    if (!ghosts || !editor) {
+        state.status = "cannot accept now: " + why;
+        return;
+    }
+    std::vector<Suggestion> taken;
+    for (const SuggestedBlock& ghost : ghosts->blocks)
+        if (!ghost_rejected(state, ghost))
+            taken.push_back(ghost.suggestion);
+    if (taken.empty()) {
+        state.status = "no suggestion to accept";
+        return;
+    }
+    apply_edit(state, accept_suggestions(*editor, taken),
+               "accepted " + std::to_string(taken.size()) +
+                   (taken.size() == 1 ? " suggestion" : " suggestions"));
+}
+
+void reject_all_ghosts(PlayerState& state) {
+    std::string why;
+    if (const SuggestedBlocks* ghosts = suggestion_ghosts(state, why)) {
+        for (const SuggestedBlock& ghost : ghosts->blocks)
+            reject_ghost(state, ghost);
+        state.status = "rejected every suggestion";
+    }
 }
 
 void save_script(PlayerState& state) {

@@ -31,6 +31,20 @@ void follow_loads_in_history(PlayerState& state);
 // the playhead: the AU panel's "Key at playhead". Returns what the status line says.
 std::string key_pose(PlayerState& state, const AuFrame& frame);
 
+// The suggestions for the loaded script (src/suggest) as the timeline's ghost blocks, made again
+// after a load; null with the reason in `why` when there are none to show (the timeline cannot
+// edit now, the rules have errors, they are switched off).
+const SuggestedBlocks* suggestion_ghosts(PlayerState& state, std::string& why);
+bool ghost_rejected(const PlayerState& state, const SuggestedBlock& ghost);
+// True while the loaded script's ghosts are still being made (a few each frame).
+bool ghosts_pending(const PlayerState& state);
+// Accepting makes the ghost's edit (one undo undoes it); rejecting hides it.
+void accept_ghost(PlayerState& state, const SuggestedBlock& ghost);
+void reject_ghost(PlayerState& state, const SuggestedBlock& ghost);
+// Every ghost not rejected, in one edit; and all of them hidden.
+void accept_all_ghosts(PlayerState& state);
+void reject_all_ghosts(PlayerState& state);
+
 // Writes the editor's text to the script's file atomically (files/output_file.h).
 void save_script(PlayerState& state);
 

@@ -132,6 +132,85 @@ void place_new_emblem(PlayerState& state, const std::string& head, Seconds at, b
     apply_edit(state, out, "placed " + head + " at " + seconds_text(out.start));
 }
 
+// The suggestions as ghost blocks in their regions' lanes (from `lanes_top`, `lane` pixels
+// each): an outline where the block would be, "+name" in it; a click accepts, a right-click
+// rejects. `pointer` is whether the timeline has the pointer to itself.
+template <typename XOf, typename InView>
+void draw_ghosts(PlayerState& state, ImDrawList& draw, float lanes_top, float lane, bool pointer,
+                 const XOf& x_of, const InView& in_view) {
+    std::string why;
+    const SuggestedBlocks* ghosts = suggestion_ghosts(state, why);
+    if (!ghosts)
+        return;
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    const SuggestedBlock* accepted = nullptr;
+    const SuggestedBlock* rejected = nullptr;
+    for (const SuggestedBlock& ghost : ghosts->blocks) {
+        if (ghost_rejected(state, ghost))
+            continue;
+        const auto r = static_cast<std::size_t>(
+            std::find(kTimelineRegions.begin(), kTimelineRegions.end(), ghost.region) -
+            kTimelineRegions.begin());
+        if (r == kTimelineRegions.size())
+            continue;
+        const float a = x_of(ghost.accepted.start.count()), b = x_of(ghost.accepted.end.count());
+        if (!in_view(a, b))
+            continue;
+        const float y = lanes_top + lane * static_cast<float>(r);
+        const ImU32 colour = kTimelineColours[r];
+        const bool over =
+            pointer && mouse.x >= a && mouse.x <= b && mouse.y >= y && mouse.y <= y + lane;
+        draw.AddRectFilled(ImVec2(a, y + 3), ImVec2(b, y + lane - 3),
+                           (colour & 0x00FFFFFF) | (over ? 0x55000000 : 0x22000000), 3.0f);
+        draw.AddRect(ImVec2(a, y + 2), ImVec2(b, y + lane - 2), (colour & 0x00FFFFFF) | 0xDD000000,
+                     3.0f, 0, over ? 2.0f : 1.0f);
+        const std::string label =
+            "+" + (ghost.suggestion.entry ? ghost.suggestion.entry->name : ghost.suggestion.emblem);
+        clipped_text(draw, ImVec2(a + 3, y + 3), (colour & 0x00FFFFFF) | 0xFF000000, label,
+                     ImVec4(a, y, b - 2, y + lane));
+        if (!over)
+            continue;
+        ImGui::SetTooltip("suggested %s, %.2f s - %.2f s\n%s\nclick: accept; right-click: reject",
+                          ghost.suggestion.emblem.c_str(), ghost.accepted.start.count(),
+                          ghost.accepted.end.count(), ghost.suggestion.reason.c_str());
+        if (ImGui::IsMouseClicked(ImGuiMouseButton_Left))
+            accepted = &ghost;
+        else if (ImGui::IsMouseClicked(ImGuiMouseButton_Right))
+            rejected = &ghost;
+    }
+    // After the loop: accepting reloads the script, and the ghosts are made again.
+    if (accepted)
+        accept_ghost(state, *accepted);
+    else if (rejected)
+        reject_ghost(state, *rejected);
+}
+
+// The suggestions' switch, and accepting or rejecting them all.
+void draw_suggestion_controls(PlayerState& state) {
+    ImGui::Checkbox("suggestions", &state.ghosts.shown);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "emblems proposed from the words (mien suggest), shown as outlined blocks:\n"
+            "click one to accept it, right-click to reject it");
+    if (!state.ghosts.shown)
+        return;
+    std::string why;
+    const SuggestedBlocks* ghosts = suggestion_ghosts(state, why);
+    if (!ghosts)
+        return;
+    const auto open = static_cast<int>(
+        std::count_if(ghosts->blocks.begin(), ghosts->blocks.end(),
+                      [&](const SuggestedBlock& g) { return !ghost_rejected(state, g); }));
+    if (open == 0)
+        return;
+    ImGui::SameLine();
+    if (ImGui::SmallButton(("accept all " + std::to_string(open)).c_str()))
+        accept_all_ghosts(state);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("reject all"))
+        reject_all_ghosts(state);
+}
+
 }  // namespace
 
 // One row above the lanes: the box for a new emblem, and what the selected block is.
@@ -163,6 +242,8 @@ void TimelinePanel::draw_edit_bar(PlayerState& state) {
             "drag a block to move it, its edges to retime it, up/down for "
             "intensity; click to select");
     }
+    ImGui::SameLine();
+    draw_suggestion_controls(state);
     if (!state.status.empty()) {
         ImGui::SameLine();
         ImGui::TextDisabled("| %s", state.status.c_str());
@@ -404,6 +485,7 @@ void TimelinePanel::draw(PlayerState& state) {
                 }
             }
         }
+        draw_ghosts(state, *draw, origin.y + word_lane, lane, hovered && !drag, x_of, in_view);
         // Where the dragged block goes: its outline moved with the pointer.
         if (drag) {
             const ImVec2 mouse = io.MousePos;

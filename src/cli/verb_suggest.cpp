@@ -13,9 +13,8 @@
 #include "script/parse_script.h"
 #include "source/path_policy.h"
 #include "suggest/apply_suggestions.h"
-#include "suggest/emotive_words.h"
 #include "suggest/suggest_emblems.h"
-#include "suggest/suggestion_rules.h"
+#include "suggest/suggestion_files.h"
 
 namespace mien::cli {
 namespace {
@@ -49,21 +48,6 @@ const VerbCommandLine& command_line() {
 
 std::string plural(std::size_t n, const char* word) {
     return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
-}
-
-// The folder of the suggestion rules: the dictionary's own rules/ when it has suggest.rules,
-// else mien's (a user's dictionary need not write its own).
-// Named from the working folder when it lies below it, so that the notes' "from
-// lexicon/rules/suggest.rules:13:1" stays short.
-std::string rules_folder(const std::string& dictionary) {
-    std::string folder = dictionary + "/rules";
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(folder + "/suggest.rules", ec))
-        folder = default_lexicon_directory() + "/rules";
-    const std::filesystem::path near = std::filesystem::proximate(folder, ec);
-    if (!ec && !near.empty() && *near.begin() != "..")
-        return near.string();
-    return folder;
 }
 
 int run_suggest(VerbContext& context) {
@@ -137,14 +121,10 @@ int run_suggest(VerbContext& context) {
         return kExitInputErrors;
     }
 
-    const std::string folder = rules_folder(directory);
-    const SuggestionRulesLoad rules =
-        load_suggestion_rules(folder + "/suggest.rules", lexicon.lexicon);
-    const EmotiveWordsLoad words = load_emotive_words(folder + "/emotive.words", lexicon.lexicon);
+    const SuggestionFiles rules = load_suggestion_files(directory, lexicon.lexicon);
     const BlendRulesLoad blend =
         load_blend_rules(args->value("--rules").value_or(default_blend_rules_path()));
     std::vector<Diagnostic> rule_problems = rules.diagnostics;
-    rule_problems.insert(rule_problems.end(), words.diagnostics.begin(), words.diagnostics.end());
     rule_problems.insert(rule_problems.end(), blend.diagnostics.begin(), blend.diagnostics.end());
     if (!rule_problems.empty())
         context.err << format_diagnostics(rule_problems, {context.colour, true});
@@ -154,7 +134,7 @@ int run_suggest(VerbContext& context) {
     }
 
     const SuggestionResult result =
-        suggest_emblems(checked, lexicon.lexicon, rules.rules, words.words, blend.rules);
+        suggest_emblems(checked, lexicon.lexicon, rules.rules, rules.words, blend.rules);
     std::vector<Diagnostic> proposals;
     for (const Suggestion& s : result.suggestions)
         proposals.push_back(suggestion_note(s, file));

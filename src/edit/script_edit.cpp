@@ -577,6 +577,31 @@ EditOutcome ScriptEditor::insert(std::string_view head, Seconds start, Snap snap
                   0);
 }
 
+EditOutcome ScriptEditor::insert_points(std::span<const PointInsertion> insertions) const {
+    if (!ok())
+        return refuse(problem_);
+    if (insertions.empty())
+        return refuse("nothing to insert");
+    // One replacement an offset, its emblems in their order: finish() orders replacements by
+    // place alone.
+    std::vector<Replacement> replacements;
+    std::size_t first_marker = 0;
+    for (const PointInsertion& p : insertions) {
+        if (p.offset > text().size())
+            return refuse("an insertion lies past the end of the text (an internal error)");
+        auto same = std::find_if(replacements.begin(), replacements.end(),
+                                 [&](const Replacement& r) { return r.span.begin == p.offset; });
+        if (same == replacements.end()) {
+            replacements.push_back({Span{p.offset, p.offset}, p.emblem + " "});
+        } else {
+            same->text += p.emblem + " ";
+        }
+        if (&p == &insertions.front())
+            first_marker = replacements.size() - 1;
+    }
+    return finish(std::move(replacements), static_cast<int>(insertions.size()), 0, first_marker);
+}
+
 EditOutcome ScriptEditor::remove(std::size_t emblem) const {
     if (!ok())
         return refuse(problem_);

@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -72,6 +73,13 @@ struct EditOutcome {
     bool ok() const { return error.empty(); }
 };
 
+// A point emblem written out (`{question_brows}`) and the byte before which it goes, with a
+// blank after it: where a suggestion places one (src/suggest).
+struct PointInsertion {
+    std::size_t offset = 0;
+    std::string emblem;
+};
+
 // One script's text, parsed and checked, with the times its words are said (the Timeline of its
 // performance). Each edit returns a new text and leaves this as it was: make a new ScriptEditor
 // from the new text and its new performance to edit again.
@@ -89,6 +97,8 @@ class ScriptEditor {
     const std::vector<EditableWord>& words() const { return words_; }
     // Every emblem but pauses, in text order.
     const std::vector<EditableEmblem>& emblems() const { return emblems_; }
+    // The text as the pipeline checked it (what suggestions are made from).
+    const CheckedScript& checked() const { return checked_; }
     // The emblem whose text begins at byte `begin` (an instance's `source.begin`).
     std::optional<std::size_t> emblem_at(std::size_t begin) const;
 
@@ -107,6 +117,9 @@ class ScriptEditor {
     // A new point emblem `{head}` (a dictionary name, alias or symbol, or a FACS code) that
     // starts at `start`.
     EditOutcome insert(std::string_view head, Seconds start, Snap snap) const;
+    // Point emblems as written, in one edit; several at one offset go in their order. The
+    // outcome's emblem is the first one's.
+    EditOutcome insert_points(std::span<const PointInsertion> insertions) const;
     EditOutcome remove(std::size_t emblem) const;
     // A copy that starts at `start` (a span: over as many words).
     EditOutcome duplicate(std::size_t emblem, Seconds start, Snap snap) const;

@@ -6,6 +6,7 @@ add_library(mien_suggest STATIC
   emotive_words.cpp
   strip_emblems.cpp
   suggest_emblems.cpp
+  suggestion_files.cpp
   suggestion_rules.cpp
   suggestion_score.cpp
   word_key.cpp

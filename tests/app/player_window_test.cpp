@@ -609,6 +609,43 @@ TEST(DrivenTimeline, DraggingABlockMovesItsEmblemInTheFileOnDisk) {
     EXPECT_EQ(changed_file(script, after), before);
 }
 
+// A suggestion accepted with the real pointer (issue 15): the ghost of question brows on the
+// question's last stressed word becomes its emblem in the text, and Ctrl+S writes exactly that.
+// The ghost's place is computed from the accepted script's own performance (the upper face's
+// lane at y 566-586).
+TEST(DrivenTimeline, ClickingAGhostAcceptsItsSuggestion) {
+    if (!have("Xvfb") || !have("xdotool") || !have("ffmpeg"))
+        GTEST_SKIP() << "Xvfb, xdotool or ffmpeg not installed (scripts/setup.sh installs them)";
+    const std::string script = testing::TempDir() + "/ghosted.mien";
+    const std::string before = "@idle off\nAre you really there?\n";
+    const std::string after = "@idle off\nAre you {question_brows} really there?\n";
+    std::ofstream(script) << before;
+    const std::string accepted = testing::TempDir() + "/ghost-accepted.mien";
+    std::ofstream(accepted) << after;
+    const PerformResult performed = perform_file(accepted);
+    ASSERT_TRUE(performed.ok());
+    ASSERT_EQ(performed.performance.instances().size(), 1u);
+    const Envelope& ghost = performed.performance.instances()[0].envelope;
+    const int x =
+        static_cast<int>(std::lround(88.0 + 120.0 * (ghost.start + ghost.end).count() / 2));
+
+    DrivenPlayer player(script);
+    ASSERT_TRUE(player.ready()) << "the player's window did not appear";
+    ASSERT_TRUE(player.wait_until_playing()) << "the face did not start to move";
+    ASSERT_EQ(player.click(38, 507), 0);  // pause
+    player.face_now(testing::TempDir() + "/timeline-ghost.png");
+    ASSERT_EQ(player.act("mousemove " + std::to_string(x - 1) + " 576"), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(600));
+    ASSERT_EQ(player.click(x, 576), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(700));
+    EXPECT_EQ(file_text(script), before) << "unsaved until Ctrl+S";
+    ASSERT_EQ(player.act("search --name '^mien - ' windowfocus --sync"), 0);
+    EXPECT_EQ(player.act("keydown ctrl+s"), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(800));
+    EXPECT_EQ(player.act("keyup ctrl+s"), 0);
+    EXPECT_EQ(changed_file(script, before), after);
+}
+
 // The player takes the performance options every verb takes, and plays what tracks plots with
 // them: rules that cap AU12 at 0 make a script that shows AU12 look, in the viewport, as the
 // same script without it; another --seed moves idle life. (tests/cli/same_performance_test.cpp

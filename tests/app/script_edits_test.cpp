@@ -16,6 +16,14 @@ std::string read(const fs::path& path) {
     return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+// The ghosts of the loaded script, all made (the player makes them a few a frame).
+const SuggestedBlocks* all_ghosts(PlayerState& state, std::string& why) {
+    const SuggestedBlocks* ghosts = suggestion_ghosts(state, why);
+    while (ghosts && ghosts_pending(state))
+        ghosts = suggestion_ghosts(state, why);
+    return ghosts;
+}
+
 // What the player does every frame, without a window: take a finished load, keep the history.
 void next_frames(PlayerState& state) {
     state.session.wait_idle();
@@ -125,6 +133,63 @@ TEST(ScriptEdits, TheTimelineDoesNotEditAScriptWithErrors) {
     std::string why;
     EXPECT_EQ(timeline_editor(state, why), nullptr);
     EXPECT_NE(why.find("errors"), std::string::npos) << why;
+    fs::remove_all(dir);
+}
+
+// The timeline's ghost blocks: made from the loaded script, a click accepts one (one undo takes it
+// back), a right-click hides it, "accept all" writes the rest in one edit.
+TEST(ScriptEdits, SuggestionsAreGhostsToAcceptOrRejectOneByOneOrAll) {
+    const fs::path dir = fs::path(testing::TempDir()) / "script_edits_ghosts";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::string plain =
+        "@idle off\nAre you really there? I am so glad to see you! No, I never said that.\n";
+    std::ofstream(dir / "a.mien") << plain;
+    PlayerSession session({(dir / "a.mien").string(), {}});
+    PlayerState state(session);
+    next_frames(state);
+    std::string why;
+    const SuggestedBlocks* ghosts = all_ghosts(state, why);
+    ASSERT_NE(ghosts, nullptr) << why;
+    ASSERT_EQ(ghosts->blocks.size(), 4u);  // question brows, small joy, two shakes
+    EXPECT_EQ(ghosts->blocks[0].suggestion.emblem, "{question_brows}");
+
+    // Rejected: hidden, the text untouched.
+    reject_ghost(state, ghosts->blocks[3]);
+    EXPECT_TRUE(ghost_rejected(state, ghosts->blocks[3]));
+    EXPECT_EQ(state.editor_text, plain);
+
+    // Accepted: the ghost's own edit; made again after the reload, without it.
+    const std::string first = ghosts->blocks[0].accepted.text;
+    accept_ghost(state, ghosts->blocks[0]);
+    EXPECT_EQ(state.editor_text, first);
+    next_frames(state);
+    ghosts = all_ghosts(state, why);
+    ASSERT_NE(ghosts, nullptr) << why;
+    ASSERT_EQ(ghosts->blocks.size(), 3u);
+    for (const SuggestedBlock& g : ghosts->blocks)
+        EXPECT_NE(g.suggestion.emblem, "{question_brows}");
+    const auto& instances = session.performance()->performance.instances();
+    ASSERT_EQ(instances.size(), 1u);
+    EXPECT_EQ(instances[0].name, "question_brows");
+
+    // All the rest but the rejected one, in one edit; one undo takes it back.
+    accept_all_ghosts(state);
+    next_frames(state);
+    EXPECT_EQ(session.performance()->performance.instances().size(), 3u);
+    EXPECT_NE(session.script_text().find("{small_joy}"), std::string::npos);
+    ghosts = all_ghosts(state, why);
+    ASSERT_NE(ghosts, nullptr) << why;
+    ASSERT_EQ(ghosts->blocks.size(), 1u) << "the rejected shake is still proposed";
+    EXPECT_TRUE(ghost_rejected(state, ghosts->blocks[0]));
+    undo_edit(state);
+    next_frames(state);
+    EXPECT_EQ(session.script_text(), first);
+
+    // Switched off: none.
+    state.ghosts.shown = false;
+    EXPECT_EQ(suggestion_ghosts(state, why), nullptr);
+    EXPECT_NE(why.find("off"), std::string::npos) << why;
     fs::remove_all(dir);
 }
 
