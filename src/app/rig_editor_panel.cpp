@@ -22,6 +22,7 @@
 #include "face/rig_document.h"
 #include "face/rig_fit.h"
 #include "face/rig_writer.h"
+#include "face/term_direction.h"
 #include "facs/action_unit.h"
 #include "files/file_stamp.h"
 #include "files/output_file.h"
@@ -119,7 +120,7 @@ class RigEditor {
     std::vector<AuAtVertex> picked;
 
     // A handle being dragged: the term as it would be, shown live, written on release.
-    enum class Handle { none, centre, radius_x, radius_y };
+    enum class Handle { none, centre, radius_x, radius_y, direction };
     Handle dragging = Handle::none;
     LinearTerm preview;
     LinearTerm drag_start;
@@ -333,15 +334,22 @@ class RigEditor {
         return &document->data().terms[static_cast<std::size_t>(term)];
     }
 
-    // The selected term's handles, in window pixels: centre, +X radius, +Y radius.
+    // The selected term's handles, in window pixels: centre, +X radius, +Y radius, and the tip
+    // of its direction ψ at the centre (as long as the longer radius).
     struct Handles {
-        std::optional<glm::vec3> centre, x, y;
+        std::optional<glm::vec3> centre, x, y, direction;
     };
+    static float direction_length(const LinearTerm& t) {
+        const glm::vec3 radii = term_radii(t);
+        return std::max(radii.x, radii.y);
+    }
     Handles handles(const FaceRig& r, const ScreenMap& map, const LinearTerm& t) const {
         const glm::vec3 radii = term_radii(t);
         return {map.project(r.frame.to_model(t.centre)),
                 map.project(r.frame.to_model(t.centre + glm::vec3(radii.x, 0, 0))),
-                map.project(r.frame.to_model(t.centre + glm::vec3(0, radii.y, 0)))};
+                map.project(r.frame.to_model(t.centre + glm::vec3(0, radii.y, 0))),
+                map.project(
+                    r.frame.to_model(t.centre + direction_length(t) * term_centre_direction(t)))};
     }
 
     void handle_viewport(PlayerState& state) {
@@ -366,6 +374,8 @@ class RigEditor {
                     dragging = Handle::radius_x;
                 else if (near(h.y))
                     dragging = Handle::radius_y;
+                else if (near(h.direction))
+                    dragging = Handle::direction;
                 else if (near(h.centre))
                     dragging = Handle::centre;
                 if (dragging != Handle::none) {
@@ -449,6 +459,10 @@ class RigEditor {
         const Handles h = handles(r, map, drag_start);
         if (!h.centre)
             return;
+        if (dragging == Handle::direction) {
+            turn_to(r, map, mouse, *h.centre);
+            return;
+        }
         const float pixels = std::max(1.0f, distance(mouse, glm::vec2(*h.centre)));
         const float factor = std::clamp(pixels / drag_start_pixels, 0.1f, 10.0f);
         glm::vec3 f(1.0f);
@@ -458,6 +472,33 @@ class RigEditor {
         const glm::mat3 precision = d * drag_start.precision * d;
         if (precision != preview.precision) {
             preview.precision = precision;
+            preview_dirty = true;
+        }
+    }
+
+    // The direction handle at the pointer: the direction's heading across the face follows it
+    // (the pointer's offset from the centre, read in the face frame's X and Y as the view shows
+    // them), its part out of the skin (Z) stays as it was.
+    void turn_to(const FaceRig& r, const ScreenMap& map, ImVec2 mouse, glm::vec3 centre) {
+        const float length = direction_length(drag_start);
+        const auto px = map.project(r.frame.to_model(drag_start.centre + glm::vec3(length, 0, 0)));
+        const auto py = map.project(r.frame.to_model(drag_start.centre + glm::vec3(0, length, 0)));
+        if (!px || !py)
+            return;
+        const glm::vec2 ex = glm::vec2(*px) - glm::vec2(centre);
+        const glm::vec2 ey = glm::vec2(*py) - glm::vec2(centre);
+        const float det = ex.x * ey.y - ex.y * ey.x;
+        if (std::abs(det) < 1.0f)  // the view shows the face edge-on
+            return;
+        const glm::vec2 s(mouse.x - centre.x, mouse.y - centre.y);
+        glm::vec2 across((s.x * ey.y - s.y * ey.x) / det, (ex.x * s.y - ex.y * s.x) / det);
+        if (glm::length(across) < 1e-3f)
+            return;
+        const glm::vec3 was = term_centre_direction(drag_start);
+        across = glm::normalize(across) * std::sqrt(std::max(0.0f, 1.0f - was.z * was.z));
+        const glm::vec2 angles = angles_of_direction(glm::vec3(across, was.z), drag_start.angles.x);
+        if (angles != preview.angles) {
+            preview.angles = angles;
             preview_dirty = true;
         }
     }
@@ -529,6 +570,12 @@ class RigEditor {
                 };
                 spoke(h.x, IM_COL32(255, 80, 80, 255));
                 spoke(h.y, IM_COL32(80, 230, 80, 255));
+                if (h.direction) {  // ψ: an arrow with a round grip at its tip
+                    const ImVec2 e(h.direction->x, h.direction->y);
+                    draw->AddLine(c, e, IM_COL32(240, 150, 240, 255), 2.5f);
+                    draw->AddCircleFilled(e, 5.5f, IM_COL32(230, 60, 230, 255));
+                    draw->AddCircle(e, 6.5f, IM_COL32(0, 0, 0, 255), 0, 1.5f);
+                }
                 draw->AddCircleFilled(c, kHandleRadius, IM_COL32(255, 220, 40, 255));
                 draw->AddCircle(c, kHandleRadius + 1.0f, IM_COL32(0, 0, 0, 255), 0, 1.5f);
             }

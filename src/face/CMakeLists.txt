@@ -44,6 +44,7 @@ add_library(mien_face STATIC
   rig_writer.cpp
   sculpted_shapes.cpp
   shape_mapping.cpp
+  term_direction.cpp
   wrinkles.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/default_rig_text.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/default_wrinkle_text.cpp

@@ -734,7 +734,7 @@ std::optional<std::pair<int, int>> find_colour(const Image& image, int r, int g,
 // changed; Ctrl+Z twice and Ctrl+S give the file back byte for byte;
 // then a broken file written on disk shows its diagnostics in the panel (red text) while the
 // face keeps the last good rig.
-TEST(RigEditorWindow, DragsACentreSavesOneLineUndoesAndShowsABadFilesDiagnostics) {
+TEST(RigEditorWindow, DragsACentreRadiusAndDirectionSavesOneLineUndoesAndShowsBadDiagnostics) {
     if (!have("Xvfb") || !have("xdotool") || !have("ffmpeg"))
         GTEST_SKIP() << "Xvfb, xdotool or ffmpeg not installed (scripts/setup.sh installs them)";
     const std::string dir = testing::TempDir();
@@ -792,6 +792,28 @@ TEST(RigEditorWindow, DragsACentreSavesOneLineUndoesAndShowsABadFilesDiagnostics
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     ASSERT_EQ(player.act("mouseup 1"), 0);
+    // Then its direction's tip (magenta) turned: the same line again, its angles.
+    std::optional<std::pair<int, int>> tip;
+    for (int i = 0; i < 25 && !tip; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(400));
+        tip = find_colour(player.screen_now(dir + "/rig-editor-direction.png"), 230, 60, 230, kLeft,
+                          0, kWidth - kRight, kHeight - kBottom);
+    }
+    ASSERT_TRUE(tip) << "no direction handle on the face";
+    ASSERT_EQ(
+        player.act("mousemove " + std::to_string(tip->first) + " " + std::to_string(tip->second)),
+        0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    ASSERT_EQ(player.act("mousedown 1"), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    for (int step = 1; step <= 6; ++step) {
+        ASSERT_EQ(player.act("mousemove " + std::to_string(tip->first + 4 * step) + " " +
+                             std::to_string(tip->second + 4 * step)),
+                  0);
+        std::this_thread::sleep_for(std::chrono::milliseconds(120));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    ASSERT_EQ(player.act("mouseup 1"), 0);
     const Image face_moved = player.face_at_rest(dir + "/rig-editor-moved.png");
     auto save_with_keys = [&](const std::string& keys) {
         EXPECT_EQ(player.act("mousemove 600 300 search --name '^mien - ' windowfocus --sync"), 0);
@@ -833,10 +855,12 @@ TEST(RigEditorWindow, DragsACentreSavesOneLineUndoesAndShowsABadFilesDiagnostics
     EXPECT_LT(term_now->precision[0][0], 0.9f * term_was->precision[0][0]) << "radius not scaled";
     EXPECT_NEAR(term_now->precision[1][1], term_was->precision[1][1],
                 0.01f * term_was->precision[1][1]);
+    EXPECT_GT(glm::distance(term_was->angles, term_now->angles), 0.05f) << "not turned";
     EXPECT_GT(compare_images(face_before, face_moved, 30).fraction_over, 0.002)
         << "moving the centre did not change the face";
 
     // Undo, save: the file is back, byte for byte.
+    save_with_keys("ctrl+z");  // the direction
     save_with_keys("ctrl+z");  // the radius
     save_with_keys("ctrl+z");  // the centre
     save_with_keys("ctrl+s");

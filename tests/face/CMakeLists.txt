@@ -11,7 +11,7 @@ mien_add_tests(mien_rig_fit_tests
   SOURCES rig_fit_test.cpp ict_head.cpp
   LIBS mien_face)
 mien_add_tests(mien_rig_editing_tests
-  SOURCES rig_document_test.cpp au_field_test.cpp
+  SOURCES rig_document_test.cpp au_field_test.cpp term_direction_test.cpp
   LIBS mien_face)
 find_package(TinyGLTF REQUIRED)
 mien_add_tests(mien_own_shapes_tests
