@@ -25,7 +25,6 @@ if(TARGET mien_render)
 endif()
 mien_add_benchmark(bench_export SOURCES bench_export.cpp LIBS mien_export mien_perform)
 # A face driven by its own shapes: ICT's neutral and shapes as a GLB composed with tinygltf.
-find_package(TinyGLTF REQUIRED)
 mien_add_benchmark(bench_own_shapes SOURCES bench_own_shapes.cpp ${MIEN_SOURCE_ROOT}/tests/face/gltf_face.cpp
-  LIBS mien_face TinyGLTF::TinyGLTF)
+  LIBS mien_face mien_tinygltf)
 target_include_directories(bench_own_shapes PRIVATE ${MIEN_SOURCE_ROOT}/tests)

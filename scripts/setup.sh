@@ -11,6 +11,7 @@ packages=(
   libespeak-ng-dev espeak-ng-data libegl-dev libgl-dev libgles-dev
   libstb-dev  # PNG writing and reading for the renderer (stb_image_write, stb_image)
   libtinygltf-dev  # glTF binaries for `mien export` (src/export/glb_file.cpp)
+  nlohmann-json3-dev  # tinygltf's JSON, compiled into mien (src/face/tinygltf_implementation.cpp)
   # tests and benchmarks
   googletest libgtest-dev libbenchmark-dev
   # run time: offscreen GL, video, a display for the player tests, real models for the tests

@@ -9,8 +9,8 @@
 
 #include <glm/geometric.hpp>
 
-// tinygltf stays inside this file. Debian's package builds its implementation into a shared
-// library, so no TINYGLTF_IMPLEMENTATION here; images are never written.
+// tinygltf stays inside this file; its implementation is compiled once, in
+// src/face/tinygltf_implementation.cpp. Images are never written.
 #include <tiny_gltf.h>
 
 #include "face/painted_brows.h"

@@ -10,8 +10,8 @@
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 
-// tinygltf stays inside this file (and src/export's writer). Debian's package builds its
-// implementation into a shared library, so no TINYGLTF_IMPLEMENTATION here.
+// tinygltf stays inside this file (and src/export's writer); its implementation is compiled once,
+// in tinygltf_implementation.cpp.
 #include <tiny_gltf.h>
 
 #include "face/model_import.h"

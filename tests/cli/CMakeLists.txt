@@ -4,9 +4,8 @@ mien_add_tests(mien_cli_tests
           verb_rig_test.cpp verbs_test.cpp
   LIBS mien_cli)
 # `mien face info` and faces with their own shapes (GLBs composed with tinygltf).
-find_package(TinyGLTF REQUIRED)
 mien_add_tests(mien_face_verb_tests SOURCES face_verb_test.cpp ../face/gltf_face.cpp
-  LIBS mien_cli TinyGLTF::TinyGLTF)
+  LIBS mien_cli mien_tinygltf)
 # Some tests run the mien program itself (signals, kills, a full disk).
 add_dependencies(mien_cli_tests mien)
 

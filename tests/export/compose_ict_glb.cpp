@@ -18,8 +18,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "SKIP: %s/faces/ict-facekit is absent\n", argv[1]);
         return 77;
     }
-    if (!mien::testing::write_bytes(
-            argv[2], mien::testing::glb_bytes(mien::testing::gltf_face(*meshes)))) {
+    if (!mien::testing::write_bytes(argv[2],
+                                    mien::testing::glb_bytes(mien::testing::gltf_face(*meshes)))) {
         std::fprintf(stderr, "compose_ict_glb: cannot write %s\n", argv[2]);
         return 1;
     }

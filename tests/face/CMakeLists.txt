@@ -13,7 +13,6 @@ mien_add_tests(mien_rig_fit_tests
 mien_add_tests(mien_rig_editing_tests
   SOURCES rig_document_test.cpp au_field_test.cpp
   LIBS mien_face)
-find_package(TinyGLTF REQUIRED)
 mien_add_tests(mien_own_shapes_tests
   SOURCES own_shapes_test.cpp gltf_shapes_test.cpp gltf_face.cpp
-  LIBS mien_face TinyGLTF::TinyGLTF)
+  LIBS mien_face mien_tinygltf)

@@ -18,7 +18,6 @@ target_compile_definitions(mien_render_tests PRIVATE
 # `mien pose`, in-process.
 mien_add_tests(mien_pose_verb_tests SOURCES pose_verb_test.cpp LIBS mien_cli mien_render)
 # ICT driven by its own shapes (a GLB composed at test time with tinygltf), `mien pose` in-process.
-find_package(TinyGLTF REQUIRED)
 mien_add_tests(mien_own_shapes_render_tests
   SOURCES own_shapes_render_test.cpp ../face/gltf_face.cpp
-  LIBS mien_cli mien_render TinyGLTF::TinyGLTF)
+  LIBS mien_cli mien_render mien_tinygltf)
