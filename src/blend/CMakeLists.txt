@@ -4,6 +4,7 @@
 # Live Link Face's CSV, written and read.
 add_library(mien_blend STATIC
   au_blender.cpp
+  arkit_json_take.cpp
   arkit_shapes.cpp
   au_capture.cpp
   au_mixer.cpp

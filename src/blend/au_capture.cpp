@@ -13,6 +13,7 @@
 #include <set>
 
 #include "blend/csv_line.h"
+#include "blend/arkit_json_take.h"
 #include "blend/live_link_csv.h"
 #include "blend/openface_csv.h"
 #include "schedule/animation_performance.h"
@@ -105,6 +106,8 @@ double median(std::vector<double> values) {
     return *middle;
 }
 
+}  // namespace
+
 // A centred moving average `width` wide (seconds) over values at strictly increasing times.
 std::vector<double> smoothed(const std::vector<double>& times, const std::vector<double>& values,
                              double width) {
@@ -124,6 +127,8 @@ std::vector<double> smoothed(const std::vector<double>& times, const std::vector
     }
     return out;
 }
+
+namespace {
 
 std::string join_names(const std::vector<std::string>& names) {
     std::string out;
@@ -735,7 +740,7 @@ bool has_capture_extension(std::string_view path) {
 }
 
 bool is_capture_table(std::string_view path, std::string_view text) {
-    if (has_capture_extension(path) || is_live_link_table(text))
+    if (has_capture_extension(path) || is_live_link_table(text) || is_arkit_json_take(text))
         return true;
     if (text.substr(0, 3) == "\xEF\xBB\xBF")
         text.remove_prefix(3);

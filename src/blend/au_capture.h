@@ -53,6 +53,11 @@ inline constexpr double kEyeYawDegrees = 30;        // AU61 left, AU62 right
 inline constexpr double kEyePitchDegrees = 25;      // AU63 up, AU64 down
 inline constexpr double kPresenceIntensity = 0.55;  // FACS C
 
+// A centred moving average `width` wide (seconds) over values at strictly increasing times
+// (--smooth, for AU tables and ARKit takes alike).
+std::vector<double> smoothed(const std::vector<double>& times, const std::vector<double>& values,
+                             double width);
+
 struct CaptureRead {
     // The curves (expression channel, linear between frames, released after the last one);
     // none when there are errors.

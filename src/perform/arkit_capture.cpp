@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 
+#include "blend/arkit_json_take.h"
 #include "blend/live_link_csv.h"
 #include "perform/arkit_mapping.h"
 #include "schedule/animation_performance.h"
@@ -29,13 +30,25 @@ std::string listed(const std::vector<std::string_view>& names) {
     return out;
 }
 
+bool is_json_take(const SourceFile& file) {
+    const std::string extension = std::filesystem::path(file.path()).extension().string();
+    return is_arkit_json_take(file.text()) || extension == ".json" || extension == ".JSON";
+}
+
 }  // namespace
+
+bool is_arkit_take(const SourceFile& file) {
+    return is_live_link_table(file.text()) || is_json_take(file);
+}
 
 CaptureRead read_arkit_capture(const SourceFilePtr& file, const ShapeMapping& mapping,
                                const CaptureOptions& options) {
     CaptureRead read;
     LiveLinkRead take =
-        read_live_link_csv(file, options.fps_given ? std::optional(options.fps) : std::nullopt);
+        is_json_take(*file)
+            ? read_arkit_json_take(file)
+            : read_live_link_csv(file,
+                                 options.fps_given ? std::optional(options.fps) : std::nullopt);
     read.diagnostics = std::move(take.diagnostics);
     if (!take.table)
         return read;
@@ -61,8 +74,6 @@ CaptureRead read_arkit_capture(const SourceFilePtr& file, const ShapeMapping& ma
         note(read, file, table.header,
              "the eyes' turn (AUs 61-64) is read from the eyes' Yaw and Pitch columns, not "
              "from the EyeLook shapes");
-    if (options.smoothing.count() > 0)
-        note(read, file, table.header, "--smooth is not applied to a Live Link Face take");
 
     const std::size_t n = table.times.size();
     std::map<std::pair<int, Side>, std::vector<double>> curves;
@@ -106,6 +117,12 @@ CaptureRead read_arkit_capture(const SourceFilePtr& file, const ShapeMapping& ma
         } else {
             ++it;
         }
+    }
+
+    // --smooth: the same moving average over the AUs as over an AU table's.
+    if (options.smoothing.count() > 0 && n > 1) {
+        for (auto& [key, values] : curves)
+            values = smoothed(table.times, values, options.smoothing.count());
     }
 
     PerformanceDraft draft;

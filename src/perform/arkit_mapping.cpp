@@ -152,10 +152,22 @@ AuFrame ArkitSolver::solve(const ArkitFrame& frame, bool eye_shapes,
         *warm = amounts;
     AuFrame out;
     for (std::size_t g = 0; g < groups_.size(); ++g) {
+        const std::vector<Member>& members = groups_[g].members;
         double left = amounts[g];
-        for (const Member& m : groups_[g].members) {
-            const double intensity = std::clamp(left / m.scale, 0.0, 1.0);
-            left -= intensity * m.scale;
+        // The members below the group's strongest rise together, at one intensity (AU25 and
+        // AU26 on jawOpen); then the strongest, one after the other.
+        const double strongest = members.back().scale;
+        double together = 0;
+        for (const Member& m : members)
+            together += m.scale < strongest ? m.scale : 0;
+        const double shared = together > 0 ? std::clamp(left / together, 0.0, 1.0) : 0;
+        left -= shared * together;
+        for (const Member& m : members) {
+            double intensity = shared;
+            if (m.scale == strongest) {
+                intensity = std::clamp(left / m.scale, 0.0, 1.0);
+                left -= intensity * m.scale;
+            }
             // A channel may already hold this AU's other side.
             out.set(m.au, m.side, std::max(out.get(m.au, m.side), float(intensity)));
         }

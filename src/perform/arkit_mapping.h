@@ -28,9 +28,11 @@ ArkitFrame arkit_frame(const ShapeMapping& mapping, const AuFrame& frame);
 // The mapping read backwards: the AU intensities (0..1) whose weights through the mapping come
 // nearest a frame's, in least squares (perform/bounded_least_squares.h). Where weights cannot
 // tell AUs apart, two rules choose:
-// - AUs whose shapes are the same up to scale (AU26 at 0.5 and AU27 at 1 on jawOpen) are one
-//   unknown, whose amount is given to them gentlest first (the smaller weight; of equal weights
-//   the higher AU), each up to 1: AU26 opens the jaw to jawOpen 0.5, AU27 beyond it.
+// - AUs whose shapes are the same up to scale (AU25 at 0.2, AU26 at 0.5 and AU27 at 1 on
+//   jawOpen) are one unknown. Its amount goes first to the members weaker than the strongest,
+//   all at one intensity, up to 1 (AU25 and AU26 rise together: mien's scripts move them
+//   together, docs/arkit.md), then to the strongest one after the other (of equal weights the
+//   higher AU first), each up to 1: AU27 beyond jawOpen 0.7; AU46 (a wink) before AU43.
 // - Of AUs that explain the same weights otherwise, one that moves both sides (AU45, a blink, on
 //   eyeBlinkLeft and eyeBlinkRight) is used before ones that move one side (AU43 L and AU43 R):
 //   a tiny ridge on each unknown, 10,000 times dearer for a one-sided one.

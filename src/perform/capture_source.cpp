@@ -17,7 +17,7 @@ Staged draft_capture(Staged staged, const SourceFilePtr& file, const PerformRequ
                          inputs))
         return staged;
     CaptureRead read;
-    if (is_live_link_table(file->text())) {
+    if (is_arkit_take(*file)) {
         // The mapping is mien's own, compiled in: it parses, or mien's tests fail.
         const ShapeMappingResult mapping = default_arkit_mapping();
         staged.add(mapping.diagnostics);

@@ -12,7 +12,7 @@
 namespace mien {
 
 std::vector<Diagnostic> check_capture(const SourceFilePtr& file, const PerformRequest& request) {
-    if (is_live_link_table(file->text()))
+    if (is_arkit_take(*file))
         return read_arkit_capture(file, default_arkit_mapping().mapping, request.capture)
             .diagnostics;
     return read_au_capture(file, request.capture).diagnostics;

@@ -10,6 +10,7 @@ std::span<const SourceKind> source_kinds() {
         {"BML", ".xml", input_limits::kBml, draft_bml},
         {"BML", ".bml", input_limits::kBml, draft_bml},
         {"capture", ".csv", input_limits::kOpenFaceCsv, draft_capture},
+        {"capture", ".json", input_limits::kOpenFaceCsv, draft_capture},  // an ARKit take
         {"script", "", input_limits::kScript, draft_script},
     };
     return kinds;

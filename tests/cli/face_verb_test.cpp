@@ -49,7 +49,7 @@ TEST_F(FaceVerb, InfoListsPartsShapesAndPresets) {
     EXPECT_NE(r.out.find("parts (1):\n  M_Face"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("4 vertices"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("own shapes (2): jawOpen mouthSmileLeft"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("arkit: 2 of its 49 names"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("arkit: 2 of its 50 names"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("none matches half its names: give --mapping FILE"), std::string::npos)
         << r.out;
 }
@@ -96,10 +96,10 @@ TEST_F(FaceVerb, InfoOfIctSaysWhoDrivesEachAu) {
     const VerbRun r = run({"face", "info", glb});
     ASSERT_EQ(r.code, kExitOk) << r.err;
     EXPECT_NE(r.out.find("own shapes (57): PupilDilate_L"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("arkit: 49 of its 49 names (used)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("arkit: 49 of its 50 names (used)"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("makehuman: 0 of its 25 names"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("AUs by its shapes: 1 2 4 5 6 7 9 10 12 14 15 16 17 18 20 22 24 26 27 "
-                         "28 29 30 33 43 45 61 62 63 64; by the rig: 8 11 13"),
+    EXPECT_NE(r.out.find("AUs by its shapes: 1 2 4 5 6 7 9 10 12 14 15 16 17 18 20 22 24 25 26 "
+                         "27 28 29 30 33 43 45 46 61 62 63 64; by the rig: 8 11 13 19"),
               std::string::npos)
         << r.out;
 }

@@ -70,7 +70,7 @@ std::optional<ShapedFace> shaped_face(const std::string& model_path,
     if (!preset)
         return std::nullopt;
     EXPECT_EQ(preset->name, "arkit");
-    EXPECT_EQ(preset->matched, preset->total);
+    EXPECT_EQ(preset->matched + 1, preset->total);  // all the preset's shapes but tongueOut
     OwnShapesBinding bound =
         bind_own_shapes(*import.model, *load.shapes, *mapping_preset(preset->name), "arkit", false);
     EXPECT_TRUE(bound.ok());

@@ -49,8 +49,11 @@ bool midline_only(int au) {
 struct RoundTrip {
     std::map<int, double> worst;  // per AU, the largest difference of a side in any frame
     std::set<int> moved;          // the AUs the original frames move
-    double worst_jaw = 0;         // of 0.5 AU26 + AU27, jawOpen's weight
-    double worst_lids = 0;        // of max(AU43, AU45) per side, eyeBlink's
+    double worst_jaw = 0;         // of 0.2 AU25 + 0.5 AU26 + AU27, jawOpen's weight
+    double worst_lids = 0;        // of max(AU43, AU45, AU46) per side, eyeBlink's
+    double worst_wink = -1;       // of AU46 in the frames with no AU43 or AU45 (-1: no wink)
+    double split = 0;             // the sum of AU25's and AU26's differences over the frames
+    std::size_t frames = 0;
 };
 
 RoundTrip round_trip(const std::string& script, double fps) {
@@ -78,14 +81,24 @@ RoundTrip round_trip(const std::string& script, double fps) {
             }
         }
         const auto jaw = [](const AuFrame& f) {
-            return std::min(1.0, 0.5 * f.get(26, Side::both) + f.get(27, Side::both));
+            return std::min(1.0, 0.2 * f.get(25, Side::both) + 0.5 * f.get(26, Side::both) +
+                                     f.get(27, Side::both));
         };
         out.worst_jaw = std::max(out.worst_jaw, std::fabs(jaw(again) - jaw(was)));
+        out.split += std::fabs(again.get(25, Side::both) - was.get(25, Side::both)) +
+                     std::fabs(again.get(26, Side::both) - was.get(26, Side::both));
+        ++out.frames;
         for (Side side : {Side::left, Side::right}) {
             const auto lids = [&](const AuFrame& f) {
-                return static_cast<double>(std::max(f.get(43, side), f.get(45, side)));
+                return static_cast<double>(
+                    std::max({f.get(43, side), f.get(45, side), f.get(46, side)}));
             };
             out.worst_lids = std::max(out.worst_lids, std::fabs(lids(again) - lids(was)));
+            if (was.get(43, Side::left) + was.get(43, Side::right) + was.get(45, Side::both) == 0 &&
+                was.get(46, side) > 0) {
+                out.worst_wink = std::max(
+                    out.worst_wink, double(std::fabs(again.get(46, side) - was.get(46, side))));
+            }
         }
     }
     return out;
@@ -108,7 +121,7 @@ void expect_round_trip(const std::string& script) {
     const RoundTrip trip = round_trip(script, 60);
     int checked = 0;
     for (const auto& [au, worst] : trip.worst) {
-        if (au == 26 || au == 27 || au == 43 || au == 45)
+        if (au == 25 || au == 26 || au == 27 || au == 43 || au == 45 || au == 46)
             continue;  // below, as their sums
         if (covered(au)) {
             // The CSV's six decimals, the solve's ridge, the rotations' float angles.
@@ -122,12 +135,19 @@ void expect_round_trip(const std::string& script) {
     EXPECT_GE(checked, 8) << script;
     EXPECT_LE(trip.worst_jaw, 1e-3) << script;
     EXPECT_LE(trip.worst_lids, 1e-3) << script;
-    EXPECT_LE(trip.worst.at(26), 1e-3) << script << " (no AU27 in it)";
+    // jawOpen cannot tell AU25 from AU26: they come back rising together, near enough mien's
+    // scripts (docs/arkit.md: a mean difference of 0.05-0.1 each with speech).
+    EXPECT_LE(trip.split / (2.0 * trip.frames), 0.1) << script;
+    if (trip.moved.count(46)) {  // a wink alone comes back as a wink (not AU43)
+        EXPECT_LE(trip.worst_wink, 1e-3) << script;
+    }
 }
 
 TEST(ArkitCapture, AScriptsArkitWeightsReadBackIntoItsAus) {
     expect_round_trip("/tests/schedule/scripts/greeting.mien");
     expect_round_trip("/scripts/facs_study.mien");
+    // AU19 (tongue show) and AU46 (a wink) in it.
+    expect_round_trip("/scripts/dialogue.mien");
 }
 
 TEST(ArkitCapture, ATakeIsToldByItsTextWhateverItsName) {
@@ -157,7 +177,9 @@ TEST(ArkitCapture, ATakeInTheAppsLayoutPlays) {
     // Frame 3 (20:39:27:00.502, 0.0834 s after the first): JawOpen 0.5, smiles 0.6 and 0.3,
     // blinks 0.95.
     const AuFrame frame = sampler.sample(Seconds{(60.502 - 57.498) / 60});
-    EXPECT_NEAR(frame.get(26, Side::both), 1.0f, 1e-3);
+    // JawOpen 0.5 is lips parted (AU25, 0.2) and jaw dropped (AU26, 0.5) alike: 0.5 / 0.7.
+    EXPECT_NEAR(frame.get(25, Side::both), 0.5f / 0.7f, 1e-3);
+    EXPECT_NEAR(frame.get(26, Side::both), 0.5f / 0.7f, 1e-3);
     EXPECT_NEAR(frame.get(12, Side::left), 0.6f, 1e-3);
     EXPECT_NEAR(frame.get(12, Side::right), 0.3f, 1e-3);
     EXPECT_NEAR(frame.get(45, Side::both), 0.95f, 1e-3);
@@ -169,10 +191,64 @@ TEST(ArkitCapture, ATakeInTheAppsLayoutPlays) {
     // The eyes' Yaw 0.1 rad toward the left, of AU61's 30°.
     EXPECT_NEAR(frame.get(61, Side::both), 0.1 / (30 * M_PI / 180), 1e-3);
     const std::string notes = formatted(read.diagnostics);
-    EXPECT_NE(notes.find("no AU of the ARKit mapping uses MouthClose, TongueOut: left out"),
-              std::string::npos)
+    EXPECT_NE(notes.find("no AU of the ARKit mapping uses MouthClose: left out"), std::string::npos)
         << notes;
     EXPECT_NE(notes.find("timecodes read at 60 frames per second"), std::string::npos);
+}
+
+// A smile that turns on at 0.5 s, as frames of ARKit weights, 60 a second for 1 s.
+std::vector<ArkitFrame> smile_step() {
+    const ShapeMapping mapping = default_arkit_mapping().mapping;
+    std::vector<ArkitFrame> out;
+    for (int i = 0; i <= 60; ++i) {
+        AuFrame frame;
+        frame.set(12, Side::left, i >= 30 ? 1.0f : 0.0f);
+        out.push_back(arkit_frame(mapping, frame));
+    }
+    return out;
+}
+
+float smile_at(const CaptureRead& read, double seconds) {
+    const Performance performance = test::built(PerformanceDraft(*read.draft));
+    const BlendRules rules;
+    const PerformanceSampler sampler(performance, rules);
+    return sampler.sample(Seconds{seconds}).get(12, Side::left);
+}
+
+TEST(ArkitCapture, AJsonTakePlaysAsItsCsvAndSmoothsAsAnAuTableDoes) {
+    const std::vector<ArkitFrame> frames = smile_step();
+    std::ostringstream json, csv;
+    write_arkit_json(json, frames, 60);
+    write_live_link_csv(csv, frames, 60);
+    const ShapeMapping mapping = default_arkit_mapping().mapping;
+    const SourceFilePtr json_file = make_source("take.json", json.str());
+    const SourceFilePtr csv_file = make_source("take.csv", csv.str());
+    EXPECT_TRUE(is_arkit_take(*json_file));
+    EXPECT_TRUE(is_arkit_take(*make_source("broken.json", "{")));  // read as one, to say why
+    EXPECT_FALSE(is_arkit_take(*make_source("take.txt", "{happy} hello")));
+    const CaptureRead from_json = read_arkit_capture(json_file, mapping);
+    const CaptureRead from_csv = read_arkit_capture(csv_file, mapping);
+    ASSERT_TRUE(from_json.draft) << formatted(from_json.diagnostics);
+    ASSERT_TRUE(from_csv.draft) << formatted(from_csv.diagnostics);
+    // Within the solve's ridge and the JSON's six decimals of time.
+    for (double t : {0.0, 0.25, 0.49, 0.5, 0.75, 1.0})
+        EXPECT_NEAR(smile_at(from_json, t), smile_at(from_csv, t), 1e-4) << t;
+    EXPECT_NEAR(smile_at(from_json, 0.4), 0.0f, 1e-4);
+    EXPECT_NEAR(smile_at(from_json, 0.6), 1.0f, 1e-4);
+
+    // --smooth 200 ms: the step becomes a ramp over 0.4..0.6 s, as an AU table's would.
+    CaptureOptions smooth;
+    smooth.smoothing = Seconds{0.2};
+    for (const SourceFilePtr& file : {json_file, csv_file}) {
+        const CaptureRead smoothed = read_arkit_capture(file, mapping, smooth);
+        ASSERT_TRUE(smoothed.draft) << formatted(smoothed.diagnostics);
+        EXPECT_EQ(formatted(smoothed.diagnostics).find("--smooth"), std::string::npos);
+        EXPECT_NEAR(smile_at(smoothed, 0.3), 0.0f, 1e-4) << file->path();
+        EXPECT_NEAR(smile_at(smoothed, 0.5), 0.5f, 0.05f) << file->path();
+        EXPECT_GT(smile_at(smoothed, 0.45), 0.1f) << file->path();
+        EXPECT_LT(smile_at(smoothed, 0.55), 0.9f) << file->path();
+        EXPECT_NEAR(smile_at(smoothed, 0.7), 1.0f, 1e-4) << file->path();
+    }
 }
 
 TEST(ArkitCapture, ABrokenTakeStopsThePerformanceWithItsErrors) {

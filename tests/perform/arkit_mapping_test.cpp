@@ -78,15 +78,16 @@ TEST(ArkitMapping, WeightsSolveBackIntoTheirAus) {
     const ShapeMapping mapping = preset();
     const ArkitSolver solver(mapping);
     const std::vector<int> aus = solver.aus();
-    EXPECT_EQ(aus.size(), 29u);
+    EXPECT_EQ(aus.size(), 32u);
     for (int au : aus) {
         for (float intensity : {0.1f, 0.45f, 1.0f}) {
             for (Side side : {Side::left, Side::right, Side::both}) {
                 AuFrame frame;
                 frame.set(au, side, intensity);
                 const AuFrame back = solver.solve(arkit_frame(mapping, frame));
-                if (au == 27 || au == 43)
-                    continue;  // below
+                if (au == 25 || au == 26 || au == 27 || au == 43 ||
+                    (au == 46 && side == Side::both))
+                    continue;  // below (a wink on both sides is a blink)
                 const bool midline = !sided_in_arkit(mapping, au);
                 for (int other : aus) {
                     for (Side s : {Side::left, Side::right}) {
@@ -104,7 +105,7 @@ TEST(ArkitMapping, WeightsSolveBackIntoTheirAus) {
     for (int trial = 0; trial < 300; ++trial) {
         AuFrame frame;
         for (int au : aus) {
-            if (au == 27 || au == 43 || random() % 3 != 0)
+            if (au == 25 || au == 26 || au == 27 || au == 43 || au == 46 || random() % 3 != 0)
                 continue;
             frame.set(au, Side::left, intensity(random));
             frame.set(au, Side::right, intensity(random));
@@ -123,28 +124,59 @@ TEST(ArkitMapping, WeightsSolveBackIntoTheirAus) {
 TEST(ArkitMapping, AusTheWeightsCannotTellApartReadAsTheGentlerOne) {
     const ShapeMapping mapping = preset();
     const ArkitSolver solver(mapping);
-    // AU27 (jawOpen 1) reads as AU26 (jawOpen 0.5) up to 1, then AU27 for the rest.
+    // jawOpen is AU25 (0.2) and AU26 (0.5) together up to 0.7, then AU27 (1) for the rest.
     AuFrame open;
-    open.set(27, Side::both, 0.3f);
+    open.set(27, Side::both, 0.35f);
     AuFrame back = solver.solve(arkit_frame(mapping, open));
-    EXPECT_NEAR(back.get(26, Side::both), 0.6f, 1e-4);
+    EXPECT_NEAR(back.get(25, Side::both), 0.5f, 1e-4);
+    EXPECT_NEAR(back.get(26, Side::both), 0.5f, 1e-4);
     EXPECT_NEAR(back.get(27, Side::both), 0.0f, 1e-4);
     open.set(27, Side::both, 0.8f);
     back = solver.solve(arkit_frame(mapping, open));
+    EXPECT_NEAR(back.get(25, Side::both), 1.0f, 1e-4);
     EXPECT_NEAR(back.get(26, Side::both), 1.0f, 1e-4);
-    EXPECT_NEAR(back.get(27, Side::both), 0.3f, 1e-4);
+    EXPECT_NEAR(back.get(27, Side::both), 0.1f, 1e-4);
+    // Lips parted and jaw dropped alike (as speech moves them) come back as they were.
+    AuFrame speaking;
+    speaking.set(25, Side::both, 0.6f);
+    speaking.set(26, Side::both, 0.6f);
+    back = solver.solve(arkit_frame(mapping, speaking));
+    EXPECT_NEAR(back.get(25, Side::both), 0.6f, 1e-4);
+    EXPECT_NEAR(back.get(26, Side::both), 0.6f, 1e-4);
+    // AU25 alone opens jawOpen by a fifth of its intensity; read back, the jaw opens the same.
+    AuFrame parted;
+    parted.set(25, Side::both, 0.7f);
+    EXPECT_NEAR(arkit_frame(mapping, parted).shapes[shape("JawOpen")], 0.14f, 1e-6);
+    back = solver.solve(arkit_frame(mapping, parted));
+    EXPECT_NEAR(0.2f * back.get(25, Side::both) + 0.5f * back.get(26, Side::both), 0.14f, 1e-4);
+    // A wink (AU46) is eyeBlink on its side alone, and comes back as a wink, not as AU43.
+    AuFrame wink;
+    wink.set(46, Side::right, 0.8f);
+    EXPECT_NEAR(arkit_frame(mapping, wink).shapes[shape("EyeBlinkRight")], 0.8f, 1e-6);
+    EXPECT_EQ(arkit_frame(mapping, wink).shapes[shape("EyeBlinkLeft")], 0.0f);
+    back = solver.solve(arkit_frame(mapping, wink));
+    EXPECT_NEAR(back.get(46, Side::right), 0.8f, 1e-4);
+    EXPECT_NEAR(back.get(46, Side::left), 0.0f, 1e-4);
+    EXPECT_NEAR(back.get(43, Side::right), 0.0f, 1e-4);
+    EXPECT_NEAR(back.get(45, Side::both), 0.0f, 1e-4);
+    // Tongue show (AU19) is TongueOut, both ways.
+    AuFrame tongue;
+    tongue.set(19, Side::both, 0.4f);
+    EXPECT_NEAR(arkit_frame(mapping, tongue).shapes[shape("TongueOut")], 0.4f, 1e-6);
+    EXPECT_NEAR(solver.solve(arkit_frame(mapping, tongue)).get(19, Side::both), 0.4f, 1e-4);
     // Eyes closed (AU43) read as a blink (AU45): both close the lids the same.
     AuFrame closed;
     closed.set(43, Side::both, 0.9f);
     back = solver.solve(arkit_frame(mapping, closed));
     EXPECT_NEAR(back.get(45, Side::both), 0.9f, 1e-4);
     EXPECT_NEAR(back.get(43, Side::both), 0.0f, 1e-4);
-    // One eye closed is AU43 on that side: AU45 moves both.
+    // One eye closed is a wink (AU46) on that side: AU45 moves both, AU43 is the same shape.
     AuFrame one;
     one.set(43, Side::left, 0.9f);
     back = solver.solve(arkit_frame(mapping, one));
-    EXPECT_NEAR(back.get(43, Side::left), 0.9f, 1e-3);
-    EXPECT_NEAR(back.get(43, Side::right), 0.0f, 1e-3);
+    EXPECT_NEAR(back.get(46, Side::left), 0.9f, 1e-3);
+    EXPECT_NEAR(back.get(46, Side::right), 0.0f, 1e-3);
+    EXPECT_NEAR(back.get(43, Side::left), 0.0f, 1e-3);
     EXPECT_NEAR(back.get(45, Side::both), 0.0f, 1e-3);
 }
 
@@ -157,7 +189,7 @@ TEST(ArkitMapping, TheEyesLookShapesCanBeLeftUnread) {
     const AuFrame back = solver.solve(arkit_frame(mapping, frame), false);
     EXPECT_EQ(back.get(62, Side::both), 0.0f);
     EXPECT_NEAR(back.get(12, Side::both), 0.5f, 1e-4);
-    EXPECT_FALSE(solver.read_shapes()[shape("TongueOut")]);
+    EXPECT_TRUE(solver.read_shapes()[shape("TongueOut")]);
     EXPECT_FALSE(solver.read_shapes()[shape("MouthClose")]);
     EXPECT_TRUE(solver.read_shapes()[shape("JawOpen")]);
 }

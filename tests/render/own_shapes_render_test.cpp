@@ -66,7 +66,7 @@ class OwnShapesRender : public ::testing::Test {
 TEST_F(OwnShapesRender, IctSmilesByItsOwnShapesFromAGlbAsFromItsObj) {
     std::string said;
     const Image own = pose("happy", {"--face", glb_}, "own.png", &said);
-    EXPECT_NE(said.find("shapes: 57 of its own, mapping arkit (49 of its 49 names); AUs by its "
+    EXPECT_NE(said.find("shapes: 57 of its own, mapping arkit (49 of its 50 names); AUs by its "
                         "shapes: 1 2 4"),
               std::string::npos)
         << said;
