@@ -26,5 +26,11 @@ endif()
 mien_add_benchmark(bench_export SOURCES bench_export.cpp LIBS mien_export mien_perform)
 # A face driven by its own shapes: ICT's neutral and shapes as a GLB composed with tinygltf.
 mien_add_benchmark(bench_own_shapes SOURCES bench_own_shapes.cpp ${MIEN_SOURCE_ROOT}/tests/face/gltf_face.cpp
-  LIBS mien_face mien_tinygltf)
+  LIBS mien_face mien_blend mien_tinygltf)
 target_include_directories(bench_own_shapes PRIVATE ${MIEN_SOURCE_ROOT}/tests)
+# A frame of ICT driven by its own shapes, deformed and drawn offscreen at 1280x720.
+if(TARGET mien_render)
+  mien_add_benchmark(bench_own_shapes_render SOURCES bench_own_shapes_render.cpp
+    ${MIEN_SOURCE_ROOT}/tests/face/gltf_face.cpp LIBS mien_render mien_face mien_tinygltf)
+  target_include_directories(bench_own_shapes_render PRIVATE ${MIEN_SOURCE_ROOT}/tests)
+endif()
