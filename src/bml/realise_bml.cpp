@@ -889,10 +889,27 @@ class Realiser {
     }
 
     enum class Order { before, same, after, unknown };
-    // Two moments without the times of the words: certain only on one beat, or when the offsets
-    // do not undo the beats' order.
-    static Order order(const Moment& a, const Moment& b) {
+    // Whether the beats' times are known (BmlOptions::beat_times, one per beat).
+    bool timed() const {
+        return !beats_.empty() && options_.beat_times.size() == beats_.size();
+    }
+    // A moment's time when timed(): its beat's start and its offset; after the last beat, that
+    // beat's end.
+    double time_of(const Moment& m) const {
+        if (m.at < beats_.size())
+            return options_.beat_times[m.at].start + m.offset;
+        return options_.beat_times.back().end + m.offset;
+    }
+    // The order of two moments: by the words' times when they are known; without them certain
+    // only on one beat, or when the offsets do not undo the beats' order.
+    Order order(const Moment& a, const Moment& b) const {
         constexpr double kSame = 0.0005;  // half a millisecond: the script's resolution
+        if (timed() && a.at != b.at) {
+            const double ta = time_of(a), tb = time_of(b);
+            if (std::abs(ta - tb) < kSame)
+                return Order::same;
+            return ta < tb ? Order::before : Order::after;
+        }
         if (a.at == b.at) {
             if (std::abs(a.offset - b.offset) < kSame)
                 return Order::same;
@@ -965,13 +982,16 @@ class Realiser {
             if (satisfied(c->kind, o))
                 continue;
             if (o == Order::unknown && c->kind != Constraint::Kind::align) {
-                warn_once(c->at->value_span,
-                          "whether '" + c->at->value + "' comes " +
-                              (c->kind == Constraint::Kind::before ? "before" : "after") + " '" +
-                              c->anchor->value +
-                              "' depends on how long the words between them take: left as written",
-                          "write both on the same word, or the constrained point before the word "
-                          "of the other with an offset of at most the other's");
+                // Decided when the speech is timed: the performing verbs realise the file again
+                // with its words' times (BmlOptions::beat_times).
+                out_.wants_beat_times = true;
+                if (warned_at_.insert(c->at->value_span.begin).second)
+                    note(c->at->value_span,
+                         "whether '" + c->at->value + "' comes " +
+                             (c->kind == Constraint::Kind::before ? "before" : "after") + " '" +
+                             c->anchor->value +
+                             "' depends on how long the words between them take: the words' "
+                             "times decide it when the file is performed (tracks, play, render)");
                 continue;
             }
             move(timing, current, target);
@@ -1579,6 +1599,17 @@ class Realiser {
                 if (length <= 0.0) {
                     warn(element.name_span,
                          "this behaviour ends before it starts: it plays for its own duration");
+                } else if (holds_over_its_word(element, e, length)) {
+                    if (timed()) {
+                        // A span over the one word: it rises as its entry does and holds to
+                        // its end. A close before the next beat counts from the word's end.
+                        const BmlBeatTime& word = options_.beat_times[e.start.at];
+                        e.close = Moment{e.start.at + 1, end.offset - (word.end - word.start)};
+                        e.start.offset += rise;
+                    } else {
+                        out_.wants_beat_times = true;
+                        e.duration = length;
+                    }
                 } else {
                     e.duration = length;
                 }
@@ -1596,6 +1627,20 @@ class Realiser {
         if (e.start.at >= beats_.size() && !e.close)
             trailing_ = std::max(trailing_, e.start.offset + length_of(e));
         emblems_.push_back(std::move(e));
+    }
+
+    // Whether a behaviour that starts and ends within the one word `e` starts at is held: an
+    // expression or a gaze (not a head movement or a blink, which are strokes) that lasts longer
+    // than its entry plays by itself. As a point it would rise for its entry's ONSET % of the
+    // whole length; as a span over the word it rises in its own time and holds.
+    bool holds_over_its_word(const XmlElement& element, const Emblem& e, double length) const {
+        const std::string_view local = element.local();
+        if (local != "faceLexeme" && local != "faceShift" && local != "face" &&
+            local != "faceFacs" && local != "gaze" && local != "gazeShift")
+            return false;
+        if (e.start.at >= beats_.size() || beats_[e.start.at].pause)
+            return false;  // a span encloses a word
+        return length > length_of(e) + 1e-9;
     }
 
     // How long a point emblem plays: its duration, else its entry's, else a FACS code's second.
@@ -1732,6 +1777,7 @@ class Realiser {
             }
         }
         text += '\n';
+        out_.beats = beat_spans;
         for (const Lip& lip : lips_) {
             const Span anchor = lip.start.at < count ? beat_spans[lip.start.at] : Span{};
             out_.lips.push_back({lip.phone, anchor, lip.start.offset, lip.end, lip.bml});

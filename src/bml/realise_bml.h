@@ -38,10 +38,23 @@ struct BmlViseme {
     Span bml;            // its viseme attribute's value in the BML
 };
 
+// When one beat of the realised script (a word or pause of the speech) starts and ends, in seconds
+// from any origin: only differences are used.
+struct BmlBeatTime {
+    double start = 0.0;
+    double end = 0.0;  // >= start
+};
+
 struct BmlOptions {
     // Read <lips> viseme lists into BmlRealisation::lips (the mouth follows them: `--lips bml`)
     // instead of warning that they are not realised.
     bool lips = false;
+    // The times of the beats of a first realisation of the same file (BmlRealisation::beats,
+    // in its order), from timing its script: then a <before>/<after> whose order depends on how
+    // long the words take is decided by these times, and a behaviour held between two moments
+    // of one word becomes a span over that word (its rise its own, its hold the rest). Empty, or
+    // not one per beat: the words' times are not known (BmlRealisation::wants_beat_times).
+    std::vector<BmlBeatTime> beat_times;
 };
 
 struct BmlRealisation {
@@ -53,6 +66,13 @@ struct BmlRealisation {
     std::vector<Diagnostic> diagnostics;  // malformed XML, and what was not realised, in the BML
     std::vector<BmlOrigin> origins;       // in the order of the script
     std::vector<BmlViseme> lips;          // with BmlOptions::lips, in the order of the file
+    // Where each beat of the speech (a word or a pause) is written in script_file, in the order
+    // of the speech; an empty span for a beat that is not written (a pause no behaviour needs).
+    std::vector<Span> beats;
+    // True when something was placed without the words' times that they would place exactly (a
+    // constraint whose order depends on them, a behaviour held within one word): realise again
+    // with BmlOptions::beat_times from this realisation's timed script.
+    bool wants_beat_times = false;
 
     bool well_formed = false;
 

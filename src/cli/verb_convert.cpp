@@ -46,9 +46,8 @@ int convert_bml_to_script(VerbContext& context, const Arguments& args, const std
                          << "' is not BML; only a BML file (.xml) is written as a .mien script\n";
         return kExitUsage;
     }
-    const LexiconLoad lexicon =
-        load_lexicon_directory(args.value("--lexicon").value_or(default_lexicon_directory()));
-    const BmlRealisation realised = realise_bml(file, lexicon.lexicon);
+    // Realised as the other verbs perform it: placed by its words' times where it needs them.
+    const BmlRealisation realised = realise_bml_for(file, request);
     context.err << format_diagnostics(realised.diagnostics, {context.colour, true});
     if (request.lips_from_bml)
         context.report() << "--lips bml: a .mien script has no place for <lips> visemes; they "

@@ -3,6 +3,7 @@
 // diagnostics, the draft's instances and words, so `tracks`'s "from" column and the length check)
 // is moved back to the BML elements and words: the realised script is not a file the user has.
 #include <algorithm>
+#include <optional>
 
 #include "bml/realise_bml.h"
 #include "perform/source_kinds.h"
@@ -90,7 +91,59 @@ bool move_lips_by_bml(Staged& staged, const BmlRealisation& realised, PerformCac
     return add_speech(staged, std::move(timing), inputs);
 }
 
+// When each beat of `realised` (BmlRealisation::beats) starts and ends in `timeline`, the timing
+// of its script. A beat that was not written, or not timed, takes no time: it is where the next
+// timed beat starts (after the last, where the last one ended).
+std::vector<BmlBeatTime> beat_times_of(const BmlRealisation& realised, const Timeline& timeline) {
+    const auto timed = [&](Span beat) -> std::optional<BmlBeatTime> {
+        if (beat.size() == 0)
+            return std::nullopt;
+        const auto inside = [&](Span source) {
+            return source.begin >= beat.begin && source.begin < beat.end;
+        };
+        for (const TimedWord& word : timeline.words) {
+            if (inside(word.source))
+                return BmlBeatTime{word.start.count(), word.end.count()};
+        }
+        for (const TimedPause& pause : timeline.pauses) {
+            if (inside(pause.source))
+                return BmlBeatTime{pause.start.count(), pause.end.count()};
+        }
+        return std::nullopt;
+    };
+    std::vector<std::optional<BmlBeatTime>> known;
+    known.reserve(realised.beats.size());
+    for (const Span beat : realised.beats)
+        known.push_back(timed(beat));
+    std::vector<BmlBeatTime> times(known.size());
+    double next = timeline.end.count();
+    for (std::size_t i = known.size(); i-- > 0;) {
+        times[i] = known[i] ? *known[i] : BmlBeatTime{next, next};
+        next = times[i].start;
+    }
+    return times;
+}
+
 }  // namespace
+
+BmlRealisation realise_bml_by_its_speech(Staged staged, const SourceFilePtr& file,
+                                         const std::string& directory,
+                                         const PerformRequest& request, PerformCache& inputs,
+                                         BmlOptions options) {
+    const Lexicon& lexicon = staged.result.lexicon->lexicon;
+    BmlRealisation realised = realise_bml(file, lexicon, options);
+    if (!realised.wants_beat_times || !realised.well_formed || has_errors(realised.diagnostics))
+        return realised;
+    // The first realisation's script, timed as it would be performed, gives the words' times;
+    // the behaviours do not change them (only the speech's words and pauses are timed).
+    const Staged timed =
+        draft_checked_script(std::move(staged), realised.script_file, realised.parse, directory,
+                             request, inputs, {});
+    if (!timed.draft)
+        return realised;
+    options.beat_times = beat_times_of(realised, timed.draft->timeline);
+    return realise_bml(file, lexicon, options);
+}
 
 Staged draft_bml(Staged staged, const SourceFilePtr& file, const PerformRequest& request,
                  PerformCache& inputs) {
@@ -100,7 +153,8 @@ Staged draft_bml(Staged staged, const SourceFilePtr& file, const PerformRequest&
         return staged;
     BmlOptions options;
     options.lips = request.lips_from_bml;
-    const BmlRealisation realised = realise_bml(file, staged.result.lexicon->lexicon, options);
+    const BmlRealisation realised =
+        realise_bml_by_its_speech(staged, file, directory, request, inputs, options);
     staged.add(realised.diagnostics);
     if (!realised.well_formed || staged.has_errors())
         return staged;
@@ -121,6 +175,22 @@ Staged draft_bml(Staged staged, const SourceFilePtr& file, const PerformRequest&
     if (staged.draft)
         locate_draft_in_bml(realised, *staged.draft);
     return staged;
+}
+
+BmlRealisation realise_bml_for(const SourceFilePtr& file, const PerformRequest& request) {
+    PerformCache inputs;
+    Staged staged;
+    const std::string directory = request.lexicon_directory.value_or(default_lexicon_directory());
+    if (!read_dictionary(staged, directory, inputs)) {
+        BmlRealisation unread;
+        unread.bml_file = file;
+        unread.diagnostics = staged.result.diagnostics;
+        return unread;
+    }
+    BmlOptions options;
+    options.lips = request.lips_from_bml;
+    return realise_bml_by_its_speech(std::move(staged), file, directory, request, inputs,
+                                     options);
 }
 
 }  // namespace mien

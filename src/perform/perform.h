@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "bml/realise_bml.h"
 #include "perform/perform_cache.h"
 #include "perform/perform_request.h"
 #include "perform/perform_result.h"
@@ -42,6 +43,12 @@ PerformResult perform_file(const std::string& path, const PerformRequest& reques
                            PerformCache& inputs);
 PerformResult perform_source(const SourceFilePtr& file, const PerformRequest& request,
                              PerformCache& inputs);
+
+// A BML file realised as the script the pipeline performs (docs/bml.md), against the request's
+// dictionary (else mien's), placed by its words' times where the placing needs them; what
+// `mien convert FILE.xml -o OUT.mien` writes. A dictionary that cannot be read is an error in
+// the result's diagnostics.
+BmlRealisation realise_bml_for(const SourceFilePtr& file, const PerformRequest& request);
 
 // True for names ending in .anim (either variant); anything else is read as a script.
 bool is_animation_path(const std::string& path);

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "bml/realise_bml.h"
 #include "perform/perform.h"
 #include "perform/staged.h"
 #include "script/parse_script.h"
@@ -47,5 +48,14 @@ using LocateDiagnostics = std::function<std::vector<Diagnostic>(std::vector<Diag
 Staged draft_checked_script(Staged staged, const SourceFilePtr& file, const ScriptParse& parse,
                             const std::string& directory, const PerformRequest& request,
                             PerformCache& inputs, const LocateDiagnostics& locate);
+
+// BML realised against the dictionary read into `staged`, and when its placing needs the words'
+// times (BmlRealisation::wants_beat_times), realised again with the times its first script is
+// timed at (by espeak-ng, or the recording the request gives), so that what `draft_bml`
+// performs and what `mien convert` writes agree. `staged` is a copy: timing it is discarded.
+BmlRealisation realise_bml_by_its_speech(Staged staged, const SourceFilePtr& file,
+                                         const std::string& directory,
+                                         const PerformRequest& request, PerformCache& inputs,
+                                         BmlOptions options);
 
 }  // namespace mien

@@ -6,6 +6,8 @@
 #include <map>
 #include <sstream>
 
+#include "perform/perform.h"
+#include "schedule/scheduler.h"
 #include "support/verb_run.h"
 
 namespace mien::cli {
@@ -108,6 +110,56 @@ TEST_F(BmlVerbs, TracksSaysWhereInTheBmlEachInstanceComesFrom) {
         EXPECT_NE(line.find(" 3:4 "), std::string::npos) << line;
     }
     EXPECT_EQ(smiles, 1) << r.out;
+}
+
+// A <before>/<after> whose order depends on how long the words take is decided by the words'
+// times of the speech that performs the file (espeak-ng's, else the rate model's): the gaze ends
+// as "there" starts, the frown starts 400 ms into it, each within a frame; `convert` writes the
+// same placing.
+TEST_F(BmlVerbs, PerformingPlacesBeforeAndAfterByTheSpeechsWordTimes) {
+    const std::string path = write(
+        "order.xml",
+        "<bml id=\"b\">\n"
+        "<speech id=\"s1\"><text>Hello <sync id=\"a\"/>there my <sync id=\"b\"/>dear "
+        "friend.</text></speech>\n"
+        "<gaze id=\"g1\" offsetDirection=\"LEFT\" offsetAngle=\"20\" start=\"1\" end=\"1.5\"/>\n"
+        "<faceLexeme id=\"f2\" lexeme=\"frown\" start=\"s1:b-0.6\" end=\"s1:b-0.2\"/>\n"
+        "<constraint>\n"
+        "  <before ref=\"s1:a\"><sync ref=\"g1:end\"/></before>\n"
+        "  <after ref=\"s1:a+0.4\"><sync ref=\"f2:start\"/></after>\n"
+        "</constraint>\n"
+        "</bml>\n");
+    PerformRequest request;
+    request.idle = false;
+    const PerformResult performed = perform_file(path, request);
+    ASSERT_TRUE(performed.ok()) << format_diagnostics(performed.diagnostics);
+    EXPECT_EQ(count_severity(performed.diagnostics, Severity::note), 0)
+        << format_diagnostics(performed.diagnostics);
+    const Performance& p = performed.performance;
+    ASSERT_GE(p.timeline().words.size(), 2u);
+    const double there = p.timeline().words[1].start.count();
+    const double anticipation = ScheduleOptions{}.anticipation.count();
+    const ExpressionInstance* gaze = nullptr;
+    const ExpressionInstance* frown = nullptr;
+    for (const ExpressionInstance& i : p.instances()) {
+        const int line = p.file()->line_column(i.source.begin).line;  // of the behaviour
+        if (line == 3)
+            gaze = &i;
+        else if (line == 4)
+            frown = &i;
+    }
+    ASSERT_NE(gaze, nullptr);
+    ASSERT_NE(frown, nullptr);
+    // Both moved: the gaze (written 1.0-1.5 s after "Hello" began) ends as "there" starts; the
+    // frown (written 0.6 s before "dear") starts 0.4 s after "there" starts.
+    EXPECT_NEAR(gaze->envelope.end.count(), there - anticipation, 1.0 / 30);
+    EXPECT_NEAR(frown->envelope.start.count(), there + 0.4 - anticipation, 1.0 / 30);
+    EXPECT_NEAR((frown->envelope.end - frown->envelope.start).count(), 0.4, 1.0 / 30);
+
+    const std::string out = (dir_ / "order.mien").string();
+    const VerbRun convert = run({"convert", path, "-o", out});
+    ASSERT_EQ(convert.code, 0) << convert.err;
+    EXPECT_NE(read(out).find("{frown ~400ms +400ms} there"), std::string::npos) << read(out);
 }
 
 // With --lips bml the mouth follows NVBG's visemes: the lips shut for BMP from 0.25 to 0.33 s

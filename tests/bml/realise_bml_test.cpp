@@ -77,9 +77,9 @@ struct Realised {
     }
 };
 
-Realised realise(const SourceFilePtr& file) {
+Realised realise(const SourceFilePtr& file, const BmlOptions& bml_options = {}) {
     Realised r;
-    r.bml = realise_bml(file, dictionary());
+    r.bml = realise_bml(file, dictionary(), bml_options);
     r.checked = check_script(r.bml.parse.script, dictionary());
     r.script_diagnostics = r.bml.located_in_bml(script_diagnostics(r.bml.parse, r.checked));
     ScriptPerformanceOptions options;
@@ -88,8 +88,8 @@ Realised realise(const SourceFilePtr& file) {
     return r;
 }
 
-Realised realise_text(const std::string& text) {
-    return realise(make_source("inline.xml", text));
+Realised realise_text(const std::string& text, const BmlOptions& options = {}) {
+    return realise(make_source("inline.xml", text), options);
 }
 
 std::optional<Realised> realise_shared(const std::string& name) {
@@ -416,9 +416,12 @@ TEST(RealiseBml, ConstraintsAlignAndOrderTheBehaviours) {
     EXPECT_EQ(r.anchor_word("f3"), "there");
     EXPECT_EQ(r.emblem("f3").offset, std::chrono::milliseconds(100));
 
-    // g1 ends 1.5 s after "Hello": before "there" or not depends on the words' times.
+    // g1 ends 1.5 s after "Hello": before "there" or not depends on the words' times, which
+    // decide it when the file is performed (a note here; BeforeAndAfterAreDecidedByTheWordsTimes).
     const Diagnostic* unknown = r.warning_containing("whether 'g1:end' comes before 's1:a'");
     ASSERT_NE(unknown, nullptr);
+    EXPECT_EQ(unknown->severity, Severity::note);
+    EXPECT_TRUE(r.bml.wants_beat_times);
     EXPECT_EQ(at(r, *unknown), (LineColumn{11, 33}));
     EXPECT_EQ(r.emblem("g1").offset, std::chrono::milliseconds(1000));
     // Two sync points of the speech cannot be reordered.
@@ -426,7 +429,101 @@ TEST(RealiseBml, ConstraintsAlignAndOrderTheBehaviours) {
     ASSERT_NE(fixed, nullptr);
     EXPECT_EQ(at(r, *fixed), (LineColumn{12, 32}));
     EXPECT_EQ(r.warning_containing("<constraint>"), nullptr);
-    EXPECT_EQ(r.count(Severity::warning), 2) << format_diagnostics(r.bml.diagnostics);
+    EXPECT_EQ(r.count(Severity::warning), 1) << format_diagnostics(r.bml.diagnostics);
+}
+
+// An order that depends on how long the words take is only noted without their times; with the
+// times of a first realisation's beats it is decided, and a behaviour that breaks it moves to
+// the moment it is held to, exactly.
+TEST(RealiseBml, BeforeAndAfterAreDecidedByTheWordsTimes) {
+    const std::string text =
+        "<bml id=\"b\">\n"
+        "<speech id=\"s1\"><text>Hello <sync id=\"a\"/>there my <sync id=\"b\"/>dear "
+        "friend.</text></speech>\n"
+        "<gaze id=\"g1\" offsetDirection=\"LEFT\" offsetAngle=\"20\" start=\"1\" end=\"1.5\"/>\n"
+        "<faceLexeme id=\"f1\" lexeme=\"smile\" start=\"1\" end=\"1.4\"/>\n"
+        "<faceLexeme id=\"f2\" lexeme=\"frown\" start=\"s1:b-0.6\" end=\"s1:b-0.2\"/>\n"
+        "<constraint>\n"
+        "  <before ref=\"s1:a\"><sync ref=\"g1:end\"/></before>\n"
+        "  <after ref=\"s1:a\"><sync ref=\"f1:start\"/></after>\n"
+        "  <after ref=\"s1:a+0.4\"><sync ref=\"f2:start\"/></after>\n"
+        "</constraint>\n"
+        "</bml>\n";
+    const Realised untimed = realise_text(text);
+    EXPECT_TRUE(untimed.bml.wants_beat_times);
+    EXPECT_EQ(untimed.count(Severity::warning), 0) << format_diagnostics(untimed.bml.diagnostics);
+    EXPECT_EQ(untimed.count(Severity::note), 3) << format_diagnostics(untimed.bml.diagnostics);
+    EXPECT_NE(untimed.warning_containing("whether 'g1:end' comes before 's1:a' depends on how "
+                                         "long the words between them take"),
+              nullptr);
+    EXPECT_EQ(untimed.emblem("g1").offset, std::chrono::milliseconds(1000));  // as written
+    ASSERT_EQ(untimed.bml.beats.size(), 5u);
+
+    // Hello 0-0.4, there 0.4-0.7, my 0.7-0.9, dear 0.9-1.2, friend. 1.2-1.6 (seconds).
+    BmlOptions options;
+    options.beat_times = {{0.0, 0.4}, {0.4, 0.7}, {0.7, 0.9}, {0.9, 1.2}, {1.2, 1.6}};
+    const Realised r = realise_text(text, options);
+    EXPECT_FALSE(r.bml.wants_beat_times);
+    EXPECT_EQ(r.count(Severity::warning), 0) << format_diagnostics(r.bml.diagnostics);
+    EXPECT_EQ(r.count(Severity::note), 0) << format_diagnostics(r.bml.diagnostics);
+    EXPECT_TRUE(r.checked.ok()) << format_diagnostics(r.script_diagnostics);
+    // g1 would end 1.5 s after "Hello" began, after "there" (0.4 s): it moves back whole to end
+    // as "there" starts, keeping its 500 ms.
+    const ResolvedEmblem& g1 = r.emblem("g1");
+    EXPECT_EQ(r.anchor_word("g1"), "there");
+    EXPECT_EQ(g1.offset, std::chrono::milliseconds(-500));
+    EXPECT_EQ(g1.duration, std::chrono::milliseconds(500));
+    // f1 starts at 1.0 s, after "there" (0.4 s): already satisfied, it stays as written.
+    EXPECT_EQ(r.anchor_word("f1"), "Hello");
+    EXPECT_EQ(r.emblem("f1").offset, std::chrono::milliseconds(1000));
+    // f2 would start at 0.3 s, before s1:a+0.4 (0.8 s): it moves forward to that moment.
+    const ResolvedEmblem& f2 = r.emblem("f2");
+    EXPECT_EQ(r.anchor_word("f2"), "there");
+    EXPECT_EQ(f2.offset, std::chrono::milliseconds(400));
+    EXPECT_EQ(f2.duration, std::chrono::milliseconds(400));
+}
+
+// A behaviour held between two moments of one word: without the words' times a point (which
+// would rise over ONSET % of its whole length); with them a span over that word that rises in
+// its own time and holds until the behaviour's end. Head movements and blinks stay strokes.
+TEST(RealiseBml, ABehaviourHeldWithinOneWordIsASpanOverIt) {
+    const std::string text =
+        "<bml id=\"b\"><speech id=\"s1\"><text>Hello <sync id=\"a\"/>there my dear.</text>"
+        "</speech>\n"
+        "<ext:faceFacs xmlns:ext=\"http://www.bml-initiative.org/bml/coreextensions-1.0\" "
+        "id=\"f\" au=\"1\" amount=\"0.8\" start=\"s1:a\" end=\"s1:a+3\"/>\n"
+        "<head id=\"h\" lexeme=\"NOD\" start=\"s1:a\" end=\"s1:a+3\"/>\n"
+        "<faceLexeme id=\"k\" lexeme=\"smile\" start=\"s1:a\" end=\"s1:a+0.5\"/>\n"
+        "</bml>\n";
+    const Realised untimed = realise_text(text);
+    EXPECT_TRUE(untimed.bml.wants_beat_times);
+    EXPECT_EQ(untimed.emblem("f").shape, EmblemShape::point);
+    EXPECT_EQ(untimed.emblem("f").duration, std::chrono::milliseconds(3000));
+
+    BmlOptions options;
+    options.beat_times = {{0.0, 0.4}, {0.4, 0.7}, {0.7, 0.9}, {0.9, 1.3}};
+    const Realised r = realise_text(text, options);
+    EXPECT_TRUE(r.checked.ok()) << format_diagnostics(r.script_diagnostics);
+    const ResolvedEmblem& f = r.emblem("f");
+    EXPECT_EQ(f.shape, EmblemShape::span);
+    EXPECT_EQ(r.anchor_word("f"), "there");
+    EXPECT_EQ(r.last_word("f"), "there");
+    // The apex after a FACS code's rise (250 ms); held until 3 s after "there" began, which is
+    // 2.7 s after it ends (the close counts from the end of the word it follows).
+    EXPECT_EQ(f.offset, std::chrono::milliseconds(250));
+    EXPECT_EQ(f.close_offset, std::chrono::milliseconds(2700));
+    const ExpressionInstance* i = r.instance(f);
+    ASSERT_NE(i, nullptr);
+    // In the rate model's timeline, whatever its words' times: the hold ends 3 s after the
+    // apex's word starts only when the times given are the timeline's; here it ends 2.7 s after
+    // the word's own end.
+    const TimedWord& there = r.draft.timeline.words[i->first_word];
+    EXPECT_NEAR(i->envelope.apex_end.count(), there.end.count() + 2.7, 1e-6);
+    // The nod stays a point of 3 s (a stroke is not held), and so does the smile held for less
+    // than its entry plays by itself.
+    EXPECT_EQ(r.emblem("h").shape, EmblemShape::point);
+    EXPECT_EQ(r.emblem("k").shape, EmblemShape::point);
+    EXPECT_EQ(r.emblem("k").duration, std::chrono::milliseconds(500));
 }
 
 // A speech's sync point cannot move: a constraint that names one moves the behaviour on its other
