@@ -89,6 +89,11 @@ std::string percent_text(double fraction) {
     return buffer;
 }
 
+// The head's rotations on mien's default rig at 100 % (assets/rig/default_rig.txt): AU51/52 turn
+// it, AU53/54 raise and lower it, AU55/56 tilt it.
+constexpr double kRigHeadYawDegrees = 30.0;
+constexpr double kRigHeadPitchRollDegrees = 20.0;
+
 // ---- the behaviours, before they are written
 // ------------------------------------------------------
 
@@ -1332,6 +1337,9 @@ class Realiser {
         const std::string name = bml_name(lexeme->value);
         std::vector<std::string> strokes;
         const LexiconEntry* entry = lexicon_.find_name(name);
+        std::optional<double> scale = amount;
+        if (amount && entry && is_bml_rotation(lexeme->value))
+            scale = rotation_scale(*entry, *amount, *element.attribute("amount"));
         if (name == "shake") {
             // A shake turns one way and then the other; the entry holds the first turn.
             for (int i = 0; i < repetition; ++i) {
@@ -1356,8 +1364,32 @@ class Realiser {
             return;
         if (!timing->end)
             timing->end = default_end(element, block);
+        double own_length = 0.0;  // of the strokes as the dictionary plays them
+        for (const std::string& stroke : strokes) {
+            const LexiconEntry* e = lexicon_.find_name(stroke);
+            own_length += e ? std::chrono::duration<double>(e->duration).count() : 0.7;
+        }
+        // Past an entry's own reach (a nod's 6 degrees at 100 %), a stroke is written as its
+        // head AUs at the intensity that turns that far: an entry above 100 % would be warned
+        // about as exaggerated, which the BML did not ask for.
+        std::optional<double> intensity = scale;
+        if (scale && *scale > 1.0 + 1e-9) {
+            for (std::string& stroke : strokes) {
+                if (const LexiconEntry* e = lexicon_.find_name(stroke)) {
+                    if (strokes.size() == 1 && !timing->end)
+                        timing->end = Moment{
+                            timing->start.at,
+                            timing->start.offset +
+                                std::chrono::duration<double>(e->duration).count()};
+                    stroke = scaled_code(e->aus, *scale);
+                } else if (name == "shake") {
+                    stroke = shake_back(*scale);
+                }
+            }
+            intensity = std::nullopt;
+        }
         if (strokes.size() == 1) {
-            emit(element, strokes.front(), amount, *timing, rise);
+            emit(element, strokes.front(), intensity, *timing, rise);
             return;
         }
         // Repeated strokes share the behaviour's time: each its part of the whole.
@@ -1369,10 +1401,7 @@ class Realiser {
                 warn(element.name_span,
                      "the strokes of a repeated head movement that spans words play for "
                      "their own duration each");
-            for (const std::string& stroke : strokes) {
-                const LexiconEntry* e = lexicon_.find_name(stroke);
-                total += e ? std::chrono::duration<double>(e->duration).count() : 0.7;
-            }
+            total = own_length;
         }
         if (total <= 0.0) {
             warn(element.name_span, "this head movement ends before it starts: not realised");
@@ -1383,12 +1412,57 @@ class Realiser {
             Timing stroke;
             stroke.start = {timing->start.at, timing->start.offset + each * static_cast<double>(i)};
             stroke.end = Moment{stroke.start.at, stroke.start.offset + each};
-            emit(element, strokes[i], amount, stroke, rise);
+            emit(element, strokes[i], intensity, stroke, rise);
         }
     }
 
-    // The turn back of a shake: the other side of the shake entry's turn.
-    std::string shake_back() const {
+    // BML 1.0's head rotations: <head lexeme="NOD|SHAKE|TILT">.
+    static bool is_bml_rotation(std::string_view lexeme) {
+        const std::string name = lower(trim(lexeme));
+        return name == "nod" || name == "shake" || name == "tilt";
+    }
+
+    // A rotation's amount is its angle in radians, as AsapRealizer reads it (its gesture binding
+    // passes `amount` to the procedural nod, shake and tilt as their angle: its own scripts
+    // write amount="0.05" for a beat nod, 2.9 degrees, and "0.1" for a tilt). The scale of the
+    // entry that turns the head by that much on mien's rig (AUs 51/52 turn it 30 degrees at
+    // 100 %, 53-56 20 degrees); an angle past the AU's reach is held at it, with a warning.
+    double rotation_scale(const LexiconEntry& entry, double radians, const XmlAttribute& amount) {
+        const AuActivation* head = nullptr;
+        for (const AuActivation& a : entry.aus) {
+            if (a.au >= 51 && a.au <= 56 && (!head || a.intensity > head->intensity))
+                head = &a;
+        }
+        if (!head || head->intensity <= 0.0)
+            return radians;  // an entry that does not turn the head: amount as its intensity
+        constexpr double kDegreesPerRadian = 57.29577951308232;
+        const double reach = head->au <= 52 ? kRigHeadYawDegrees : kRigHeadPitchRollDegrees;
+        const double scale = radians * kDegreesPerRadian / (reach * head->intensity);
+        if (scale * head->intensity > 1.0 + 1e-9) {
+            char degrees[32];
+            std::snprintf(degrees, sizeof degrees, "%.0f", radians * kDegreesPerRadian);
+            warn(amount.value_span,
+                 "amount " + amount.value + " is " + degrees + " degrees, past the head's reach (" +
+                     std::to_string(static_cast<int>(reach)) + " degrees): it turns as far as it goes",
+                 "a head rotation's amount is its angle in radians, as AsapRealizer reads it");
+            return 1.0 / head->intensity;
+        }
+        return scale;
+    }
+
+    // `aus` at `scale` times their intensity (each at most 100 %) as a FACS code: "54@57.3".
+    static std::string scaled_code(const std::vector<AuActivation>& aus, double scale) {
+        std::string code;
+        for (const AuActivation& a : aus) {
+            if (!code.empty())
+                code += '+';
+            code += std::to_string(a.au) + "@" + percent_text(std::min(1.0, a.intensity * scale));
+        }
+        return code;
+    }
+
+    // The turn back of a shake: the other side of the shake entry's turn (times `scale`).
+    std::string shake_back(double scale = 1.0) const {
         double intensity = 0.3;
         if (const LexiconEntry* shake = lexicon_.find_name("shake")) {
             for (const AuActivation& a : shake->aus) {
@@ -1396,7 +1470,7 @@ class Realiser {
                     intensity = a.intensity;
             }
         }
-        return "52@" + percent_text(intensity);
+        return "52@" + percent_text(std::min(1.0, intensity * scale));
     }
 
     // Greta's directional head lexemes: "Down_Aside_Right", "UP", "Aside_Left" (aside: tilted).

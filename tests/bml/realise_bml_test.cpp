@@ -154,7 +154,11 @@ TEST(RealiseBmlShared, AsapSummerSchoolLandsEverySyncReferenceOnItsWord) {
     EXPECT_EQ(h3.shape, EmblemShape::point);
     EXPECT_EQ(h3.offset, std::chrono::milliseconds(-500));
     EXPECT_EQ(h3.duration, std::chrono::milliseconds(750));
-    EXPECT_NEAR(h3.intensity, 0.05, 1e-9);
+    // AsapRealizer's amount is the nod's angle in radians: 0.05 rad is 2.86 degrees, AU54 at
+    // 2.86 / 20 (the rig's head pitch at 100 %), the nod entry (AU54 at 30 %) at 47.7 %.
+    constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+    EXPECT_NEAR(h3.intensity, 0.477, 1e-9);  // written to a tenth of a percent
+    EXPECT_NEAR(0.05 * kDegrees / 20.0 / 0.30, 0.477, 5e-4);
     EXPECT_EQ(r.anchor_word("h3"), "state-of-the-art");
     expect_starts_on_its_word(r, h3);
 
@@ -165,6 +169,8 @@ TEST(RealiseBmlShared, AsapSummerSchoolLandsEverySyncReferenceOnItsWord) {
     EXPECT_EQ(h1.shape, EmblemShape::span);
     ASSERT_NE(h1.entry, nullptr);
     EXPECT_EQ(h1.offset, std::chrono::milliseconds(-250) + h1.entry->onset_time());
+    // amount 0.1 rad: 5.73 degrees of tilt, AU55 at 5.73 / 20, the entry (AU55 at 30 %) at 95.5 %.
+    EXPECT_NEAR(h1.intensity, 0.955, 1e-9);
     const ExpressionInstance* tilt = r.instance(h1);
     ASSERT_NE(tilt, nullptr);
     ASSERT_LT(tilt->first_word, r.draft.timeline.words.size());
@@ -304,9 +310,11 @@ TEST(RealiseBmlShared, AsapInterruptIsAWarning) {
 TEST(RealiseBmlShared, AsapNodWithoutSpeechPlaysOnAPauseOfItsLength) {
     SHARED_OR_SKIP(r, "asap_bmlscripts__bml3.xml");
     EXPECT_EQ(r.count(Severity::error) + r.count(Severity::warning), 0);
+    // amount 0.2 rad (11.5 degrees) is past the nod entry's own reach (AU54 at 30 %: 6 degrees):
+    // its AU as a FACS code at the intensity that turns that far, for the nod's own 600 ms.
     const ResolvedEmblem& nod = r.emblem("h1");
-    EXPECT_EQ(nod.entry ? nod.entry->name : "", "nod");
-    EXPECT_NEAR(nod.intensity, 0.2, 1e-9);
+    EXPECT_EQ(r.head(nod), "54@57.3");
+    EXPECT_EQ(nod.duration, std::chrono::milliseconds(600));
     ASSERT_LT(nod.anchor, r.checked.beats.size());
     EXPECT_EQ(r.checked.beats[nod.anchor].kind, BeatKind::pause);
     EXPECT_EQ(r.checked.pauses[r.checked.beats[nod.anchor].index].length,
@@ -524,6 +532,26 @@ TEST(RealiseBml, ABehaviourHeldWithinOneWordIsASpanOverIt) {
     EXPECT_EQ(r.emblem("h").shape, EmblemShape::point);
     EXPECT_EQ(r.emblem("k").shape, EmblemShape::point);
     EXPECT_EQ(r.emblem("k").duration, std::chrono::milliseconds(500));
+}
+
+// A BML rotation's amount is its angle in radians (AsapRealizer): past the head's reach it turns
+// as far as it goes, with a warning at the amount; its strokes are the entry's AUs as codes.
+TEST(RealiseBml, AHeadRotationsAmountIsItsAngle) {
+    const Realised r = realise_text(
+        "<bml id=\"b\"><speech id=\"s\"><text>No, never.</text></speech>\n"
+        "<head id=\"h\" lexeme=\"SHAKE\" amount=\"1\" repetition=\"1\" start=\"s:start\"/>\n"
+        "<head id=\"n\" lexeme=\"NOD\" amount=\"0.0524\" start=\"s:start\"/>\n"
+        "</bml>\n");
+    const Diagnostic* reach = r.warning_containing(
+        "amount 1 is 57 degrees, past the head's reach (30 degrees): it turns as far as it goes");
+    ASSERT_NE(reach, nullptr) << format_diagnostics(r.bml.diagnostics);
+    EXPECT_EQ(at(r, *reach), (LineColumn{2, 37}));
+    const auto strokes = r.emblems("h");
+    ASSERT_EQ(strokes.size(), 2u);
+    EXPECT_EQ(r.head(*strokes[0]), "51@100");  // the turn, then back
+    EXPECT_EQ(r.head(*strokes[1]), "52@100");
+    // 0.0524 rad is 3 degrees: half the nod entry's 6 (AU54 at 30 % of 20 degrees).
+    EXPECT_NEAR(r.emblem("n").intensity, 0.5, 1e-3);
 }
 
 // A speech's sync point cannot move: a constraint that names one moves the behaviour on its other
