@@ -255,7 +255,7 @@ class CaptureReader {
 
     void choose_columns() {
         std::vector<std::string> unknown;
-        bool any_head = false, any_eye = false;
+        bool any_head = false, any_eye = false, any_shift = false;
         for (std::size_t i = 0; i < header_.cells.size(); ++i) {
             const auto name = parse_au_column(header_.cells[i].text);
             if (!name)
@@ -268,6 +268,7 @@ class CaptureReader {
             au_columns_.push_back({*name, use(i, 0.0, high), i});
             any_head = any_head || is_head_au(name->au);
             any_eye = any_eye || is_eye_au(name->au);
+            any_shift = any_shift || name->au == 57 || name->au == 58;
             if (name->kind == AuColumnKind::intensity)
                 openface_style_ = true;
         }
@@ -314,6 +315,13 @@ class CaptureReader {
             } else {
                 note("no pose_Rx, pose_Ry, pose_Rz columns: the head stays still");
             }
+        }
+        // The head's position (OpenFace's pose_Tx, pose_Ty, pose_Tz, millimetres from the
+        // camera): its distance plays as AUs 57/58; AU columns win over it.
+        if (auto tz = column("pose_Tz"); tz && !any_shift) {
+            const auto tx = column("pose_Tx"), ty = column("pose_Ty");
+            translation_ = Translation{tx ? std::optional(use(*tx)) : std::nullopt,
+                                       ty ? std::optional(use(*ty)) : std::nullopt, use(*tz)};
         }
         if (!any_eye) {
             if (auto x = column("gaze_angle_x"), y = column("gaze_angle_y"); x && y) {
@@ -588,6 +596,8 @@ class CaptureReader {
             add_head(head_yaw, head_pitch);
         if (gaze_angles_ || gaze_vectors_)
             add_eyes(head_yaw, head_pitch);
+        if (translation_)
+            add_head_shift();
 
         PerformanceDraft draft;
         draft.name = std::filesystem::path(file_->path()).stem().string();
@@ -648,6 +658,39 @@ class CaptureReader {
         }
     }
 
+    // AUs 57 (forward) and 58 (back) from the head's distance to the camera relative to its
+    // median: nearer is forward. FACS has no sideways or vertical shift of the head, nor has
+    // mien's rig, so pose_Tx and pose_Ty are read only to say how far the head moved.
+    void add_head_shift() {
+        const std::vector<double>& tz = used_[translation_->z].values;
+        const double mz = median(tz);
+        auto& forward = series(57, Side::both);
+        auto& back = series(58, Side::both);
+        for (std::size_t i = 0; i < times_.size(); ++i) {
+            forward[i] = std::min(1.0, std::max(0.0, mz - tz[i]) / kHeadForwardMillimetres);
+            back[i] = std::min(1.0, std::max(0.0, tz[i] - mz) / kHeadForwardMillimetres);
+        }
+        const auto range = [&](std::size_t slot) {
+            const auto [low, high] =
+                std::minmax_element(used_[slot].values.begin(), used_[slot].values.end());
+            return fixed(*high - *low, 1) + " mm";
+        };
+        std::string text = "the head's distance (pose_Tz, median " + fixed(mz, 0) +
+                           " mm from the camera) is played as AUs 57/58 relative to it (" +
+                           fixed(kHeadForwardMillimetres, 0) + " mm at 100 %)";
+        if (translation_->x || translation_->y) {
+            text += "; its shift sideways and up or down (";
+            if (translation_->x)
+                text += "pose_Tx across " + range(*translation_->x);
+            if (translation_->x && translation_->y)
+                text += ", ";
+            if (translation_->y)
+                text += "pose_Ty across " + range(*translation_->y);
+            text += ") is not played: FACS and mien's head have no such shift";
+        }
+        note(text, {}, cell_span(used_[translation_->z].index));
+    }
+
     // AUs 61-64 from the gaze less the head's direction, relative to its median.
     void add_eyes(const std::vector<double>& head_yaw, const std::vector<double>& head_pitch) {
         const std::size_t n = times_.size();
@@ -694,6 +737,10 @@ class CaptureReader {
     struct GazeAngles {
         std::size_t x = 0, y = 0;
     };
+    struct Translation {
+        std::optional<std::size_t> x, y;  // slots in used_, read for the note only
+        std::size_t z = 0;
+    };
 
     SourceFilePtr file_;
     CaptureOptions options_;
@@ -710,6 +757,7 @@ class CaptureReader {
     std::optional<std::size_t> timestamp_, frame_, face_id_, success_, confidence_;
     std::optional<Pose> pose_;
     std::optional<GazeAngles> gaze_angles_;
+    std::optional<Translation> translation_;
     std::optional<std::array<std::size_t, 6>> gaze_vectors_;
     std::size_t cell_column_ = 0;  // the column of the cell being read, for its error's hint
 

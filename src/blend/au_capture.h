@@ -33,7 +33,11 @@ namespace mien {
 //                     computes them): the gaze in the camera frame, x > 0 toward the subject's
 //                     left, y > 0 down. Less the head's rotation, relative to its median, as AUs
 //                     61-64; unused when the table has AU61_r..AU64_r
-// Everything else (landmarks, translation, emotions, file names) is left unread.
+//   pose_Tz (millimetres from the camera): the head's distance, relative to its median, as
+//                     AUs 57 (nearer: forward) and 58 at kHeadForwardMillimetres; unused when the
+//                     table has AU57_r or AU58_r. pose_Tx and pose_Ty (its shift sideways and up
+//                     or down) are read for a note saying how far it moved: FACS has no such AU
+// Everything else (landmarks, emotions, file names) is left unread.
 struct CaptureOptions {
     std::optional<int> face_id;   // the face_id to play; default the first in the file
     double min_confidence = 0.5;  // 0..1: rows below it are left out
@@ -52,6 +56,8 @@ inline constexpr double kHeadRollDegrees = 20;      // AU55 left, AU56 right
 inline constexpr double kEyeYawDegrees = 30;        // AU61 left, AU62 right
 inline constexpr double kEyePitchDegrees = 25;      // AU63 up, AU64 down
 inline constexpr double kPresenceIntensity = 0.55;  // FACS C
+// AU57 (head forward) and AU58 (back) at 100 %: the rig's 0.35 face units, 63 mm between the eyes.
+inline constexpr double kHeadForwardMillimetres = 22;
 
 struct CaptureRead {
     // The curves (expression channel, linear between frames, released after the last one);

@@ -60,6 +60,7 @@ OpenFaceAngles openface_angles(const AuFrame& frame) {
     // The gaze in the camera's frame: the eyes' turn in the head plus the head's direction.
     angles.gaze_x = (both(61) - both(62)) * radians(kEyeYawDegrees) - angles.pose_ry;
     angles.gaze_y = (both(64) - both(63)) * radians(kEyePitchDegrees) + angles.pose_rx;
+    angles.pose_tz = (both(58) - both(57)) * kHeadForwardMillimetres;
     return angles;
 }
 
@@ -98,8 +99,8 @@ void write_openface_csv(std::ostream& out, std::span<const AuFrame> frames, doub
         }
     }
 
-    out << "frame, timestamp, confidence, success, gaze_angle_x, gaze_angle_y, pose_Rx, pose_Ry, "
-           "pose_Rz";
+    out << "frame, timestamp, confidence, success, gaze_angle_x, gaze_angle_y, pose_Tx, pose_Ty, "
+           "pose_Tz, pose_Rx, pose_Ry, pose_Rz";
     for (const Column& c : columns) {
         out << ", " << two_digit_name(c.au) << "_r"
             << (c.side == Side::left    ? "_left"
@@ -113,8 +114,8 @@ void write_openface_csv(std::ostream& out, std::span<const AuFrame> frames, doub
         // A performed face is always found: confidence 1, success 1.
         out << ",1,1";
         const OpenFaceAngles angles = openface_angles(frames[i]);
-        for (double angle :
-             {angles.gaze_x, angles.gaze_y, angles.pose_rx, angles.pose_ry, angles.pose_rz}) {
+        for (double angle : {angles.gaze_x, angles.gaze_y, angles.pose_tx, angles.pose_ty,
+                             angles.pose_tz, angles.pose_rx, angles.pose_ry, angles.pose_rz}) {
             out << ',';
             put_value(out, angle);
         }

@@ -18,7 +18,12 @@ namespace mien {
 //   timestamp   seconds, (frame - 1) / fps
 //   confidence, success
 //               1 and 1: a performed face is always found
-//   gaze_angle_x, gaze_angle_y, pose_Rx, pose_Ry, pose_Rz
+//   gaze_angle_x, gaze_angle_y
+//               radians, in OpenFace's camera frame (openface_angles)
+//   pose_Tx, pose_Ty, pose_Tz
+//               millimetres: the head's shift from its rest (Tz > 0 away from the camera, from
+//               AUs 57/58); Tx and Ty 0, as the performed head turns but does not shift
+//   pose_Rx, pose_Ry, pose_Rz
 //               radians, in OpenFace's camera frame (openface_angles)
 //   AUnn_r      for the 17 AUs OpenFace estimates (01 02 04 05 06 07 09 10 12 14 15 17 20 23 25
 //               26 45), always, then for every other AU the frames drive, in AU order: the
@@ -36,8 +41,11 @@ void write_openface_csv(std::ostream& out, std::span<const AuFrame> frames, doub
 //   pose_Rz  > 0 tilted toward the left shoulder (AU55 - AU56)
 //   gaze_angle_x > 0 toward the subject's left: the eyes' turn (AU61 - AU62) less pose_Ry
 //   gaze_angle_y > 0 down: the eyes' (AU64 - AU63) plus pose_Rx
+//   pose_Tz  millimetres, > 0 away from the camera: (AU58 - AU57) * kHeadForwardMillimetres;
+//            pose_Tx and pose_Ty are 0 (no AU shifts the head sideways or up)
 struct OpenFaceAngles {
     double gaze_x = 0, gaze_y = 0, pose_rx = 0, pose_ry = 0, pose_rz = 0;
+    double pose_tx = 0, pose_ty = 0, pose_tz = 0;
 };
 OpenFaceAngles openface_angles(const AuFrame& frame);
 

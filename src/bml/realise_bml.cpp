@@ -895,9 +895,7 @@ class Realiser {
 
     enum class Order { before, same, after, unknown };
     // Whether the beats' times are known (BmlOptions::beat_times, one per beat).
-    bool timed() const {
-        return !beats_.empty() && options_.beat_times.size() == beats_.size();
-    }
+    bool timed() const { return !beats_.empty() && options_.beat_times.size() == beats_.size(); }
     // A moment's time when timed(): its beat's start and its offset; after the last beat, that
     // beat's end.
     double time_of(const Moment& m) const {
@@ -1377,10 +1375,10 @@ class Realiser {
             for (std::string& stroke : strokes) {
                 if (const LexiconEntry* e = lexicon_.find_name(stroke)) {
                     if (strokes.size() == 1 && !timing->end)
-                        timing->end = Moment{
-                            timing->start.at,
-                            timing->start.offset +
-                                std::chrono::duration<double>(e->duration).count()};
+                        timing->end =
+                            Moment{timing->start.at,
+                                   timing->start.offset +
+                                       std::chrono::duration<double>(e->duration).count()};
                     stroke = scaled_code(e->aus, *scale);
                 } else if (name == "shake") {
                     stroke = shake_back(*scale);
@@ -1443,7 +1441,8 @@ class Realiser {
             std::snprintf(degrees, sizeof degrees, "%.0f", radians * kDegreesPerRadian);
             warn(amount.value_span,
                  "amount " + amount.value + " is " + degrees + " degrees, past the head's reach (" +
-                     std::to_string(static_cast<int>(reach)) + " degrees): it turns as far as it goes",
+                     std::to_string(static_cast<int>(reach)) +
+                     " degrees): it turns as far as it goes",
                  "a head rotation's amount is its angle in radians, as AsapRealizer reads it");
             return 1.0 / head->intensity;
         }

@@ -136,9 +136,8 @@ BmlRealisation realise_bml_by_its_speech(Staged staged, const SourceFilePtr& fil
         return realised;
     // The first realisation's script, timed as it would be performed, gives the words' times;
     // the behaviours do not change them (only the speech's words and pauses are timed).
-    const Staged timed =
-        draft_checked_script(std::move(staged), realised.script_file, realised.parse, directory,
-                             request, inputs, {});
+    const Staged timed = draft_checked_script(std::move(staged), realised.script_file,
+                                              realised.parse, directory, request, inputs, {});
     if (!timed.draft)
         return realised;
     options.beat_times = beat_times_of(realised, timed.draft->timeline);
@@ -189,8 +188,7 @@ BmlRealisation realise_bml_for(const SourceFilePtr& file, const PerformRequest& 
     }
     BmlOptions options;
     options.lips = request.lips_from_bml;
-    return realise_bml_by_its_speech(std::move(staged), file, directory, request, inputs,
-                                     options);
+    return realise_bml_by_its_speech(std::move(staged), file, directory, request, inputs, options);
 }
 
 }  // namespace mien

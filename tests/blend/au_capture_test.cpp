@@ -200,6 +200,33 @@ TEST(AuCapture, PoseAndGazeBecomeHeadAndEyeUnits) {
     EXPECT_EQ(at(capture, 54, 0.0), 0.0);  // the median pose is the rest
 }
 
+// OpenFace's pose_Tz (mm from the camera): nearer than its median is the head forward (AU57),
+// farther back (AU58), 22 mm at 100 %; pose_Tx and pose_Ty are read for the note only.
+TEST(AuCapture, TheHeadsDistanceIsAu57And58) {
+    const CaptureRead capture = read(
+        "timestamp, AU12_r, pose_Tx, pose_Ty, pose_Tz\n"
+        "0.0, 0, 10, 40, 600\n"
+        "0.1, 0, 12, 41, 600\n"
+        "0.2, 0, 16, 43, 589\n"
+        "0.3, 0, 10, 40, 644\n");
+    ASSERT_TRUE(capture.draft) << messages(capture);
+    EXPECT_NEAR(at(capture, 57, 0.2), 11.0 / kHeadForwardMillimetres, 1e-9);
+    EXPECT_EQ(at(capture, 58, 0.2), 0.0);
+    EXPECT_EQ(at(capture, 58, 0.3), 1.0);  // 44 mm back: as far as AU58 goes
+    EXPECT_EQ(at(capture, 57, 0.0), 0.0);
+    EXPECT_TRUE(has_message(capture,
+                            "the head's distance (pose_Tz, median 600 mm from the camera) is "
+                            "played as AUs 57/58 relative to it (22 mm at 100 %); its shift "
+                            "sideways and up or down (pose_Tx across 6.0 mm, pose_Ty across "
+                            "3.0 mm) is not played"))
+        << messages(capture);
+    // AU columns win over the distance they would be computed from.
+    const CaptureRead own = read("timestamp, AU57_r, pose_Tz\n0, 0, 600\n0.1, 2.5, 0\n");
+    ASSERT_TRUE(own.draft) << messages(own);
+    EXPECT_NEAR(at(own, 57, 0.1), 0.5, 1e-9);
+    EXPECT_EQ(at(own, 58, 0.1), 0.0);
+}
+
 TEST(AuCapture, SmoothingIsOffUnlessAsked) {
     const std::string text = "timestamp,AU12_r\n0,0\n0.1,5\n0.2,0\n0.3,0\n";
     const CaptureRead raw = read(text);

@@ -22,8 +22,9 @@ TEST(OpenFaceCsv, ColumnsAreOpenFacesThenTheRest) {
     const std::string header = text.substr(0, text.find('\n'));
     EXPECT_EQ(
         header,
-        "frame, timestamp, confidence, success, gaze_angle_x, gaze_angle_y, pose_Rx, pose_Ry, "
-        "pose_Rz, AU01_r, AU02_r, AU04_r, AU05_r, AU06_r, AU07_r, AU09_r, AU10_r, "
+        "frame, timestamp, confidence, success, gaze_angle_x, gaze_angle_y, pose_Tx, pose_Ty, "
+        "pose_Tz, pose_Rx, pose_Ry, pose_Rz, AU01_r, AU02_r, AU04_r, AU05_r, AU06_r, AU07_r, "
+        "AU09_r, AU10_r, "
         "AU12_r, AU14_r, AU15_r, AU17_r, AU20_r, AU23_r, AU25_r, AU26_r, AU45_r, AU53_r, "
         "AU12_r_left, AU12_r_right");
     const CsvRead read = read_csv_table(make_source("t.csv", text));

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "blend/au_capture.h"
 #include "blend/openface_csv.h"
 #include "perform/perform.h"
 
@@ -81,6 +82,48 @@ TEST(CaptureSource, ATableRenamedTxtIsNoScript) {
     const PerformanceSampler sampler = as_txt.sampler();
     EXPECT_NEAR(sampler.sample(Seconds{0.041}).get(45, Side::both), 1.405 / 5, 1e-4);
     EXPECT_NEAR(sampler.sample(Seconds{0.002}).get(1, Side::both), 0.6017 / 5, 1e-4);
+}
+
+// OpenFace's real output through an export and back: the head's distance (pose_Tz) plays as
+// AUs 57/58, the export writes it again as pose_Tz (mm from the rest) beside those AUs, and the
+// export reads back into the same frames.
+TEST(CaptureSource, AnOpenFaceTakesHeadDistanceSurvivesTheExport) {
+    const std::string path = std::string(MIEN_SHARED_DIR) + "/data/openface/OpenFace_Test.csv";
+    if (!std::filesystem::exists(path))
+        GTEST_SKIP() << "no " << path << " (../shared is absent)";
+    const PerformResult taken = perform_file(path);
+    ASSERT_TRUE(taken.ok()) << formatted(taken);
+    EXPECT_NE(formatted(taken).find("pose_Tx across 6.7 mm, pose_Ty across 3.6 mm"),
+              std::string::npos)
+        << formatted(taken);
+    const double fps = 1000;  // the take's own rate: a row every millisecond
+    const std::vector<AuFrame> frames = sample_frames(taken.sampler(), Seconds{0.099}, fps);
+    bool forward = false, back = false;
+    for (const AuFrame& f : frames) {
+        forward = forward || f.get(57, Side::both) > 0.01f;
+        back = back || f.get(58, Side::both) > 0.01f;
+    }
+    EXPECT_TRUE(forward);
+    EXPECT_TRUE(back);
+    std::ostringstream out;
+    write_openface_csv(out, frames, fps);
+    const CsvRead table = read_csv_table(make_source("/tmp/take.csv", out.str()));
+    ASSERT_TRUE(table.diagnostics.empty());
+    const std::vector<double> tz = table.table.values("pose_Tz");
+    ASSERT_EQ(tz.size(), frames.size());
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        const double shift = (frames[i].get(58, Side::both) - frames[i].get(57, Side::both)) *
+                             kHeadForwardMillimetres;
+        EXPECT_NEAR(tz[i], shift, 1e-4) << i;
+    }
+    const PerformResult again = perform_source(make_source("/tmp/take.csv", out.str()));
+    ASSERT_TRUE(again.ok()) << formatted(again);
+    const PerformanceSampler sampler = again.sampler();
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        const AuFrame replayed = sampler.sample(Seconds{static_cast<double>(i) / fps});
+        for (int au : {57, 58, 51, 54, 12})
+            EXPECT_NEAR(replayed.get(au, Side::both), frames[i].get(au, Side::both), 1e-5) << au;
+    }
 }
 
 TEST(CaptureSource, CaptureOptionsComeFromTheRequest) {
