@@ -175,6 +175,58 @@ TEST(AuCapture, PyFeatTablesPlayTheirFirstFace) {
     EXPECT_NEAR(at(capture, 52, 1.0 / 30), 10.0 / kHeadYawDegrees, 1e-9);
 }
 
+// py-feat's Detector output in its own layout, column for column as its test data
+// (feat/tests/data/test_detect.csv, py-feat at 311aa6d: frame as "0.0", the face's box and
+// FaceScore, 68 landmarks, 12 AU probabilities, Pitch/Roll/Yaw in degrees, 7 emotions, the input
+// file's path), with values of our own: no py-feat file is in ../shared/data. A frame where no
+// face was found is "nan" in every cell, or empty.
+TEST(AuCapture, PyFeatsDetectorLayoutPlays) {
+    std::string header = "frame,FaceRectX,FaceRectY,FaceRectWidth,FaceRectHeight,FaceScore";
+    for (const char axis : {'x', 'y'}) {
+        for (int i = 0; i < 68; ++i)
+            header += "," + std::string(1, axis) + "_" + std::to_string(i);
+    }
+    header +=
+        ",AU01,AU02,AU04,AU06,AU07,AU10,AU12,AU14,AU15,AU17,AU23,AU24,Pitch,Roll,Yaw,anger,"
+        "disgust,fear,happiness,sadness,surprise,neutral,input";
+    const auto row = [](const std::string& frame, double score, double au12, double yaw) {
+        std::string text = frame + ",222.8,78.6,145.8,222.8," + std::to_string(score);
+        for (int i = 0; i < 136; ++i)
+            text += ",250.5";
+        // AU01 .. AU24: AU12 as given, the others low.
+        for (int i = 0; i < 12; ++i)
+            text += i == 6 ? "," + std::to_string(au12) : ",0.05";
+        text += ",0.0,0.0," + std::to_string(yaw);
+        text += ",0.01,0.01,0.01,0.9,0.01,0.01,0.05,F:\\clips\\single_face.mp4\n";
+        return text;
+    };
+    std::string none = "2.0";
+    for (int i = 0; i < 5 + 136 + 12 + 3 + 7; ++i)
+        none += ",nan";
+    none += ",F:\\clips\\single_face.mp4\n";
+    std::string empty = "3.0";
+    for (int i = 0; i < 5 + 136 + 12 + 3 + 7; ++i)
+        empty += ",";
+    empty += ",F:\\clips\\single_face.mp4\n";
+    const CaptureRead capture =
+        read(header + "\n" + row("0.0", 0.99, 0.2, 0.0) + row("1.0", 0.98, 0.9, 0.0) + none +
+             empty + row("4.0", 0.99, 0.4, 6.0) + row("5.0", 0.30, 1.0, 0.0));
+    ASSERT_TRUE(capture.draft) << messages(capture);
+    EXPECT_FALSE(has_errors(capture.diagnostics)) << messages(capture);
+    // AU12's probability is its intensity; frames at 30 a second ("frame" is a float).
+    EXPECT_NEAR(at(capture, 12, 0.0), 0.2, 1e-9);
+    EXPECT_NEAR(at(capture, 12, 1.0 / 30), 0.9, 1e-9);
+    // The frames without a face (2, 3) and the one below the confidence (5, FaceScore 0.3) are
+    // left out: the face moves straight from frame 1 to frame 4.
+    EXPECT_NEAR(at(capture, 12, 2.5 / 30), 0.9 + (0.4 - 0.9) * 1.5 / 3, 1e-9);
+    EXPECT_NEAR(at(capture, 12, 4.0 / 30), 0.4, 1e-9);
+    EXPECT_TRUE(has_message(capture, "3 of 6 rows left out")) << messages(capture);
+    // Yaw 6 degrees against a median of 0: AU52 (toward the subject's right) at a fifth.
+    EXPECT_NEAR(at(capture, 52, 4.0 / 30), 6.0 / kHeadYawDegrees, 1e-9);
+    // Landmarks, emotions and the file's path are not read.
+    EXPECT_EQ(curve_of(capture, 6)->curve.values().front(), 0.05);
+}
+
 // OpenFace's camera frame: Rx > 0 pitches the head down, Ry > 0 turns it to the subject's right,
 // Rz > 0 tilts it to the left shoulder; the gaze less the head is the eyes' turn.
 TEST(AuCapture, PoseAndGazeBecomeHeadAndEyeUnits) {
