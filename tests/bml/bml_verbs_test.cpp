@@ -162,6 +162,29 @@ TEST_F(BmlVerbs, PerformingPlacesBeforeAndAfterByTheSpeechsWordTimes) {
     EXPECT_NE(read(out).find("{frown ~400ms +400ms} there"), std::string::npos) << read(out);
 }
 
+// MeaningMiner's gaze shift, held from 1 s to 10 s after the first word (which lasts a fraction
+// of a second): performed, it is a span over that word that turns the eyes and head in a FACS
+// code's 250 ms and holds them to 10 s, not a point that would rise for 2.25 s.
+TEST_F(BmlVerbs, MeaningMinersHeldGazeRisesInItsOwnTimeAndHolds) {
+    const std::string path =
+        std::string(MIEN_SHARED_DIR) + "/data/bml/MeaningMiner_BML_Example.xml";
+    if (!fs::exists(path))
+        GTEST_SKIP() << "no " << path << " (../shared is absent)";
+    PerformRequest request;
+    request.idle = false;
+    const PerformResult performed = perform_file(path, request);
+    ASSERT_TRUE(performed.ok()) << format_diagnostics(performed.diagnostics);
+    const Performance& p = performed.performance;
+    ASSERT_EQ(p.instances().size(), 1u);
+    const ExpressionInstance& gaze = p.instances()[0];
+    ASSERT_FALSE(p.timeline().words.empty());
+    const double first = p.timeline().words[0].start.count();
+    const double anticipation = ScheduleOptions{}.anticipation.count();
+    EXPECT_NEAR(gaze.envelope.start.count(), first + 1.0 - anticipation, 1.0 / 30);
+    EXPECT_NEAR((gaze.envelope.apex_start - gaze.envelope.start).count(), 0.25, 1.0 / 30);
+    EXPECT_NEAR(gaze.envelope.apex_end.count(), first + 10.0, 1.0 / 30);
+}
+
 // With --lips bml the mouth follows NVBG's visemes: the lips shut for BMP from 0.25 to 0.33 s
 // after the first word (here, without a voice, at 0). Without it they are a warning, and the mouth
 // of a performance without speech stays still.

@@ -278,7 +278,9 @@ TEST(RealiseBmlShared, MeaningMinerGazeShiftTurnsEyesAndHeadDown) {
     EXPECT_TRUE(r.checked.ok()) << format_diagnostics(r.script_diagnostics);
     EXPECT_EQ(r.bml.parse.script.words.size(), 16u);  // "That" ... "organized" "."
     // DOWN 30 degrees with modality TORSO: the eyes take 15 (60 % of their 25), the head 15
-    // (75 % of its 20), from 1 s after the first word for 9 s.
+    // (75 % of its 20), from 1 s after the first word for 9 s. Without the words' times a point
+    // (performed, a span over "That": BmlVerbs.MeaningMinersHeldGazeRisesInItsOwnTimeAndHolds).
+    EXPECT_TRUE(r.bml.wants_beat_times);
     const ResolvedEmblem& gaze = r.emblem("gaze1");
     EXPECT_EQ(r.head(gaze), "64@60+54@75");
     EXPECT_EQ(gaze.offset, std::chrono::milliseconds(1000));
