@@ -1361,7 +1361,7 @@ class Realiser {
         if (!timing)
             return;
         if (!timing->end)
-            timing->end = default_end(element, block);
+            timing->end = after_start(default_end(element, block), *timing);
         double own_length = 0.0;  // of the strokes as the dictionary plays them
         for (const std::string& stroke : strokes) {
             const LexiconEntry* e = lexicon_.find_name(stroke);
@@ -1639,7 +1639,16 @@ class Realiser {
                  (other->start.at == timing.start.at && other->start.offset > timing.start.offset)))
                 return other->start;
         }
-        return Moment{std::max(block.end_beat, block.first_beat + 1), 0.0};
+        return after_start(Moment{std::max(block.end_beat, block.first_beat + 1), 0.0}, timing);
+    }
+
+    // `end` when it comes after the behaviour's start; none otherwise (a gaze or a shift that
+    // starts at its block's end, `s1:end`: it plays for its own duration).
+    static std::optional<Moment> after_start(std::optional<Moment> end, const Timing& timing) {
+        if (end && (end->at < timing.start.at ||
+                    (end->at == timing.start.at && end->offset <= timing.start.offset)))
+            return std::nullopt;
+        return end;
     }
 
     void place(const XmlElement& element, Block& block, const std::string& head,
@@ -1648,7 +1657,7 @@ class Realiser {
         if (!timing)
             return;
         if (!timing->end)
-            timing->end = fallback_end;
+            timing->end = after_start(fallback_end, *timing);
         emit(element, head, intensity, *timing, rise);
     }
 

@@ -556,6 +556,26 @@ TEST(RealiseBml, AHeadRotationsAmountIsItsAngle) {
     EXPECT_NEAR(r.emblem("n").intensity, 0.5, 1e-3);
 }
 
+// mien has no scene: a gaze target is straight ahead, then the offset, with a warning at the
+// target; the camera (the viewer) is what the face looks at anyway, silently.
+TEST(RealiseBml, AGazeTargetIsADirectionWithAWarning) {
+    const Realised r = realise_text(
+        "<bml id=\"b\"><speech id=\"s\"><text>look over there now</text></speech>\n"
+        "<gaze id=\"g\" target=\"table\" offsetDirection=\"RIGHT\" offsetAngle=\"20\" "
+        "influence=\"EYES\" start=\"s:start\" end=\"s:end\"/>\n"
+        "<gaze id=\"c\" target=\"camera\" offsetDirection=\"LEFT\" offsetAngle=\"15\" "
+        "influence=\"EYES\" start=\"s:end\"/>\n"
+        "</bml>\n");
+    const Diagnostic* target =
+        r.warning_containing("gaze target 'table' is read as straight ahead");
+    ASSERT_NE(target, nullptr) << format_diagnostics(r.bml.diagnostics);
+    EXPECT_EQ(at(r, *target), (LineColumn{2, 14}));
+    EXPECT_EQ(r.count(Severity::warning), 1) << format_diagnostics(r.bml.diagnostics);
+    // RIGHT 20 degrees with the eyes only: AU62 at 20 / 30 of the eyes' reach.
+    EXPECT_EQ(r.head(r.emblem("g")), "62@66.7");
+    EXPECT_EQ(r.head(r.emblem("c")), "61@50");
+}
+
 // A speech's sync point cannot move: a constraint that names one moves the behaviour on its other
 // side, the other way. A synchronize of two behaviours holds the second to the first.
 TEST(RealiseBml, ConstraintsMoveTheSideThatCan) {
