@@ -1790,10 +1790,17 @@ class Realiser {
         double lead = 0.0;
         const Emblem* earliest = nullptr;
         for (const Emblem& e : emblems_) {
-            if (e.start.at != first)
+            // How far before the first beat it starts: by its offset on that beat, or, with the
+            // words' times, from any later beat (a constraint may have moved it back there).
+            double before_first = 0.0;
+            if (e.start.at == first)
+                before_first = -e.start.offset;
+            else if (timed() && e.start.at > first && e.start.at < count)
+                before_first = time_of(Moment{first, 0.0}) - time_of(e.start);
+            else
                 continue;
             constexpr double kAnticipation = 0.12;  // ScheduleOptions::anticipation
-            const double needed = -e.start.offset + kAnticipation + (e.close ? e.rise : 0.0);
+            const double needed = before_first + kAnticipation + (e.close ? e.rise : 0.0);
             if (needed > lead) {
                 lead = needed;
                 earliest = &e;

@@ -153,6 +153,9 @@ TEST_F(BmlVerbs, PerformingPlacesBeforeAndAfterByTheSpeechsWordTimes) {
     // Both moved: the gaze (written 1.0-1.5 s after "Hello" began) ends as "there" starts; the
     // frown (written 0.6 s before "dear") starts 0.4 s after "there" starts.
     EXPECT_NEAR(gaze->envelope.end.count(), there - anticipation, 1.0 / 30);
+    // Moved back that far it would start before the performance: the speech waits for it.
+    EXPECT_NEAR(gaze->envelope.start.count(), there - 0.5 - anticipation, 1.0 / 30);
+    EXPECT_GE(gaze->envelope.start.count(), 0.0);
     EXPECT_NEAR(frown->envelope.start.count(), there + 0.4 - anticipation, 1.0 / 30);
     EXPECT_NEAR((frown->envelope.end - frown->envelope.start).count(), 0.4, 1.0 / 30);
 
