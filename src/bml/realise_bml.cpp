@@ -1751,6 +1751,11 @@ class Realiser {
                            " by mien (docs/bml.md); edit it and go on in mien's language.\n";
         if (!voice_.empty())
             text += "@voice " + voice_ + "\n";
+        if (!options_.timing.empty()) {
+            if (!options_.audio.empty())
+                text += "@audio \"" + options_.audio + "\"\n";
+            text += "@timing \"" + options_.timing + "\"\n";
+        }
         if (idle_)
             text += "@idle on\n";
 
@@ -1971,6 +1976,29 @@ BmlRealisation realise_bml(const SourceFilePtr& file, const Lexicon& lexicon,
     }
     sort_diagnostics(result.diagnostics);
     return result;
+}
+
+BmlRecording bml_recording_beside(std::string_view path,
+                                  const std::function<bool(const std::string&)>& exists) {
+    BmlRecording found;
+    const std::size_t slash = path.find_last_of('/');
+    const std::size_t dot = path.find_last_of('.');
+    if (dot == std::string_view::npos || (slash != std::string_view::npos && dot < slash))
+        return found;
+    const std::string folder(path.substr(0, slash == std::string_view::npos ? 0 : slash + 1));
+    const std::string stem(path.substr(folder.size(), dot - folder.size()));
+    // A name the script would have to quote around a quote is not used.
+    if (stem.empty() || stem.find('"') != std::string::npos)
+        return found;
+    for (const char* extension : {".TextGrid", ".textgrid", ".srt", ".vtt"}) {
+        if (exists(folder + stem + extension)) {
+            found.timing = stem + extension;
+            break;
+        }
+    }
+    if (!found.timing.empty() && exists(folder + stem + ".wav"))
+        found.audio = stem + ".wav";
+    return found;
 }
 
 bool has_bml_extension(std::string_view path) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -55,6 +56,12 @@ struct BmlOptions {
     // of one word becomes a span over that word (its rise its own, its hold the rest). Empty, or
     // not one per beat: the words' times are not known (BmlRealisation::wants_beat_times).
     std::vector<BmlBeatTime> beat_times;
+    // A recording of the file's speech and its alignment (file names in the BML file's folder):
+    // the realised script says them as @audio and @timing, so the speech is timed and heard
+    // from the recording. Empty: none (the speech is synthesised). bml_recording_beside finds
+    // them by SmartBody's convention of a recording named as its BML.
+    std::string audio;
+    std::string timing;
 };
 
 struct BmlRealisation {
@@ -88,6 +95,17 @@ struct BmlRealisation {
 // cannot be realised a warning naming the element with its line and column.
 BmlRealisation realise_bml(const SourceFilePtr& file, const Lexicon& lexicon,
                            const BmlOptions& options = {});
+
+// The recording beside a BML file, named as it is (SmartBody's pre-recorded voices pair
+// `utt.bml` with `utt.wav`): of `turn.xml`, `turn.TextGrid`, `turn.srt` or `turn.vtt` (the first
+// that `exists` says is there) as the timing, and `turn.wav` as the audio when there is a timing
+// (mien does not align recordings itself). Names without their folder; empty when absent.
+struct BmlRecording {
+    std::string audio;
+    std::string timing;
+};
+BmlRecording bml_recording_beside(std::string_view path,
+                                  const std::function<bool(const std::string&)>& exists);
 
 // True for names ending in .xml or .bml (any case).
 bool has_bml_extension(std::string_view path);

@@ -167,7 +167,15 @@ class CheckRun {
         }
         std::optional<BmlRealisation> realised;
         if (bml) {
-            realised = realise_bml(file, *dictionary);
+            // With the recording beside it, as the performing verbs realise it.
+            BmlOptions bml_options;
+            const BmlRecording recording = bml_recording_beside(path, [](const std::string& p) {
+                std::error_code error;
+                return std::filesystem::is_regular_file(p, error);
+            });
+            bml_options.audio = recording.audio;
+            bml_options.timing = recording.timing;
+            realised = realise_bml(file, *dictionary, bml_options);
             parse = realised->parse;
         }
         CheckOptions options;

@@ -3,6 +3,7 @@
 // diagnostics, the draft's instances and words, so `tracks`'s "from" column and the length check)
 // is moved back to the BML elements and words: the realised script is not a file the user has.
 #include <algorithm>
+#include <filesystem>
 #include <optional>
 
 #include "bml/realise_bml.h"
@@ -144,16 +145,29 @@ BmlRealisation realise_bml_by_its_speech(Staged staged, const SourceFilePtr& fil
     return realise_bml(file, lexicon, options);
 }
 
+BmlOptions bml_options_for(const SourceFilePtr& file, const PerformRequest& request) {
+    BmlOptions options;
+    options.lips = request.lips_from_bml;
+    if (request.speech) {
+        const BmlRecording recording =
+            bml_recording_beside(file->path(), [](const std::string& path) {
+                std::error_code error;
+                return std::filesystem::is_regular_file(path, error);
+            });
+        options.audio = recording.audio;
+        options.timing = recording.timing;
+    }
+    return options;
+}
+
 Staged draft_bml(Staged staged, const SourceFilePtr& file, const PerformRequest& request,
                  PerformCache& inputs) {
     // BML names no dictionary of its own: the request's, else mien's.
     const std::string directory = request.lexicon_directory.value_or(default_lexicon_directory());
     if (!read_dictionary(staged, directory, inputs))
         return staged;
-    BmlOptions options;
-    options.lips = request.lips_from_bml;
-    const BmlRealisation realised =
-        realise_bml_by_its_speech(staged, file, directory, request, inputs, options);
+    const BmlRealisation realised = realise_bml_by_its_speech(
+        staged, file, directory, request, inputs, bml_options_for(file, request));
     staged.add(realised.diagnostics);
     if (!realised.well_formed || staged.has_errors())
         return staged;
@@ -186,9 +200,8 @@ BmlRealisation realise_bml_for(const SourceFilePtr& file, const PerformRequest& 
         unread.diagnostics = staged.result.diagnostics;
         return unread;
     }
-    BmlOptions options;
-    options.lips = request.lips_from_bml;
-    return realise_bml_by_its_speech(std::move(staged), file, directory, request, inputs, options);
+    return realise_bml_by_its_speech(std::move(staged), file, directory, request, inputs,
+                                     bml_options_for(file, request));
 }
 
 }  // namespace mien

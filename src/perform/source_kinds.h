@@ -49,9 +49,13 @@ Staged draft_checked_script(Staged staged, const SourceFilePtr& file, const Scri
                             const std::string& directory, const PerformRequest& request,
                             PerformCache& inputs, const LocateDiagnostics& locate);
 
+// How `request` asks a BML file to be realised: --lips bml, and the recording beside the file
+// (bml_recording_beside) unless the speech is off.
+BmlOptions bml_options_for(const SourceFilePtr& file, const PerformRequest& request);
+
 // BML realised against the dictionary read into `staged`, and when its placing needs the words'
 // times (BmlRealisation::wants_beat_times), realised again with the times its first script is
-// timed at (by espeak-ng, or the recording the request gives), so that what `draft_bml`
+// timed at (by espeak-ng, or the recording beside the file), so that what `draft_bml`
 // performs and what `mien convert` writes agree. `staged` is a copy: timing it is discarded.
 BmlRealisation realise_bml_by_its_speech(Staged staged, const SourceFilePtr& file,
                                          const std::string& directory,

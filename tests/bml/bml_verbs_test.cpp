@@ -165,6 +165,44 @@ TEST_F(BmlVerbs, PerformingPlacesBeforeAndAfterByTheSpeechsWordTimes) {
     EXPECT_NE(read(out).find("{frown ~400ms +400ms} there"), std::string::npos) << read(out);
 }
 
+// A recording beside the BML, named as it is (SmartBody's convention: utt.bml and utt.wav), and
+// its alignment: the speech is heard and timed from them, the behaviours placed by its words.
+TEST_F(BmlVerbs, ARecordingNamedAsTheFileTimesItsSpeech) {
+    const fs::path recorded = fs::path(MIEN_SOURCE_DIR) / "tests/perform/recorded";
+    fs::copy_file(recorded / "take.wav", dir_ / "take.wav");
+    fs::copy_file(recorded / "take.TextGrid", dir_ / "take.TextGrid");
+    const std::string path =
+        write("take.xml",
+              "<bml id=\"b\"><speech id=\"s\"><text>Hello, my name is <sync id=\"bob\"/>Bob. Maybe "
+              "we meet again?</text></speech>\n"
+              "<faceLexeme id=\"f\" lexeme=\"smile\" start=\"s:bob\" end=\"s:end\"/>\n</bml>\n");
+    const VerbRun check = run({"check", path});
+    EXPECT_EQ(check.code, 0) << check.err;
+    EXPECT_NE(check.out.find("0 errors, 0 warnings"), std::string::npos) << check.out << check.err;
+
+    PerformRequest request;
+    request.idle = false;
+    const PerformResult performed = perform_file(path, request);
+    ASSERT_TRUE(performed.ok()) << format_diagnostics(performed.diagnostics);
+    ASSERT_NE(performed.speech, nullptr);
+    EXPECT_EQ(performed.speech->origin, SpeechOrigin::recorded);
+    const Performance& p = performed.performance;
+    ASSERT_EQ(p.timeline().words.size(), 9u);
+    // "bob" as the TextGrid aligns it (its fourth interval of words, after "is").
+    const TimedWord& bob = p.timeline().words[4];
+    EXPECT_EQ(bob.text, "Bob");
+    EXPECT_NEAR(bob.start.count(), 1.29, 1e-6);  // take.TextGrid's xmin of "bob"
+    ASSERT_EQ(p.instances().size(), 1u);
+    const ExpressionInstance& smile = p.instances()[0];
+    EXPECT_EQ(smile.first_word, 4u);
+
+    const std::string out = (dir_ / "take.mien").string();
+    const VerbRun convert = run({"convert", path, "-o", out});
+    ASSERT_EQ(convert.code, 0) << convert.err;
+    EXPECT_NE(read(out).find("@audio \"take.wav\"\n@timing \"take.TextGrid\"\n"), std::string::npos)
+        << read(out);
+}
+
 // MeaningMiner's gaze shift, held from 1 s to 10 s after the first word (which lasts a fraction
 // of a second): performed, it is a span over that word that turns the eyes and head in a FACS
 // code's 250 ms and holds them to 10 s, not a point that would rise for 2.25 s.

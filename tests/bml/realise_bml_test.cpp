@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "bml/realise_bml.h"
@@ -755,6 +756,30 @@ TEST(RealiseBml, ARootThatIsNotBmlIsAnError) {
     const Realised r = realise_text("<svg><rect/></svg>");
     ASSERT_EQ(r.count(Severity::error), 1);
     EXPECT_NE(r.bml.diagnostics[0].message.find("not a BML file"), std::string::npos);
+}
+
+// SmartBody's convention: a recording named as its BML file, with its alignment beside it.
+TEST(BmlFileKind, TheRecordingBesideAFileIsNamedAsIt) {
+    const std::set<std::string> files{"dir/turn.TextGrid", "dir/turn.wav", "dir/alone.wav",
+                                      "dir/sub.srt"};
+    const auto exists = [&](const std::string& p) { return files.count(p) > 0; };
+    const BmlRecording turn = bml_recording_beside("dir/turn.xml", exists);
+    EXPECT_EQ(turn.timing, "turn.TextGrid");
+    EXPECT_EQ(turn.audio, "turn.wav");
+    // A recording without its alignment is not used (mien does not align recordings itself).
+    EXPECT_EQ(bml_recording_beside("dir/alone.xml", exists).timing, "");
+    EXPECT_EQ(bml_recording_beside("dir/alone.xml", exists).audio, "");
+    EXPECT_EQ(bml_recording_beside("dir/sub.xml", exists).timing, "sub.srt");
+    EXPECT_EQ(bml_recording_beside("dir/sub.xml", exists).audio, "");
+    BmlOptions options;
+    options.audio = turn.audio;
+    options.timing = turn.timing;
+    const Realised r = realise(
+        make_source("dir/turn.xml", "<bml><speech id=\"s\"><text>Hello.</text></speech></bml>"),
+        options);
+    EXPECT_NE(r.bml.script_file->text().find("@audio \"turn.wav\"\n@timing \"turn.TextGrid\"\n"),
+              std::string::npos)
+        << r.bml.script_file->text();
 }
 
 TEST(BmlFileKind, ByExtensionOrContent) {
