@@ -609,6 +609,43 @@ TEST(DrivenTimeline, DraggingABlockMovesItsEmblemInTheFileOnDisk) {
     EXPECT_EQ(changed_file(script, after), before);
 }
 
+// A suggestion accepted with the real pointer (issue 15): the ghost of question brows on the
+// question's last stressed word becomes its emblem in the text, and Ctrl+S writes exactly that.
+// The ghost's place is computed from the accepted script's own performance (the upper face's
+// lane at y 566-586).
+TEST(DrivenTimeline, ClickingAGhostAcceptsItsSuggestion) {
+    if (!have("Xvfb") || !have("xdotool") || !have("ffmpeg"))
+        GTEST_SKIP() << "Xvfb, xdotool or ffmpeg not installed (scripts/setup.sh installs them)";
+    const std::string script = testing::TempDir() + "/ghosted.mien";
+    const std::string before = "@idle off\nAre you really there?\n";
+    const std::string after = "@idle off\nAre you {question_brows} really there?\n";
+    std::ofstream(script) << before;
+    const std::string accepted = testing::TempDir() + "/ghost-accepted.mien";
+    std::ofstream(accepted) << after;
+    const PerformResult performed = perform_file(accepted);
+    ASSERT_TRUE(performed.ok());
+    ASSERT_EQ(performed.performance.instances().size(), 1u);
+    const Envelope& ghost = performed.performance.instances()[0].envelope;
+    const int x =
+        static_cast<int>(std::lround(88.0 + 120.0 * (ghost.start + ghost.end).count() / 2));
+
+    DrivenPlayer player(script);
+    ASSERT_TRUE(player.ready()) << "the player's window did not appear";
+    ASSERT_TRUE(player.wait_until_playing()) << "the face did not start to move";
+    ASSERT_EQ(player.click(38, 507), 0);  // pause
+    player.face_now(testing::TempDir() + "/timeline-ghost.png");
+    ASSERT_EQ(player.act("mousemove " + std::to_string(x - 1) + " 576"), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(600));
+    ASSERT_EQ(player.click(x, 576), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(700));
+    EXPECT_EQ(file_text(script), before) << "unsaved until Ctrl+S";
+    ASSERT_EQ(player.act("search --name '^mien - ' windowfocus --sync"), 0);
+    EXPECT_EQ(player.act("keydown ctrl+s"), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(800));
+    EXPECT_EQ(player.act("keyup ctrl+s"), 0);
+    EXPECT_EQ(changed_file(script, before), after);
+}
+
 // The player takes the performance options every verb takes, and plays what tracks plots with
 // them: rules that cap AU12 at 0 make a script that shows AU12 look, in the viewport, as the
 // same script without it; another --seed moves idle life. (tests/cli/same_performance_test.cpp
@@ -697,7 +734,7 @@ std::optional<std::pair<int, int>> find_colour(const Image& image, int r, int g,
 // changed; Ctrl+Z twice and Ctrl+S give the file back byte for byte;
 // then a broken file written on disk shows its diagnostics in the panel (red text) while the
 // face keeps the last good rig.
-TEST(RigEditorWindow, DragsACentreSavesOneLineUndoesAndShowsABadFilesDiagnostics) {
+TEST(RigEditorWindow, DragsACentreRadiusAndDirectionSavesOneLineUndoesAndShowsBadDiagnostics) {
     if (!have("Xvfb") || !have("xdotool") || !have("ffmpeg"))
         GTEST_SKIP() << "Xvfb, xdotool or ffmpeg not installed (scripts/setup.sh installs them)";
     const std::string dir = testing::TempDir();
@@ -755,6 +792,28 @@ TEST(RigEditorWindow, DragsACentreSavesOneLineUndoesAndShowsABadFilesDiagnostics
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     ASSERT_EQ(player.act("mouseup 1"), 0);
+    // Then its direction's tip (magenta) turned: the same line again, its angles.
+    std::optional<std::pair<int, int>> tip;
+    for (int i = 0; i < 25 && !tip; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(400));
+        tip = find_colour(player.screen_now(dir + "/rig-editor-direction.png"), 230, 60, 230, kLeft,
+                          0, kWidth - kRight, kHeight - kBottom);
+    }
+    ASSERT_TRUE(tip) << "no direction handle on the face";
+    ASSERT_EQ(
+        player.act("mousemove " + std::to_string(tip->first) + " " + std::to_string(tip->second)),
+        0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    ASSERT_EQ(player.act("mousedown 1"), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    for (int step = 1; step <= 6; ++step) {
+        ASSERT_EQ(player.act("mousemove " + std::to_string(tip->first + 4 * step) + " " +
+                             std::to_string(tip->second + 4 * step)),
+                  0);
+        std::this_thread::sleep_for(std::chrono::milliseconds(120));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    ASSERT_EQ(player.act("mouseup 1"), 0);
     const Image face_moved = player.face_at_rest(dir + "/rig-editor-moved.png");
     auto save_with_keys = [&](const std::string& keys) {
         EXPECT_EQ(player.act("mousemove 600 300 search --name '^mien - ' windowfocus --sync"), 0);
@@ -796,10 +855,12 @@ TEST(RigEditorWindow, DragsACentreSavesOneLineUndoesAndShowsABadFilesDiagnostics
     EXPECT_LT(term_now->precision[0][0], 0.9f * term_was->precision[0][0]) << "radius not scaled";
     EXPECT_NEAR(term_now->precision[1][1], term_was->precision[1][1],
                 0.01f * term_was->precision[1][1]);
+    EXPECT_GT(glm::distance(term_was->angles, term_now->angles), 0.05f) << "not turned";
     EXPECT_GT(compare_images(face_before, face_moved, 30).fraction_over, 0.002)
         << "moving the centre did not change the face";
 
     // Undo, save: the file is back, byte for byte.
+    save_with_keys("ctrl+z");  // the direction
     save_with_keys("ctrl+z");  // the radius
     save_with_keys("ctrl+z");  // the centre
     save_with_keys("ctrl+s");
