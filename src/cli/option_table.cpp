@@ -46,7 +46,8 @@ constexpr Option kOptions[] = {
      "with success 0 always)",
      G::performance},
     {"", "--smooth", "", "MS",
-     "a captured AU table: a moving average MS milliseconds wide over every AU (default 0, off)",
+     "a captured AU table or ARKit take: a moving average MS milliseconds wide over every AU "
+     "(default 0, off)",
      G::performance},
     {"", "--capture-fps", "", "N",
      "a captured AU table without a timestamp column: its frames per second (default 30); a "
