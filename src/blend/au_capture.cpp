@@ -12,8 +12,8 @@
 #include <map>
 #include <set>
 
-#include "blend/csv_line.h"
 #include "blend/arkit_json_take.h"
+#include "blend/csv_line.h"
 #include "blend/live_link_csv.h"
 #include "blend/openface_csv.h"
 #include "schedule/animation_performance.h"
