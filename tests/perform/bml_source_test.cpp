@@ -114,14 +114,18 @@ TEST(BmlSource, MeaningMinerGazeShiftStartsASecondAfterTheFirstSpokenWord) {
     SPOKEN_OR_SKIP(r, "MeaningMiner_BML_Example.xml");
     const ExpressionInstance& gaze = r.at_line(40);
     EXPECT_NEAR(gaze.envelope.start.count(), r.word("That").count() + 1.0 - kAnticipation, kFrame);
-    EXPECT_NEAR((gaze.envelope.end - gaze.envelope.start).count(), 9.0, kFrame);
+    // Held within one word, performed as a span over it: it turns in a FACS code's 250 ms and
+    // holds until 10 s after "That" starts, then is released.
+    EXPECT_NEAR((gaze.envelope.apex_start - gaze.envelope.start).count(), 0.25, kFrame);
+    EXPECT_NEAR(gaze.envelope.apex_end.count(), r.word("That").count() + 10.0, kFrame);
 }
 
 TEST(BmlSource, AsapNodAloneAndEmittersPlay) {
     {
         SPOKEN_OR_SKIP(nod, "asap_bmlscripts__bml3.xml");
         ASSERT_EQ(nod.result.performance.instances().size(), 1u);
-        EXPECT_EQ(nod.at_line(2).name, "nod");
+        // amount 0.2 rad (11.5 degrees, AsapRealizer's unit) is past the nod entry's 6: its AU.
+        EXPECT_EQ(nod.at_line(2).name, "54@57.3");
         EXPECT_GT(nod.at_line(2).envelope.start.count(), 0.0);
     }
     {
