@@ -38,7 +38,8 @@ TEST(VerbCapture, ACaptureIsCheckedAndTrackedAsAFaceWhateverItsName) {
 
         const VerbRun tracks = run({"tracks", path});
         EXPECT_EQ(tracks.code, kExitOk) << tracks.err;
-        EXPECT_NE(tracks.out.find("0 words, 0 expressions, 0 blinks, drift off, 16 key curves"),
+        // 16 AUs and head, and AUs 57/58 from pose_Tz (the head's distance).
+        EXPECT_NE(tracks.out.find("0 words, 0 expressions, 0 blinks, drift off, 18 key curves"),
                   std::string::npos)
             << tracks.out;
     }
