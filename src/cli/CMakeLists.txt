@@ -10,6 +10,7 @@ add_library(mien_cli STATIC
   output_option.cpp
   performance_options.cpp
   progress_bar.cpp
+  verb_arguments.cpp
   verb_aus.cpp
   verb_batch.cpp
   verb_check.cpp

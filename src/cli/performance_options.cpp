@@ -27,4 +27,13 @@ bool read_performance_options(const Arguments& args, VerbContext& context,
     return true;
 }
 
+int report_performance(VerbContext& context, const PerformResult& result) {
+    context.err << format_diagnostics(result.diagnostics, {context.colour, true});
+    if (!result.readable)
+        return kExitIo;
+    if (!result.ok())
+        return kExitInputErrors;
+    return kExitOk;
+}
+
 }  // namespace mien::cli

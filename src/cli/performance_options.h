@@ -6,6 +6,7 @@
 #include "cli/arguments.h"
 #include "cli/verb.h"
 #include "perform/perform_request.h"
+#include "perform/perform_result.h"
 
 namespace mien::cli {
 
@@ -15,5 +16,10 @@ namespace mien::cli {
 // those in its option table; the others are absent from `args` and leave `options` as it was.
 // False, with "--NAME ..." reported (VerbContext::report), when a value is not accepted.
 bool read_performance_options(const Arguments& args, VerbContext& context, PerformRequest& options);
+
+// How a verb tells what became of the performance it asked for: its diagnostics printed on
+// standard error, then the verb's exit code when it cannot go on (kExitIo: a file could not be
+// read; kExitInputErrors: the source has errors), else kExitOk and the performance may be used.
+int report_performance(VerbContext& context, const PerformResult& result);
 
 }  // namespace mien::cli

@@ -51,6 +51,13 @@ struct Verb {
     std::span<const VerbOptions* const> sub_commands = {};
 };
 
+struct VerbCommandLine;
+
+// A verb of one command line in the option table (cli/option_table.h): its name, usage and
+// options are the command line's. `command_line` must outlive the verb (a function-local static).
+Verb make_verb(const VerbCommandLine& command_line, std::string_view summary,
+               int (*run)(VerbContext& context));
+
 std::span<const Verb> verbs();
 const Verb* find_verb(std::string_view name);
 

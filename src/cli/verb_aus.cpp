@@ -10,6 +10,7 @@
 #include "cli/head_stills.h"
 #include "cli/option_table.h"
 #include "cli/output_option.h"
+#include "cli/verb_arguments.h"
 #include "cli/verb_list.h"
 #include "facs/action_unit.h"
 #include "facs/au_frame.h"
@@ -22,9 +23,7 @@
 #endif
 
 namespace mien::cli {
-namespace {
-
-const VerbCommandLine& command_line() {
+const VerbCommandLine& aus_command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "aus",
         "[CODE]",
@@ -40,6 +39,8 @@ const VerbCommandLine& command_line() {
     }};
     return verb;
 }
+
+namespace {
 
 // The part of the face a gallery picture is a close-up of.
 enum class Framing { upper, middle, lower, cheeks, neck, head };
@@ -364,17 +365,14 @@ int render_gallery(const Arguments& args, VerbContext& context) {
 #endif
 }
 
+}  // namespace
+
 int run_aus(VerbContext& context) {
-    std::string error;
-    const auto args = parse_arguments(context.args, command_line().specs, error);
-    if (!args) {
-        context.report() << error << '\n';
+    const auto args = read_arguments(context, aus_command_line());
+    if (!args)
         return kExitUsage;
-    }
-    if ((args->has("--gallery") || args->has("--markdown")) && !args->positional.empty()) {
-        context.report() << "--gallery and --markdown take no CODE\n" << command_line().help;
-        return kExitUsage;
-    }
+    if ((args->has("--gallery") || args->has("--markdown")) && !args->positional.empty())
+        return usage_problem(context, aus_command_line(), "--gallery and --markdown take no CODE");
     if (args->has("--markdown")) {
         print_gallery_page(context.out);
         return kExitOk;
@@ -405,14 +403,6 @@ int run_aus(VerbContext& context) {
     }
     context.out << "canonical: " << format_facs_code(code.activations) << '\n';
     return kExitOk;
-}
-
-}  // namespace
-
-const Verb& aus_verb() {
-    static const Verb verb{"aus", "list the FACS action units, or decode a FACS code",
-                           command_line().help, run_aus, &command_line().options};
-    return verb;
 }
 
 }  // namespace mien::cli

@@ -18,6 +18,7 @@
 #include "cli/output_option.h"
 #include "cli/performance_options.h"
 #include "cli/progress_bar.h"
+#include "cli/verb_arguments.h"
 #include "cli/verb_list.h"
 #include "face/default_head.h"
 #include "face/rig_data.h"
@@ -38,11 +39,7 @@
 #endif
 
 namespace mien::cli {
-namespace {
-
-namespace fs = std::filesystem;
-
-const VerbCommandLine& command_line() {
+const VerbCommandLine& batch_command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "batch",
         "MANIFEST",
@@ -62,6 +59,10 @@ const VerbCommandLine& command_line() {
     }};
     return verb;
 }
+
+namespace {
+
+namespace fs = std::filesystem;
 
 // A row of this shard with its files resolved.
 struct Job {
@@ -428,19 +429,16 @@ std::optional<PerformResult> perform_row(const Job& job, const StimulusManifest&
     return result;
 }
 
+}  // namespace
+
 int run_batch(VerbContext& context) {
-    std::string error;
-    const auto args = parse_arguments(context.args, command_line().specs, error);
-    if (!args) {
-        context.report() << error << '\n';
+    const auto args =
+        read_arguments_with_one_operand(context, batch_command_line(), "give one manifest");
+    if (!args)
         return kExitUsage;
-    }
-    if (args->positional.size() != 1) {
-        context.report() << "give one manifest\n" << command_line().help;
-        return kExitUsage;
-    }
     Shard shard;
     if (const auto text = args->value("--shard")) {
+        std::string error;
         const auto parsed = parse_shard(*text, error);
         if (!parsed) {
             context.report() << error << '\n';
@@ -580,14 +578,6 @@ int run_batch(VerbContext& context) {
     if (tally.failed > 0)
         return tally.input_errors ? kExitInputErrors : kExitIo;
     return kExitOk;
-}
-
-}  // namespace
-
-const Verb& batch_verb() {
-    static const Verb verb{"batch", "render a stimulus set from a manifest (stills, videos, AUs)",
-                           command_line().help, run_batch, &command_line().options};
-    return verb;
 }
 
 }  // namespace mien::cli

@@ -10,6 +10,7 @@
 #include "cli/arguments.h"
 #include "cli/option_table.h"
 #include "cli/performance_options.h"
+#include "cli/verb_arguments.h"
 #include "cli/verb_list.h"
 #include "lexicon/lexicon.h"
 #include "perform/source_check.h"
@@ -20,9 +21,7 @@
 #include "source/path_policy.h"
 
 namespace mien::cli {
-namespace {
-
-const VerbCommandLine& command_line() {
+const VerbCommandLine& check_command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "check",
         "FILE...",
@@ -39,6 +38,8 @@ const VerbCommandLine& command_line() {
     }};
     return verb;
 }
+
+namespace {
 
 std::string plural(int n, const char* word) {
     return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
@@ -231,26 +232,15 @@ class CheckRun {
     PerformCache inputs_;                     // the viseme table, for recordings' phones
 };
 
-int run_check(VerbContext& context) {
-    std::string error;
-    const auto args = parse_arguments(context.args, command_line().specs, error);
-    if (!args) {
-        context.report() << error << '\n';
-        return kExitUsage;
-    }
-    if (args->positional.empty()) {
-        context.report() << "no script given\n" << command_line().help;
-        return kExitUsage;
-    }
-    return CheckRun(context, *args).run();
-}
-
 }  // namespace
 
-const Verb& check_verb() {
-    static const Verb verb{"check", "check scripts for errors, with located diagnostics",
-                           command_line().help, run_check, &command_line().options};
-    return verb;
+int run_check(VerbContext& context) {
+    const auto args = read_arguments(context, check_command_line());
+    if (!args)
+        return kExitUsage;
+    if (args->positional.empty())
+        return usage_problem(context, check_command_line(), "no script given");
+    return CheckRun(context, *args).run();
 }
 
 }  // namespace mien::cli

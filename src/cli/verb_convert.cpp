@@ -6,6 +6,7 @@
 #include "cli/option_table.h"
 #include "cli/output_option.h"
 #include "cli/performance_options.h"
+#include "cli/verb_arguments.h"
 #include "cli/verb_list.h"
 #include "perform/perform.h"
 #include "schedule/animation_file.h"
@@ -13,9 +14,7 @@
 
 namespace mien::cli {
 
-namespace {
-
-const VerbCommandLine& command_line() {
+const VerbCommandLine& convert_command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "convert",
         "FILE",
@@ -31,6 +30,8 @@ const VerbCommandLine& command_line() {
     }};
     return verb;
 }
+
+namespace {
 
 // BML to the mien script it is realised as: the script is the result, not a performance.
 int convert_bml_to_script(VerbContext& context, const Arguments& args, const std::string& input,
@@ -62,19 +63,16 @@ int convert_bml_to_script(VerbContext& context, const Arguments& args, const std
     return kExitOk;
 }
 
+}  // namespace
+
 int run_convert(VerbContext& context) {
-    std::string error;
-    const auto args = parse_arguments(context.args, command_line().specs, error);
-    if (!args) {
-        context.report() << error << '\n';
+    const auto args = read_arguments(context, convert_command_line());
+    if (!args)
         return kExitUsage;
-    }
     const auto output = args->value("--output");
-    if (args->positional.size() != 1 || !output) {
-        context.report() << "give one input FILE and -o OUT.anim\n"
-                         << "Run 'mien help convert' for the options.\n";
-        return kExitUsage;
-    }
+    if (args->positional.size() != 1 || !output)
+        return usage_problem(context, convert_command_line(),
+                             "give one input FILE and -o OUT.anim");
     PerformRequest options;
     if (!read_performance_options(*args, context, options))
         return kExitUsage;
@@ -100,11 +98,8 @@ int run_convert(VerbContext& context) {
     } else {
         options.idle = false;
         const PerformResult loaded = perform_file(input, options);
-        context.err << format_diagnostics(loaded.diagnostics, {context.colour, true});
-        if (!loaded.readable)
-            return kExitIo;
-        if (!loaded.ok())
-            return kExitInputErrors;
+        if (const int failed = report_performance(context, loaded))
+            return failed;
         if (!loaded.performance.curves().empty()) {
             // Key-frame curves come only from a captured AU table here (an .anim is read above):
             // the expression tracks written below would leave them out.
@@ -119,14 +114,6 @@ int run_convert(VerbContext& context) {
                       [&](std::ostream& out) { write_animation(animation, out); }))
         return kExitIo;
     return kExitOk;
-}
-
-}  // namespace
-
-const Verb& convert_verb() {
-    static const Verb verb{"convert", "write a script's performance as a seed .anim file",
-                           command_line().help, run_convert, &command_line().options};
-    return verb;
 }
 
 }  // namespace mien::cli

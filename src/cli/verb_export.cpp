@@ -15,6 +15,7 @@
 #include "cli/option_table.h"
 #include "cli/output_option.h"
 #include "cli/performance_options.h"
+#include "cli/verb_arguments.h"
 #include "cli/verb_list.h"
 #include "export/au_morph_targets.h"
 #include "export/glb_file.h"
@@ -26,9 +27,7 @@
 #include "speech/wav_file.h"
 
 namespace mien::cli {
-namespace {
-
-const VerbCommandLine& command_line() {
+const VerbCommandLine& export_command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "export",
         "SCRIPT",
@@ -44,6 +43,8 @@ const VerbCommandLine& command_line() {
     }};
     return verb;
 }
+
+namespace {
 
 bool parse_weight(std::string_view text, double& value) {
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
@@ -75,18 +76,13 @@ std::string megabytes(std::size_t bytes) {
     return text.str();
 }
 
+}  // namespace
+
 int run_export(VerbContext& context) {
-    std::string error;
-    const auto args = parse_arguments(context.args, command_line().specs, error);
-    if (!args) {
-        context.report() << error << '\n';
+    const auto args = read_arguments_with_one_operand(
+        context, export_command_line(), "give one script (.mien) or animation (.anim)");
+    if (!args)
         return kExitUsage;
-    }
-    if (args->positional.size() != 1) {
-        context.report() << "give one script (.mien) or animation (.anim)\n"
-                         << "Run 'mien help export' for the options.\n";
-        return kExitUsage;
-    }
     const std::string& script = args->positional[0];
     int fps = 30;
     if (const auto v = args->value("--fps"); v && !parse_count(*v, 1, 240, fps)) {
@@ -117,11 +113,8 @@ int run_export(VerbContext& context) {
 
     HeadsMadeAhead heads(*args, false);  // the head is made while the script is spoken
     const PerformResult file = perform_file(script, performance);
-    context.err << format_diagnostics(file.diagnostics, {context.colour, true});
-    if (!file.readable)
-        return kExitIo;
-    if (!file.ok())
-        return kExitInputErrors;
+    if (const int failed = report_performance(context, file))
+        return failed;
 
     int exit_code = kExitOk;
     const std::optional<ChosenFace> face = choose_face(*args, context, true, exit_code);
@@ -176,6 +169,7 @@ int run_export(VerbContext& context) {
         scene.provenance.audio = std::filesystem::path(audio_path).filename().string();
     scene.provenance.frame_rate = fps;
     std::ostringstream glb;
+    std::string error;
     if (!write_glb(glb, scene, error)) {
         context.report() << error << '\n';
         return kExitInputErrors;
@@ -221,16 +215,6 @@ int run_export(VerbContext& context) {
                     << std::defaultfloat;
     }
     return kExitOk;
-}
-
-}  // namespace
-
-const Verb& export_verb() {
-    static const Verb verb{"export",
-                           "write the performance as a glTF binary (head, AU morph targets, "
-                           "animation) and its speech as WAV",
-                           command_line().help, run_export, &command_line().options};
-    return verb;
 }
 
 }  // namespace mien::cli

@@ -7,6 +7,7 @@
 #include "cli/option_table.h"
 #include "cli/output_option.h"
 #include "cli/performance_options.h"
+#include "cli/verb_arguments.h"
 #include "cli/verb_list.h"
 #include "source/limits.h"
 #include "source/source_file.h"
@@ -16,9 +17,7 @@
 #endif
 
 namespace mien::cli {
-namespace {
-
-const VerbCommandLine& command_line() {
+const VerbCommandLine& play_command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "play",
         "SCRIPT",
@@ -34,17 +33,13 @@ const VerbCommandLine& command_line() {
     return verb;
 }
 
+namespace {}  // namespace
+
 int run_play(VerbContext& context) {
-    std::string error;
-    const auto args = parse_arguments(context.args, command_line().specs, error);
-    if (!args) {
-        context.report() << error << '\n';
+    const auto args =
+        read_arguments_with_one_operand(context, play_command_line(), "give one script to play");
+    if (!args)
         return kExitUsage;
-    }
-    if (args->positional.size() != 1) {
-        context.report() << "give one script to play\n" << command_line().help;
-        return kExitUsage;
-    }
 #if MIEN_HAVE_PLAYER
     PlayerOptions player;
     player.script_path = args->positional[0];
@@ -109,14 +104,6 @@ int run_play(VerbContext& context) {
     context.report() << "this mien was built without the player (MIEN_BUILD_PLAYER=OFF)\n";
     return kExitUnavailable;
 #endif
-}
-
-}  // namespace
-
-const Verb& play_verb() {
-    static const Verb verb{"play", "perform a script live in a window", command_line().help,
-                           run_play, &command_line().options};
-    return verb;
 }
 
 }  // namespace mien::cli

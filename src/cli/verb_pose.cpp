@@ -9,6 +9,7 @@
 #include "cli/face_choice.h"
 #include "cli/option_table.h"
 #include "cli/output_option.h"
+#include "cli/verb_arguments.h"
 #include "cli/verb_list.h"
 #include "cli/view_option.h"
 #include "face/default_head.h"
@@ -30,9 +31,7 @@
 #endif
 
 namespace mien::cli {
-namespace {
-
-const VerbCommandLine& command_line() {
+const VerbCommandLine& pose_command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "pose",
         "CODE|NAME",
@@ -45,6 +44,8 @@ const VerbCommandLine& command_line() {
     }};
     return verb;
 }
+
+namespace {
 
 // The AU frame the words ask for: a FACS code, "neutral", or a dictionary entry's AUs.
 bool frame_for(const std::string& text, VerbContext& context, AuFrame& frame,
@@ -82,18 +83,15 @@ bool frame_for(const std::string& text, VerbContext& context, AuFrame& frame,
     return true;
 }
 
+}  // namespace
+
 int run_pose(VerbContext& context) {
-    std::string error;
-    const auto args = parse_arguments(context.args, command_line().specs, error);
-    if (!args) {
-        context.report() << error << '\n';
+    const auto args = read_arguments(context, pose_command_line());
+    if (!args)
         return kExitUsage;
-    }
-    if (args->positional.empty()) {
-        context.report() << "give a FACS code or a dictionary name (or 'neutral')\n"
-                         << command_line().help;
-        return kExitUsage;
-    }
+    if (args->positional.empty())
+        return usage_problem(context, pose_command_line(),
+                             "give a FACS code or a dictionary name (or 'neutral')");
     std::string text;
     for (const std::string& part : args->positional)
         text += (text.empty() ? "" : " ") + part;
@@ -163,6 +161,7 @@ int run_pose(VerbContext& context) {
                          << " picture; try a smaller --size or --supersample\n";
         return kExitUnavailable;
     }
+    std::string error;
     if (!write_png(image, output, error, read_output_options(*args))) {
         context.report() << error << '\n';
         return kExitIo;
@@ -171,14 +170,6 @@ int run_pose(VerbContext& context) {
                 << view_preset_name(view) << ", " << description << ", " << face_name << ")\n";
     return kExitOk;
 #endif
-}
-
-}  // namespace
-
-const Verb& pose_verb() {
-    static const Verb verb{"pose", "render a still of the face showing an expression",
-                           command_line().help, run_pose, &command_line().options};
-    return verb;
 }
 
 }  // namespace mien::cli

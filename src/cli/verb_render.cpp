@@ -18,6 +18,7 @@
 #include "cli/option_table.h"
 #include "cli/performance_options.h"
 #include "cli/progress_bar.h"
+#include "cli/verb_arguments.h"
 #include "cli/verb_list.h"
 #include "cli/view_option.h"
 #include "files/temporary_file.h"
@@ -36,9 +37,7 @@
 #endif
 
 namespace mien::cli {
-namespace {
-
-const VerbCommandLine& command_line() {
+const VerbCommandLine& render_command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "render",
         "SCRIPT",
@@ -55,6 +54,8 @@ const VerbCommandLine& command_line() {
     }};
     return verb;
 }
+
+namespace {
 
 bool is_image_pattern(const std::string& path) {
     return path.find('%') != std::string::npos;
@@ -309,11 +310,8 @@ int render_performance(const RenderRequest& request, const Arguments& args, View
                        VerbContext& context) {
     HeadsMadeAhead heads(args, !request.best);
     PerformResult file = perform_file(request.script, request.performance);
-    context.err << format_diagnostics(file.diagnostics, {context.colour, true});
-    if (!file.readable)
-        return kExitIo;
-    if (!file.ok())
-        return kExitInputErrors;
+    if (const int failed = report_performance(context, file))
+        return failed;
 
     const double duration = file.performance.duration().count();
     const double from = request.from.value_or(0.0);
@@ -463,17 +461,13 @@ int render_performance(const RenderRequest& request, const Arguments& args, View
 
 #endif
 
+}  // namespace
+
 int run_render(VerbContext& context) {
-    std::string error;
-    const auto args = parse_arguments(context.args, command_line().specs, error);
-    if (!args) {
-        context.report() << error << '\n';
+    const auto args = read_arguments_with_one_operand(context, render_command_line(),
+                                                      "give one script to render");
+    if (!args)
         return kExitUsage;
-    }
-    if (args->positional.size() != 1) {
-        context.report() << "give one script to render\n" << command_line().help;
-        return kExitUsage;
-    }
     RenderRequest request;
     if (!read_request(*args, request, context))
         return kExitUsage;
@@ -487,14 +481,6 @@ int run_render(VerbContext& context) {
                         "so it cannot render; configure with -DMIEN_BUILD_RENDERER=ON\n";
     return kExitUnavailable;
 #endif
-}
-
-}  // namespace
-
-const Verb& render_verb() {
-    static const Verb verb{"render", "render a performance to a video or images, without a display",
-                           command_line().help, run_render, &command_line().options};
-    return verb;
 }
 
 }  // namespace mien::cli

@@ -39,7 +39,7 @@
 namespace mien::cli {
 namespace {
 
-const VerbCommandLine& fit_command_line() {
+const VerbCommandLine& rig_fit_command_line() {
     static const VerbCommandLine command{VerbOptions{
         "rig fit",
         "TARGET",
@@ -55,7 +55,7 @@ const VerbCommandLine& fit_command_line() {
     return command;
 }
 
-const VerbCommandLine& check_command_line() {
+const VerbCommandLine& rig_check_command_line() {
     static const VerbCommandLine command{VerbOptions{
         "rig check",
         "RIG.txt",
@@ -70,7 +70,8 @@ const VerbCommandLine& check_command_line() {
 }
 
 const std::string& usage() {
-    static const std::string text = fit_command_line().help + "\n" + check_command_line().help;
+    static const std::string text =
+        rig_fit_command_line().help + "\n" + rig_check_command_line().help;
     return text;
 }
 
@@ -400,7 +401,7 @@ int run_fit(VerbContext& context, const Arguments& args) {
 // prints them.
 int run_check(VerbContext& context, const Arguments& args) {
     if (args.positional.size() != 1) {
-        context.report() << "give one rig file\n" << check_command_line().help;
+        context.report() << "give one rig file\n" << rig_check_command_line().help;
         return kExitUsage;
     }
     const std::string& path = args.positional[0];
@@ -447,8 +448,8 @@ int run_rig(VerbContext& context) {
     context.verb = check ? "rig check" : "rig fit";
     std::string error;
     const std::vector<std::string> rest(context.args.begin() + 1, context.args.end());
-    const auto args =
-        parse_arguments(rest, check ? check_command_line().specs : fit_command_line().specs, error);
+    const auto args = parse_arguments(
+        rest, check ? rig_check_command_line().specs : rig_fit_command_line().specs, error);
     if (!args) {
         context.report() << error << '\n';
         return kExitUsage;
@@ -459,8 +460,8 @@ int run_rig(VerbContext& context) {
 }  // namespace
 
 const Verb& rig_verb() {
-    static const VerbOptions* const sub_commands[] = {&fit_command_line().options,
-                                                      &check_command_line().options};
+    static const VerbOptions* const sub_commands[] = {&rig_fit_command_line().options,
+                                                      &rig_check_command_line().options};
     static const Verb verb{"rig",
                            "fit the AU rig to measured displacements (sculpted shapes, "
                            "markers, another rig); check a rig file",

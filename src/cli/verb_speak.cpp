@@ -7,15 +7,14 @@
 #include "cli/option_table.h"
 #include "cli/output_option.h"
 #include "cli/performance_options.h"
+#include "cli/verb_arguments.h"
 #include "cli/verb_list.h"
 #include "perform/perform.h"
 #include "speech/espeak_synthesizer.h"
 #include "speech/wav_file.h"
 
 namespace mien::cli {
-namespace {
-
-const VerbCommandLine& command_line() {
+const VerbCommandLine& speak_command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "speak",
         "SCRIPT",
@@ -33,13 +32,12 @@ const VerbCommandLine& command_line() {
     return verb;
 }
 
+namespace {}  // namespace
+
 int run_speak(VerbContext& context) {
-    std::string error;
-    const auto args = parse_arguments(context.args, command_line().specs, error);
-    if (!args) {
-        context.report() << error << '\n';
+    const auto args = read_arguments(context, speak_command_line());
+    if (!args)
         return kExitUsage;
-    }
     // A wrong command line is said first, whether or not espeak-ng could speak.
     PerformRequest performance;
     if (!read_performance_options(*args, context, performance))
@@ -62,16 +60,11 @@ int run_speak(VerbContext& context) {
         }
         return kExitOk;
     }
-    if (args->positional.size() != 1) {
-        context.report() << "give one script\n" << command_line().help;
-        return kExitUsage;
-    }
+    if (args->positional.size() != 1)
+        return usage_problem(context, speak_command_line(), "give one script");
     const PerformResult file = perform_file(args->positional[0], performance);
-    context.err << format_diagnostics(file.diagnostics, {context.colour, true});
-    if (!file.readable)
-        return kExitIo;
-    if (!file.ok())
-        return kExitInputErrors;
+    if (const int failed = report_performance(context, file))
+        return failed;
     if (!file.speech) {
         context.report() << "'" << args->positional[0] << "' has nothing to speak\n";
         return kExitInputErrors;
@@ -83,6 +76,7 @@ int run_speak(VerbContext& context) {
                          << "' has no audio: its @timing times it, but no @audio gives the sound\n";
         return kExitInputErrors;
     }
+    std::string error;
     if (!write_wav(output, {speech.sample_rate, speech.samples}, error,
                    read_output_options(*args))) {
         context.report() << error << '\n';
@@ -96,14 +90,6 @@ int run_speak(VerbContext& context) {
                 << " s, " << file.speech->timeline.words.size() << " words, "
                 << file.speech->phonemes.size() << " phonemes\n";
     return kExitOk;
-}
-
-}  // namespace
-
-const Verb& speak_verb() {
-    static const Verb verb{"speak", "speak a script with espeak-ng into a WAVE file",
-                           command_line().help, run_speak, &command_line().options};
-    return verb;
 }
 
 }  // namespace mien::cli

@@ -6,6 +6,7 @@
 #include "cli/arguments.h"
 #include "cli/option_table.h"
 #include "cli/output_option.h"
+#include "cli/verb_arguments.h"
 #include "cli/verb_list.h"
 #include "lexicon/lexicon.h"
 #include "script/check_directives.h"
@@ -18,9 +19,7 @@
 #include "suggest/suggestion_rules.h"
 
 namespace mien::cli {
-namespace {
-
-const VerbCommandLine& command_line() {
+const VerbCommandLine& suggest_command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "suggest",
         "SCRIPT",
@@ -47,6 +46,8 @@ const VerbCommandLine& command_line() {
     return verb;
 }
 
+namespace {
+
 std::string plural(std::size_t n, const char* word) {
     return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
 }
@@ -66,18 +67,13 @@ std::string rules_folder(const std::string& dictionary) {
     return folder;
 }
 
+}  // namespace
+
 int run_suggest(VerbContext& context) {
-    std::string error;
-    const auto args = parse_arguments(context.args, command_line().specs, error);
-    if (!args) {
-        context.report() << error << '\n';
+    const auto args =
+        read_arguments_with_one_operand(context, suggest_command_line(), "give one SCRIPT");
+    if (!args)
         return kExitUsage;
-    }
-    if (args->positional.size() != 1) {
-        context.report() << "give one SCRIPT\n"
-                         << "Run 'mien help suggest' for the options.\n";
-        return kExitUsage;
-    }
     const bool apply = args->has("--apply");
     const auto output = args->value("--output");
     if (apply && !output) {
@@ -203,14 +199,6 @@ int run_suggest(VerbContext& context) {
         notes << "wrote " << *output << " with " << plural(result.suggestions.size(), "emblem")
               << " inserted\n";
     return kExitOk;
-}
-
-}  // namespace
-
-const Verb& suggest_verb() {
-    static const Verb verb{"suggest", "propose emblems for a script from its words",
-                           command_line().help, run_suggest, &command_line().options};
-    return verb;
 }
 
 }  // namespace mien::cli

@@ -10,15 +10,14 @@
 #include "cli/option_table.h"
 #include "cli/output_option.h"
 #include "cli/performance_options.h"
+#include "cli/verb_arguments.h"
 #include "cli/verb_list.h"
 #include "perform/arkit_mapping.h"
 #include "perform/perform.h"
 #include "schedule/performance_summary.h"
 
 namespace mien::cli {
-namespace {
-
-const VerbCommandLine& command_line() {
+const VerbCommandLine& tracks_command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "tracks",
         "FILE",
@@ -33,24 +32,21 @@ const VerbCommandLine& command_line() {
     return verb;
 }
 
+namespace {
+
 bool parse_positive(std::string_view text, double& value) {
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
     return error == std::errc{} && end == text.data() + text.size() && value > 0;
 }
 
+}  // namespace
+
 int run_tracks(VerbContext& context) {
-    std::string error;
-    const auto args = parse_arguments(context.args, command_line().specs, error);
-    if (!args) {
-        context.report() << error << '\n';
+    const auto args = read_arguments_with_one_operand(
+        context, tracks_command_line(),
+        "give one script (.mien), animation (.anim), BML file or AU table (.csv)");
+    if (!args)
         return kExitUsage;
-    }
-    if (args->positional.size() != 1) {
-        context.report()
-            << "give one script (.mien), animation (.anim), BML file or AU table (.csv)\n"
-            << "Run 'mien help tracks' for the options.\n";
-        return kExitUsage;
-    }
     double fps = 60;
     if (const auto v = args->value("--fps"); v && (!parse_positive(*v, fps) || fps > 1000)) {
         context.report() << "--fps takes a number of frames per second (1..1000), not '" << *v
@@ -62,11 +58,8 @@ int run_tracks(VerbContext& context) {
         return kExitUsage;
 
     const PerformResult loaded = perform_file(args->positional[0], options);
-    context.err << format_diagnostics(loaded.diagnostics, {context.colour, true});
-    if (!loaded.readable)
-        return kExitIo;
-    if (!loaded.ok())
-        return kExitInputErrors;
+    if (const int failed = report_performance(context, loaded))
+        return failed;
 
     const auto csv = args->value("--csv");
     const auto plot = args->value("--plot");
@@ -109,15 +102,6 @@ int run_tracks(VerbContext& context) {
         return kExitIo;
     }
     return kExitOk;
-}
-
-}  // namespace
-
-const Verb& tracks_verb() {
-    static const Verb verb{"tracks",
-                           "show, plot or export the AU tracks of a script or an animation",
-                           command_line().help, run_tracks, &command_line().options};
-    return verb;
 }
 
 }  // namespace mien::cli
