@@ -4,15 +4,11 @@
 #include <cctype>
 #include <filesystem>
 
+#include "source/ascii_case.h"
+#include "source/utf8.h"
+
 namespace mien {
 namespace {
-
-std::string lower(std::string_view text) {
-    std::string out(text);
-    for (char& c : out)
-        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return out;
-}
 
 bool is_blank(char c) {
     return c == ' ' || c == '\t';
@@ -120,7 +116,7 @@ class JsonLine {
                 Span content;
                 if (!read_string(key, content))
                     return false;
-                cell.column = lower(key);
+                cell.column = lower_ascii(key);
                 const Span key_span{key_start, at_};
                 cell.name = key_span;
                 for (const ManifestCell& other : record.cells) {
@@ -167,23 +163,6 @@ class JsonLine {
             return true;
         }
         return fail({at_, at_ + 1}, std::string("expected ") + what);
-    }
-    static void append_utf8(std::string& out, unsigned code) {
-        if (code < 0x80) {
-            out += static_cast<char>(code);
-        } else if (code < 0x800) {
-            out += static_cast<char>(0xC0 | (code >> 6));
-            out += static_cast<char>(0x80 | (code & 0x3F));
-        } else if (code < 0x10000) {
-            out += static_cast<char>(0xE0 | (code >> 12));
-            out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
-            out += static_cast<char>(0x80 | (code & 0x3F));
-        } else {
-            out += static_cast<char>(0xF0 | (code >> 18));
-            out += static_cast<char>(0x80 | ((code >> 12) & 0x3F));
-            out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
-            out += static_cast<char>(0x80 | (code & 0x3F));
-        }
     }
     bool read_hex4(unsigned& code) {
         if (at_ + 4 > end_)
@@ -313,7 +292,8 @@ const ManifestCell* ManifestRecord::find(std::string_view column) const {
 }
 
 bool is_json_lines_manifest(const SourceFile& file) {
-    const std::string extension = lower(std::filesystem::path(file.path()).extension().string());
+    const std::string extension =
+        lower_ascii(std::filesystem::path(file.path()).extension().string());
     if (extension == ".csv")
         return false;
     if (extension == ".jsonl" || extension == ".ndjson")
@@ -354,7 +334,7 @@ ManifestRecords read_csv_records(const SourceFilePtr& file) {
         if (!header_read) {
             header_read = true;
             for (const ManifestCell& field : fields) {
-                const std::string name = lower(field.text);
+                const std::string name = lower_ascii(field.text);
                 if (name.empty()) {
                     out.diagnostics.push_back(
                         make_error(file, {field.span.begin, field.span.begin + 1},

@@ -8,21 +8,16 @@
 
 #include "batch/manifest_records.h"
 #include "facs/facs_diagnostics.h"
+#include "source/ascii_case.h"
 #include "source/closest_names.h"
+#include "source/data_file.h"
 #include "source/limits.h"
 
 namespace mien {
 namespace {
 
-std::string lower(std::string_view text) {
-    std::string out(text);
-    for (char& c : out)
-        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return out;
-}
-
 std::string extension_of(const std::string& path) {
-    return lower(std::filesystem::path(path).extension().string());
+    return lower_ascii(std::filesystem::path(path).extension().string());
 }
 
 bool is_video_name(const std::string& path) {
@@ -106,7 +101,7 @@ class RowReader {
             row.face_span = face->span;
         }
         if (const ManifestCell* view = record.find("view")) {
-            row.view = lower(view->text);
+            row.view = lower_ascii(view->text);
             row.view_span = view->span;
             const auto& views = vocabulary_.views;
             if (!views.empty() && std::find(views.begin(), views.end(), row.view) == views.end()) {
@@ -196,7 +191,7 @@ class RowReader {
 
     void read_expression(const ManifestCell& cell, StimulusRow& row) {
         row.expression = cell.text;
-        if (lower(cell.text) == "neutral") {
+        if (lower_ascii(cell.text) == "neutral") {
             row.expression_code = "neutral";
             return;
         }
@@ -315,15 +310,9 @@ StimulusManifest read_stimulus_manifest(const SourceFilePtr& file,
 
 StimulusManifest read_stimulus_manifest(const std::string& path,
                                         const StimulusVocabulary& vocabulary) {
-    std::string error;
-    const SourceFilePtr file = read_source_file(path, kManifest, error);
-    if (!file) {
-        StimulusManifest manifest;
-        manifest.diagnostics.push_back(
-            make_error(nullptr, {}, "cannot read the manifest " + path + ": " + error));
-        return manifest;
-    }
-    return read_stimulus_manifest(file, vocabulary);
+    StimulusManifest manifest;
+    const SourceFilePtr file = read_data_file(path, kManifest, "manifest", manifest.diagnostics);
+    return file ? read_stimulus_manifest(file, vocabulary) : manifest;
 }
 
 }  // namespace mien

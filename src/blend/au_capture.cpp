@@ -16,6 +16,7 @@
 #include "blend/live_link_csv.h"
 #include "blend/openface_csv.h"
 #include "schedule/animation_performance.h"
+#include "source/ascii_case.h"
 
 namespace mien {
 namespace {
@@ -31,27 +32,9 @@ double degrees(double radians) {
     return radians * 180.0 / kPi;
 }
 
-bool ends_with_ignoring_case(std::string_view text, std::string_view suffix) {
-    if (text.size() < suffix.size())
-        return false;
-    text.remove_prefix(text.size() - suffix.size());
-    for (std::size_t i = 0; i < suffix.size(); ++i) {
-        const char c = text[i] >= 'A' && text[i] <= 'Z' ? static_cast<char>(text[i] + 32) : text[i];
-        if (c != suffix[i])
-            return false;
-    }
-    return true;
-}
-
-bool is_blank_line(std::string_view line) {
-    return line.find_first_not_of(" \t\r") == std::string_view::npos;
-}
-
 // A cell that says "no value": pandas writes NaN as an empty cell, OpenFace as "nan" or "-nan".
 bool is_missing(std::string_view text) {
-    std::string lower;
-    for (char c : text)
-        lower += (c >= 'A' && c <= 'Z') ? static_cast<char>(c + 32) : c;
+    const std::string lower = lower_ascii(text);
     return lower.empty() || lower == "nan" || lower == "-nan" || lower == "na";
 }
 
@@ -166,7 +149,7 @@ class CaptureReader {
             // What else is missing says nothing then.
             result_.diagnostics.clear();
             result_.diagnostics.push_back(make_error(
-                file_, header_span_, "this table has no AU columns (AU12_r, AU12_c or AU12)",
+                file_, header_.span, "this table has no AU columns (AU12_r, AU12_c or AU12)",
                 "mien reads OpenFace's and py-feat's AU tables and its own 'tracks --csv'"));
             return std::move(result_);
         }
@@ -177,7 +160,7 @@ class CaptureReader {
             return std::move(result_);
         if (times_.empty()) {
             result_.diagnostics.push_back(
-                make_error(file_, header_span_,
+                make_error(file_, header_.span,
                            "no row of this table can be played: " + std::to_string(left_out_) +
                                " left out (success 0, confidence below " +
                                fixed(options_.min_confidence, 2) + ", or no value)",
@@ -193,29 +176,19 @@ class CaptureReader {
   private:
     // A note at `span`, by default the start of the header (what a missing column would be).
     void note(std::string message, std::string hint = {}, std::optional<Span> span = {}) {
-        Diagnostic d;
-        d.severity = Severity::note;
-        d.message = std::move(message);
-        d.hint = std::move(hint);
-        d.file = file_;
-        d.span = span.value_or(Span{header_span_.begin, header_span_.begin});
-        result_.diagnostics.push_back(std::move(d));
+        result_.diagnostics.push_back(
+            make_note(file_, span.value_or(Span{header_.span.begin, header_.span.begin}),
+                      std::move(message), std::move(hint)));
     }
 
     bool read_header() {
-        for (header_line_ = 1; header_line_ <= file_->line_count(); ++header_line_) {
-            if (!is_blank_line(file_->line(header_line_)))
-                break;
-        }
-        if (header_line_ > file_->line_count()) {
+        std::optional<CsvHeader> header = read_csv_header(*file_);
+        if (!header) {
             result_.diagnostics.push_back(
                 make_error(file_, {}, "this table is empty: no header line of column names"));
             return false;
         }
-        const std::size_t begin = file_->line_start(header_line_);
-        const std::string_view line = file_->line(header_line_);
-        header_span_ = {begin, begin + line.size()};
-        header_ = split_csv_line(line);
+        header_ = std::move(*header);
         for (std::size_t i = 0; i < header_.cells.size(); ++i)
             columns_.emplace(std::string(header_.cells[i].text), i);  // the first of a name wins
         return true;
@@ -249,7 +222,7 @@ class CaptureReader {
     }
 
     Span cell_span(std::size_t index) const {
-        const std::size_t at = header_span_.begin + header_.cells[index].offset;
+        const std::size_t at = header_.span.begin + header_.cells[index].offset;
         return {at, at + header_.cells[index].text.size()};
     }
 
@@ -356,9 +329,9 @@ class CaptureReader {
         const std::size_t width = header_.cells.size();
         std::vector<double> row(used_.size());
         std::vector<bool> present(used_.size());
-        for (int number_ = header_line_ + 1; number_ <= file_->line_count(); ++number_) {
+        for (int number_ = header_.line + 1; number_ <= file_->line_count(); ++number_) {
             const std::string_view line = file_->line(number_);
-            if (is_blank_line(line))
+            if (is_blank_csv_line(line))
                 continue;
             const std::size_t line_begin = file_->line_start(number_);
             const Span line_span{line_begin, line_begin + line.size()};
@@ -486,16 +459,10 @@ class CaptureReader {
             std::string known;
             for (int face : face_order_)
                 known += (known.empty() ? "" : ", ") + std::to_string(face);
-            Diagnostic d;
-            d.severity = Severity::note;
-            d.file = file_;
-            d.span = at;
-            d.message = std::to_string(face_order_.size()) + " faces in this table (face_id " +
-                        known + "): face " +
-                        std::to_string(options_.face_id.value_or(face_order_.front())) +
-                        " is played";
-            d.hint = "--face-id picks another";
-            result_.diagnostics.push_back(std::move(d));
+            note(std::to_string(face_order_.size()) + " faces in this table (face_id " + known +
+                     "): face " + std::to_string(options_.face_id.value_or(face_order_.front())) +
+                     " is played",
+                 "--face-id picks another", at);
         }
         return true;
     }
@@ -606,7 +573,7 @@ class CaptureReader {
             curve.release_start = last;
             curve.release_end = last + kKeyFrameRelease;
             curve.file = file_;
-            curve.source = header_span_;
+            curve.source = header_.span;
             for (const AuColumn& c : au_columns_) {
                 if (c.name.au == key.first)
                     curve.source = cell_span(c.column);
@@ -699,9 +666,7 @@ class CaptureReader {
     CaptureOptions options_;
     CaptureRead result_;
 
-    int header_line_ = 1;
-    Span header_span_{};
-    CsvLine header_;
+    CsvHeader header_;
     std::map<std::string, std::size_t> columns_;
 
     std::vector<UsedColumn> used_;
@@ -731,25 +696,15 @@ CaptureRead read_au_capture(const SourceFilePtr& file, const CaptureOptions& opt
 }
 
 bool has_capture_extension(std::string_view path) {
-    return ends_with_ignoring_case(path, ".csv");
+    return lower_ascii(path).ends_with(".csv");
 }
 
 bool is_capture_table(std::string_view path, std::string_view text) {
     if (has_capture_extension(path) || is_live_link_table(text))
         return true;
-    if (text.substr(0, 3) == "\xEF\xBB\xBF")
-        text.remove_prefix(3);
-    // The first two lines that are not blank.
-    std::string_view lines[2];
-    int found = 0;
-    while (found < 2 && !text.empty()) {
-        const std::size_t end = text.find_first_of("\r\n");
-        const std::string_view line = text.substr(0, end);
-        text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
-        if (!is_blank_line(line))
-            lines[found++] = line;
-    }
-    if (found < 2)
+    // The header and the first row.
+    const std::vector<std::string_view> lines = first_csv_lines(text, 2);
+    if (lines.size() < 2)
         return false;
     const CsvLine header = split_csv_line(lines[0]);
     const CsvLine first_row = split_csv_line(lines[1]);

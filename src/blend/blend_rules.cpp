@@ -8,6 +8,7 @@
 #include "lexicon/lexicon.h"
 #include "schedule/file_tokens.h"
 #include "source/closest_names.h"
+#include "source/data_file.h"
 
 namespace mien {
 
@@ -384,16 +385,10 @@ BlendRulesLoad parse_blend_rules(const SourceFilePtr& file) {
 }
 
 BlendRulesLoad load_blend_rules(const std::string& path) {
-    std::string error;
-    SourceFilePtr file = read_source_file(path, input_limits::kBlendRules, error);
-    if (!file) {
-        BlendRulesLoad load;
-        Diagnostic d;
-        d.message = "cannot read the blend rules '" + path + "': " + error;
-        load.diagnostics.push_back(std::move(d));
-        return load;
-    }
-    return parse_blend_rules(file);
+    BlendRulesLoad load;
+    const SourceFilePtr file =
+        read_data_file(path, input_limits::kBlendRules, "blend rules", load.diagnostics);
+    return file ? parse_blend_rules(file) : load;
 }
 
 std::string default_blend_rules_path() {

@@ -1,5 +1,7 @@
 #include "blend/csv_line.h"
 
+#include <cstdio>
+
 namespace mien {
 namespace {
 
@@ -50,6 +52,52 @@ CsvLine split_csv_line(std::string_view line) {
         ++at;  // past the comma
     }
     return out;
+}
+
+bool is_blank_csv_line(std::string_view line) {
+    return line.find_first_not_of(" \t\r") == std::string_view::npos;
+}
+
+std::vector<std::string_view> first_csv_lines(std::string_view text, std::size_t count) {
+    if (text.substr(0, 3) == "\xEF\xBB\xBF")
+        text.remove_prefix(3);
+    std::vector<std::string_view> lines;
+    while (lines.size() < count && !text.empty()) {
+        const std::size_t end = text.find_first_of("\r\n");
+        const std::string_view line = text.substr(0, end);
+        text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
+        if (!is_blank_csv_line(line))
+            lines.push_back(line);
+    }
+    return lines;
+}
+
+std::optional<CsvHeader> read_csv_header(const SourceFile& file) {
+    for (int number = 1; number <= file.line_count(); ++number) {
+        const std::string_view line = file.line(number);
+        if (is_blank_csv_line(line))
+            continue;
+        CsvHeader header;
+        static_cast<CsvLine&>(header) = split_csv_line(line);
+        header.line = number;
+        const std::size_t begin = file.line_start(number);
+        header.span = {begin, begin + line.size()};
+        return header;
+    }
+    return std::nullopt;
+}
+
+std::string csv_number_text(double value, int decimals) {
+    char buffer[48];
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+    std::string text = buffer;
+    while (text.back() == '0')
+        text.pop_back();
+    if (text.back() == '.')
+        text.pop_back();
+    if (text == "-0")
+        text = "0";
+    return text;
 }
 
 }  // namespace mien

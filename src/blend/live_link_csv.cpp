@@ -13,6 +13,7 @@
 
 #include "blend/csv_line.h"
 #include "blend/openface_csv.h"
+#include "source/ascii_case.h"
 #include "source/closest_names.h"
 
 namespace mien {
@@ -27,29 +28,9 @@ constexpr double kLiveLinkDefaultRate = 60;      // the app's recording rate
 constexpr std::size_t kLongestSuggestible = 32;  // characters; the longest name has 19
 constexpr std::size_t kMostSuggested = 4;        // unknown names given a "did you mean"
 
-std::string lower(std::string_view text) {
-    std::string out(text);
-    for (char& c : out)
-        c = (c >= 'A' && c <= 'Z') ? static_cast<char>(c + 32) : c;
-    return out;
-}
-
-bool is_blank_line(std::string_view line) {
-    return line.find_first_not_of(" \t\r") == std::string_view::npos;
-}
-
 // A weight or an angle with at most six decimals and no trailing zeros ("0.25", "0", "-0.1").
 std::string number_text(double value) {
-    char buffer[48];
-    std::snprintf(buffer, sizeof buffer, "%.6f", value);
-    std::string text = buffer;
-    while (text.back() == '0')
-        text.pop_back();
-    if (text.back() == '.')
-        text.pop_back();
-    if (text == "-0")
-        text = "0";
-    return text;
+    return csv_number_text(value, 6);
 }
 
 std::string fixed(double value, int decimals) {
@@ -60,7 +41,7 @@ std::string fixed(double value, int decimals) {
 
 // "nan", "-nan", "inf", "-infinity" (any case): numbers, but none a weight can be.
 bool is_not_finite_text(std::string_view text) {
-    std::string word = lower(text);
+    std::string word = lower_ascii(text);
     if (!word.empty() && (word[0] == '-' || word[0] == '+'))
         word.erase(0, 1);
     return word == "nan" || word == "inf" || word == "infinity";
@@ -171,32 +152,24 @@ class LiveLinkReader {
     }
 
     void note(std::string message, std::string hint = {}) {
-        Diagnostic d;
-        d.severity = Severity::note;
-        d.file = file_;
-        d.span = {table_.header.begin, table_.header.begin};
-        d.message = std::move(message);
-        d.hint = std::move(hint);
-        result_.diagnostics.push_back(std::move(d));
+        result_.diagnostics.push_back(make_note(file_, {table_.header.begin, table_.header.begin},
+                                                std::move(message), std::move(hint)));
     }
 
     bool read_header() {
-        for (header_line_ = 1; header_line_ <= file_->line_count(); ++header_line_) {
-            if (!is_blank_line(file_->line(header_line_)))
-                break;
-        }
-        if (header_line_ > file_->line_count()) {
+        const std::optional<CsvHeader> found = read_csv_header(*file_);
+        if (!found) {
             result_.diagnostics.push_back(
                 make_error(file_, {}, "this take is empty: no header line of column names"));
             return false;
         }
-        const std::size_t begin = file_->line_start(header_line_);
-        const std::string_view line = file_->line(header_line_);
-        table_.header = {begin, begin + line.size()};
-        const CsvLine header = split_csv_line(line);
+        const CsvHeader& header = *found;
+        header_line_ = header.line;
+        table_.header = header.span;
+        const std::size_t begin = header.span.begin;
         width_ = header.cells.size();
-        if (width_ < 2 || lower(header.cells[0].text) != "timecode" ||
-            lower(header.cells[1].text) != "blendshapecount") {
+        if (width_ < 2 || lower_ascii(header.cells[0].text) != "timecode" ||
+            lower_ascii(header.cells[1].text) != "blendshapecount") {
             result_.diagnostics.push_back(make_error(
                 file_, table_.header, "a Live Link Face take starts with Timecode,BlendShapeCount",
                 "then the 52 ARKit shapes (EyeBlinkLeft ... TongueOut) and the rotations"));
@@ -292,7 +265,7 @@ class LiveLinkReader {
     void read_rows() {
         for (int number_ = header_line_ + 1; number_ <= file_->line_count(); ++number_) {
             const std::string_view line = file_->line(number_);
-            if (is_blank_line(line))
+            if (is_blank_csv_line(line))
                 continue;
             const std::size_t begin = file_->line_start(number_);
             const CsvLine cells = split_csv_line(line);
@@ -515,19 +488,12 @@ LiveLinkRead read_live_link_csv(const SourceFilePtr& file, std::optional<double>
 }
 
 bool is_live_link_table(std::string_view text) {
-    if (text.substr(0, 3) == "\xEF\xBB\xBF")
-        text.remove_prefix(3);
-    while (!text.empty()) {
-        const std::size_t end = text.find_first_of("\r\n");
-        const std::string_view line = text.substr(0, end);
-        text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
-        if (is_blank_line(line))
-            continue;
-        const CsvLine header = split_csv_line(line);
-        return header.cells.size() >= 2 && lower(header.cells[0].text) == "timecode" &&
-               lower(header.cells[1].text) == "blendshapecount";
-    }
-    return false;
+    const std::vector<std::string_view> lines = first_csv_lines(text, 1);
+    if (lines.empty())
+        return false;
+    const CsvLine header = split_csv_line(lines[0]);
+    return header.cells.size() >= 2 && lower_ascii(header.cells[0].text) == "timecode" &&
+           lower_ascii(header.cells[1].text) == "blendshapecount";
 }
 
 }  // namespace mien

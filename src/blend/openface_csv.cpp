@@ -28,16 +28,7 @@ std::string two_digit_name(int au) {
 }
 
 void put_value(std::ostream& out, double value) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.4f", value);
-    std::string text = buffer;
-    while (text.back() == '0')
-        text.pop_back();
-    if (text.back() == '.')
-        text.pop_back();
-    if (text == "-0")
-        text = "0";
-    out << text;
+    out << csv_number_text(value, 4);
 }
 
 std::string_view trim(std::string_view text) {

@@ -23,6 +23,7 @@
 #include "cli/view_option.h"
 #include "files/temporary_file.h"
 #include "perform/perform.h"
+#include "source/ascii_case.h"
 #include "source/closest_names.h"
 #include "speech/wav_file.h"
 
@@ -180,9 +181,8 @@ bool read_request(const Arguments& args, RenderRequest& request, VerbContext& co
     if (!read_performance_options(args, context, request.performance))
         return false;
     if (!is_image_pattern(request.output)) {
-        std::string extension = std::filesystem::path(request.output).extension().string();
-        for (char& c : extension)
-            c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        const std::string extension =
+            lower_ascii(std::filesystem::path(request.output).extension().string());
         if (extension != ".mp4" && extension != ".mov" && extension != ".mkv" &&
             extension != ".webm") {
             context.report()

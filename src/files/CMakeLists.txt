@@ -3,6 +3,7 @@
 # SIGINT/SIGTERM and swept by a later run after a kill. The lowest part: every part that reads
 # or writes a file can use it.
 add_library(mien_files STATIC
+  file_kind.cpp
   file_stamp.cpp
   output_file.cpp
   run_inputs.cpp

@@ -12,6 +12,7 @@
 #include <streambuf>
 #include <vector>
 
+#include "files/file_kind.h"
 #include "files/run_inputs.h"
 
 namespace mien {
@@ -30,20 +31,6 @@ std::string folder_of(const std::string& path) {
     if (slash == std::string::npos)
         return ".";
     return slash == 0 ? "/" : path.substr(0, slash);
-}
-
-const char* kind_of(mode_t mode) {
-    if (S_ISDIR(mode))
-        return "a folder";
-    if (S_ISCHR(mode))
-        return "a character device";
-    if (S_ISBLK(mode))
-        return "a block device";
-    if (S_ISFIFO(mode))
-        return "a named pipe";
-    if (S_ISSOCK(mode))
-        return "a socket";
-    return "not a regular file";
 }
 
 // What the output `named` resolves to and whether it may be replaced: the path the rename goes
@@ -90,7 +77,7 @@ std::optional<std::string> resolve(const std::string& named, const OutputOptions
                                   ? quoted(named)
                                   : quoted(named) + " (a link to " + quoted(target.path) + ")";
     if (!S_ISREG(target.status.st_mode)) {
-        return shown + " is " + kind_of(target.status.st_mode) +
+        return shown + " is " + file_kind_name(target.status.st_mode) +
                "; mien replaces only regular files";
     }
     if (!options.replaces_its_input &&

@@ -3,6 +3,7 @@
 #include <array>
 #include <string>
 
+#include "source/ascii_case.h"
 #include "source/closest_names.h"
 
 namespace mien {
@@ -43,15 +44,6 @@ bool is_brace(char c) {
 }
 bool is_digit(char c) {
     return c >= '0' && c <= '9';
-}
-
-std::string upper_ascii(std::string_view word) {
-    std::string out(word);
-    for (char& c : out) {
-        if (c >= 'a' && c <= 'z')
-            c = static_cast<char>(c - 'a' + 'A');
-    }
-    return out;
 }
 
 // `AU12`, `AU12L`, `AU12R`: the number and the side, or false when `word` is not of that form.

@@ -5,20 +5,9 @@
 #include <string>
 
 #include "lexicon/name_key.h"
+#include "source/ascii_case.h"
 
 namespace mien {
-namespace {
-
-std::string lower(std::string_view text) {
-    std::string out(text);
-    for (char& c : out) {
-        if (c >= 'A' && c <= 'Z')
-            c = static_cast<char>(c - 'A' + 'a');
-    }
-    return out;
-}
-
-}  // namespace
 
 std::optional<int> action_unit_query(std::string_view query) {
     if (query.size() > 2 && (query[0] == 'A' || query[0] == 'a') &&
@@ -54,8 +43,8 @@ bool entry_matches(const LexiconEntry& entry, std::string_view query) {
         })) {
         return true;
     }
-    const std::string text = lower(query);
-    if (lower(entry.meaning).find(text) != std::string::npos)
+    const std::string text = lower_ascii(query);
+    if (lower_ascii(entry.meaning).find(text) != std::string::npos)
         return true;
     return std::any_of(entry.tags.begin(), entry.tags.end(),
                        [&](const std::string& tag) { return tag.find(text) != std::string::npos; });

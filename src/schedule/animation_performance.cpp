@@ -6,18 +6,14 @@
 
 #include "facs/facs_diagnostics.h"
 #include "schedule/emblem_placement.h"
+#include "source/ascii_case.h"
 #include "source/closest_names.h"
 
 namespace mien {
 namespace {
 
 bool is_builtin_neutral(std::string_view name) {
-    if (name.size() != 7)
-        return false;
-    std::string lower(name);
-    for (char& c : lower)
-        c = (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
-    return lower == "neutral";
+    return lower_ascii(name) == "neutral";
 }
 
 constexpr std::chrono::milliseconds kNeutralDuration{1000};

@@ -1,5 +1,7 @@
 add_library(mien_source STATIC
+  ascii_case.cpp
   closest_names.cpp
+  data_file.cpp
   diagnostic.cpp
   input_file.cpp
   line_words.cpp

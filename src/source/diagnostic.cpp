@@ -310,4 +310,9 @@ Diagnostic make_warning(SourceFilePtr file, Span span, std::string message, std:
         Severity::warning, std::move(message), std::move(file), span, std::move(hint), {}};
 }
 
+Diagnostic make_note(SourceFilePtr file, Span span, std::string message, std::string hint) {
+    return Diagnostic{Severity::note, std::move(message), std::move(file),
+                      span,           std::move(hint),    {}};
+}
+
 }  // namespace mien

@@ -67,6 +67,7 @@ void sort_diagnostics(std::vector<Diagnostic>& diagnostics);
 // Convenience builders.
 Diagnostic make_error(SourceFilePtr file, Span span, std::string message, std::string hint = {});
 Diagnostic make_warning(SourceFilePtr file, Span span, std::string message, std::string hint = {});
+Diagnostic make_note(SourceFilePtr file, Span span, std::string message, std::string hint = {});
 
 std::string json_escape(std::string_view text);
 

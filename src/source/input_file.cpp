@@ -1,5 +1,6 @@
 #include "source/input_file.h"
 
+#include "files/file_kind.h"
 #include "files/run_inputs.h"
 
 #include <fcntl.h>
@@ -13,23 +14,8 @@
 namespace mien {
 namespace {
 
-// What a file that is not a regular one is, for the message.
-const char* file_type_name(mode_t mode) {
-    if (S_ISDIR(mode))
-        return "a folder";
-    if (S_ISFIFO(mode))
-        return "a FIFO (named pipe)";
-    if (S_ISCHR(mode))
-        return "a character device";
-    if (S_ISBLK(mode))
-        return "a block device";
-    if (S_ISSOCK(mode))
-        return "a socket";
-    return "not a regular file";
-}
-
 std::string not_regular(mode_t mode) {
-    const char* type = file_type_name(mode);
+    const char* type = file_kind_name(mode);
     if (S_ISDIR(mode))
         return "is a folder, not a file";
     return std::string("is ") + type + ", not a regular file";

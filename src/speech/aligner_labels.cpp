@@ -1,19 +1,10 @@
 #include "speech/aligner_labels.h"
 
-#include <cctype>
 #include <string>
 
+#include "source/ascii_case.h"
+
 namespace mien {
-namespace {
-
-std::string lower_ascii(std::string_view text) {
-    std::string out(text);
-    for (char& c : out)
-        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return out;
-}
-
-}  // namespace
 
 bool is_silence_label(std::string_view label) {
     const std::string t = lower_ascii(label);

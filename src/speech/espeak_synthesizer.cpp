@@ -8,11 +8,12 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <mutex>
+
+#include "source/ascii_case.h"
 
 namespace mien {
 namespace {
@@ -122,12 +123,6 @@ int initialise_locked() {
     return rate;
 }
 
-std::string lower(std::string text) {
-    for (char& c : text)
-        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return text;
-}
-
 std::vector<SpeechVoice> read_voices_locked() {
     std::vector<SpeechVoice> voices;
     const espeak_VOICE** list = espeak_ListVoices(nullptr);
@@ -156,14 +151,14 @@ const std::vector<SpeechVoice>& list_voices_locked() {
 }
 
 bool matches(const SpeechVoice& voice, const std::string& wanted) {
-    const std::string w = lower(wanted);
-    if (lower(voice.name) == w || lower(voice.identifier) == w)
+    const std::string w = lower_ascii(wanted);
+    if (lower_ascii(voice.name) == w || lower_ascii(voice.identifier) == w)
         return true;
     const auto slash = voice.identifier.rfind('/');
-    if (slash != std::string::npos && lower(voice.identifier.substr(slash + 1)) == w)
+    if (slash != std::string::npos && lower_ascii(voice.identifier.substr(slash + 1)) == w)
         return true;
     return std::any_of(voice.languages.begin(), voice.languages.end(),
-                       [&](const std::string& l) { return lower(l) == w; });
+                       [&](const std::string& l) { return lower_ascii(l) == w; });
 }
 
 // Generously more samples than the text will make: reserved address space that is never touched

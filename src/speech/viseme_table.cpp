@@ -10,6 +10,7 @@
 
 #include "facs/facs_diagnostics.h"
 #include "source/closest_names.h"
+#include "source/data_file.h"
 #include "source/line_words.h"
 #include "source/utf8.h"
 #include "speech/aligner_labels.h"
@@ -268,15 +269,10 @@ VisemeTableLoad parse_viseme_table(const SourceFilePtr& file) {
 }
 
 VisemeTableLoad load_viseme_table(const std::string& path) {
-    std::string error;
-    SourceFilePtr file = read_source_file(path, input_limits::kVisemeTable, error);
-    if (!file) {
-        VisemeTableLoad load;
-        load.diagnostics.push_back(
-            make_error(nullptr, {}, "cannot read viseme table '" + path + "': " + error));
-        return load;
-    }
-    return parse_viseme_table(file);
+    VisemeTableLoad load;
+    const SourceFilePtr file =
+        read_data_file(path, input_limits::kVisemeTable, "viseme table", load.diagnostics);
+    return file ? parse_viseme_table(file) : load;
 }
 
 }  // namespace mien

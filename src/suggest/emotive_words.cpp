@@ -2,6 +2,7 @@
 
 #include "schedule/file_tokens.h"
 #include "source/closest_names.h"
+#include "source/data_file.h"
 #include "source/limits.h"
 #include "suggest/word_key.h"
 
@@ -77,16 +78,10 @@ EmotiveWordsLoad parse_emotive_words(const SourceFilePtr& file, const Lexicon& l
 }
 
 EmotiveWordsLoad load_emotive_words(const std::string& path, const Lexicon& lexicon) {
-    std::string error;
-    SourceFilePtr file = read_source_file(path, kEmotiveWords, error);
-    if (!file) {
-        EmotiveWordsLoad load;
-        Diagnostic d;
-        d.message = "cannot read the emotive word list '" + path + "': " + error;
-        load.diagnostics.push_back(std::move(d));
-        return load;
-    }
-    return parse_emotive_words(file, lexicon);
+    EmotiveWordsLoad load;
+    const SourceFilePtr file =
+        read_data_file(path, kEmotiveWords, "emotive word list", load.diagnostics);
+    return file ? parse_emotive_words(file, lexicon) : load;
 }
 
 std::string default_emotive_words_path() {

@@ -5,6 +5,7 @@
 
 #include "schedule/file_tokens.h"
 #include "source/closest_names.h"
+#include "source/data_file.h"
 #include "source/limits.h"
 #include "suggest/word_key.h"
 
@@ -329,16 +330,10 @@ SuggestionRulesLoad parse_suggestion_rules(const SourceFilePtr& file, const Lexi
 }
 
 SuggestionRulesLoad load_suggestion_rules(const std::string& path, const Lexicon& lexicon) {
-    std::string error;
-    SourceFilePtr file = read_source_file(path, kSuggestionRules, error);
-    if (!file) {
-        SuggestionRulesLoad load;
-        Diagnostic d;
-        d.message = "cannot read the suggestion rules '" + path + "': " + error;
-        load.diagnostics.push_back(std::move(d));
-        return load;
-    }
-    return parse_suggestion_rules(file, lexicon);
+    SuggestionRulesLoad load;
+    const SourceFilePtr file =
+        read_data_file(path, kSuggestionRules, "suggestion rules", load.diagnostics);
+    return file ? parse_suggestion_rules(file, lexicon) : load;
 }
 
 std::string default_suggestion_rules_path() {

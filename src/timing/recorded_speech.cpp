@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "source/ascii_case.h"
 #include "source/utf16.h"
 #include "source/utf8.h"
 #include "speech/aligner_labels.h"
@@ -18,13 +19,6 @@
 
 namespace mien {
 namespace {
-
-std::string lower_ascii(std::string_view text) {
-    std::string out(text);
-    for (char& c : out)
-        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return out;
-}
 
 // Lower case for the alphabets aligners' dictionaries are written in (Latin, Greek, Cyrillic);
 // other scripts have no case.

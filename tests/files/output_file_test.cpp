@@ -86,7 +86,7 @@ TEST(OutputFile, RefusesDevicesFoldersAndPipes) {
     ASSERT_EQ(::mkfifo((folder / "pipe").c_str(), 0600), 0);
     const auto pipe_refusal = write_file_atomically(folder / "pipe", "x");
     ASSERT_TRUE(pipe_refusal);
-    EXPECT_NE(pipe_refusal->find("is a named pipe"), std::string::npos) << *pipe_refusal;
+    EXPECT_NE(pipe_refusal->find("is a FIFO (named pipe)"), std::string::npos) << *pipe_refusal;
     EXPECT_EQ(folder.names(), (Names{"pipe", "sub"}));
 }
 
