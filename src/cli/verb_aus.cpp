@@ -23,6 +23,7 @@
 #endif
 
 namespace mien::cli {
+
 const VerbCommandLine& aus_command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "aus",
@@ -289,13 +290,8 @@ ViewPreset preset_of(GalleryView view) {
 
 int render_gallery(const Arguments& args, VerbContext& context) {
     int width = 180, height = 180;
-    if (const auto size = args.value("--size");
-        size && !parse_size(*size, 16, 8192, width, height)) {
-        context.report() << "--size wants WIDTHxHEIGHT in pixels, 16 to 8192 (such as "
-                            "180x180), not '"
-                         << *size << "'\n";
+    if (!read_picture_size(args, context, width, height))
         return kExitUsage;
-    }
 #if !MIEN_HAVE_GRAPHICS
     context.report() << "this mien was built without graphics (MIEN_BUILD_RENDERER=OFF), so "
                         "it cannot render the gallery; configure with -DMIEN_BUILD_RENDERER=ON\n";
@@ -383,9 +379,7 @@ int run_aus(VerbContext& context) {
         list_catalogue(context.out);
         return kExitOk;
     }
-    std::string text;
-    for (const std::string& part : args->positional)
-        text += (text.empty() ? "" : " ") + part;
+    const std::string text = joined_operands(*args);
     const FacsCode code = parse_facs_code(text);
     std::vector<Diagnostic> diagnostics;
     append_facs_diagnostics(code, make_source("<code>", text), 0, diagnostics);

@@ -39,6 +39,7 @@
 #endif
 
 namespace mien::cli {
+
 const VerbCommandLine& batch_command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "batch",
@@ -172,7 +173,15 @@ class BatchRenderer {
             ++tally_.failed;
         }
     }
+    // The face of the job's row, made once per face; null when it cannot be had, with the row
+    // reported and counted as failed by an input error.
     ChosenFace* face_for(const Job& job);
+    ChosenFace* refuse_row(const Job& job, const std::string& why) {
+        report_row(context_, manifest_, job.row->face_span, why);
+        ++tally_.failed;
+        tally_.input_errors = true;
+        return nullptr;
+    }
     bool ensure_renderer();
     // Makes `face` the one drawn, as a still or a video draws it; `mien_head`: the default one,
     // whose light version casts a video's shadow.
@@ -197,10 +206,8 @@ class BatchRenderer {
 ChosenFace* BatchRenderer::face_for(const Job& job) {
     if (auto it = faces_.find(job.face); it != faces_.end())
         return it->second.get();
-    if (auto it = refused_faces_.find(job.face); it != refused_faces_.end()) {
-        report_row(context_, manifest_, job.row->face_span, it->second);
-        return nullptr;
-    }
+    if (auto it = refused_faces_.find(job.face); it != refused_faces_.end())
+        return refuse_row(job, it->second);
     Arguments face_args;
     if (!job.face.empty())
         face_args.values["--face"] = job.face;
@@ -212,8 +219,7 @@ ChosenFace* BatchRenderer::face_for(const Job& job) {
                   : "the face '" + job.face +
                         "' has no landmarks beside it, so it cannot show expressions";
         refused_faces_[job.face] = why;
-        report_row(context_, manifest_, job.row->face_span, why);
-        return nullptr;
+        return refuse_row(job, why);
     }
     auto kept = std::make_unique<ChosenFace>(std::move(*face));
     ChosenFace* pointer = kept.get();
@@ -262,11 +268,8 @@ bool BatchRenderer::still(const Job& job, const std::vector<AuFrame>& frames, st
     if (!ensure_renderer())
         return false;
     ChosenFace* face = face_for(job);
-    if (!face) {
-        ++tally_.failed;
-        tally_.input_errors = true;
+    if (!face)
         return true;
-    }
     show(*face, false, job.face.empty());
     face->pose_for(frames.front(), pose_);
     renderer_->set_pose(pose_);
@@ -309,11 +312,8 @@ bool BatchRenderer::video(const Job& job, const std::vector<AuFrame>& frames, st
     if (!ensure_renderer())
         return false;
     ChosenFace* face = face_for(job);
-    if (!face) {
-        ++tally_.failed;
-        tally_.input_errors = true;
+    if (!face)
         return true;
-    }
     wait_for_writes();
     show(*face, true, job.face.empty());
     // The camera below is framed on the head at rest, as `mien render` frames it: the renderer
@@ -446,15 +446,11 @@ int run_batch(VerbContext& context) {
         }
         shard = *parsed;
     }
+    // Checked here, read by the renderer when it is made.
     int ignored = 0;
-    if (const auto s = args->value("--samples"); s && !parse_count(*s, 1, 64, ignored)) {
-        context.report() << "--samples wants a whole number from 1 to 64, not '" << *s << "'\n";
+    if (!read_count_option(*args, context, "--samples", 1, 64, ignored) ||
+        !read_count_option(*args, context, "--supersample", 1, 4, ignored))
         return kExitUsage;
-    }
-    if (const auto s = args->value("--supersample"); s && !parse_count(*s, 1, 4, ignored)) {
-        context.report() << "--supersample wants 1, 2, 3 or 4, not '" << *s << "'\n";
-        return kExitUsage;
-    }
     PerformRequest request;
     if (!read_performance_options(*args, context, request))
         return kExitUsage;

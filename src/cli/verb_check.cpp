@@ -21,6 +21,7 @@
 #include "source/path_policy.h"
 
 namespace mien::cli {
+
 const VerbCommandLine& check_command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "check",

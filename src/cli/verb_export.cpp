@@ -27,6 +27,7 @@
 #include "speech/wav_file.h"
 
 namespace mien::cli {
+
 const VerbCommandLine& export_command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "export",
@@ -85,10 +86,8 @@ int run_export(VerbContext& context) {
         return kExitUsage;
     const std::string& script = args->positional[0];
     int fps = 30;
-    if (const auto v = args->value("--fps"); v && !parse_count(*v, 1, 240, fps)) {
-        context.report() << "--fps wants a whole number from 1 to 240, not '" << *v << "'\n";
+    if (!read_count_option(*args, context, "--fps", 1, 240, fps))
         return kExitUsage;
-    }
     double tolerance = 0;
     const auto tolerance_text = args->value("--tolerance");
     if (tolerance_text && !parse_weight(*tolerance_text, tolerance)) {

@@ -17,6 +17,7 @@
 #endif
 
 namespace mien::cli {
+
 const VerbCommandLine& play_command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "play",

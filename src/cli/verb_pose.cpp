@@ -31,6 +31,7 @@
 #endif
 
 namespace mien::cli {
+
 const VerbCommandLine& pose_command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "pose",
@@ -92,27 +93,14 @@ int run_pose(VerbContext& context) {
     if (args->positional.empty())
         return usage_problem(context, pose_command_line(),
                              "give a FACS code or a dictionary name (or 'neutral')");
-    std::string text;
-    for (const std::string& part : args->positional)
-        text += (text.empty() ? "" : " ") + part;
+    const std::string text = joined_operands(*args);
 
     const std::string output = args->value("--output").value_or("pose.png");
     int width = 800, height = 800, samples = 4, supersample = 2;
-    if (const auto size = args->value("--size");
-        size && !parse_size(*size, 16, 8192, width, height)) {
-        context.report() << "--size wants WIDTHxHEIGHT in pixels, 16 to 8192 (such as "
-                            "800x800), not '"
-                         << *size << "'\n";
+    if (!read_picture_size(*args, context, width, height) ||
+        !read_count_option(*args, context, "--samples", 1, 64, samples) ||
+        !read_count_option(*args, context, "--supersample", 1, 4, supersample))
         return kExitUsage;
-    }
-    if (const auto s = args->value("--samples"); s && !parse_count(*s, 1, 64, samples)) {
-        context.report() << "--samples wants a whole number from 1 to 64, not '" << *s << "'\n";
-        return kExitUsage;
-    }
-    if (const auto s = args->value("--supersample"); s && !parse_count(*s, 1, 4, supersample)) {
-        context.report() << "--supersample wants 1, 2, 3 or 4, not '" << *s << "'\n";
-        return kExitUsage;
-    }
 #if MIEN_HAVE_GRAPHICS
     ViewPreset view = ViewPreset::front;
     if (!read_view_option(*args, context, view))

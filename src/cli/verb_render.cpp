@@ -38,6 +38,7 @@
 #endif
 
 namespace mien::cli {
+
 const VerbCommandLine& render_command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "render",
@@ -126,14 +127,10 @@ bool read_request(const Arguments& args, RenderRequest& request, VerbContext& co
             return false;
         }
     }
-    if (const auto fps = args.value("--fps")) {
-        int whole = 0;
-        if (!parse_count(*fps, 1, 240, whole)) {
-            context.report() << "--fps wants a whole number from 1 to 240, not '" << *fps << "'\n";
-            return false;
-        }
-        request.fps = whole;
-    }
+    int fps = static_cast<int>(request.fps);
+    if (!read_count_option(args, context, "--fps", 1, 240, fps))
+        return false;
+    request.fps = fps;
     for (const char* name : {"--from", "--to"}) {
         if (const auto text = args.value(name)) {
             double seconds = 0.0;
@@ -150,14 +147,9 @@ bool read_request(const Arguments& args, RenderRequest& request, VerbContext& co
                          << *request.from << " s)\n";
         return false;
     }
-    if (const auto s = args.value("--samples"); s && !parse_count(*s, 1, 64, request.samples)) {
-        context.report() << "--samples wants a whole number from 1 to 64, not '" << *s << "'\n";
+    if (!read_count_option(args, context, "--samples", 1, 64, request.samples) ||
+        !read_count_option(args, context, "--quality", 0, 51, request.quality))
         return false;
-    }
-    if (const auto q = args.value("--quality"); q && !parse_count(*q, 0, 51, request.quality)) {
-        context.report() << "--quality wants a whole number from 0 to 51, not '" << *q << "'\n";
-        return false;
-    }
     if (const auto preset = args.value("--preset")) {
         static const std::vector<std::string> presets = {
             "ultrafast", "superfast", "veryfast", "faster",   "fast",

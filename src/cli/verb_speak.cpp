@@ -14,6 +14,7 @@
 #include "speech/wav_file.h"
 
 namespace mien::cli {
+
 const VerbCommandLine& speak_command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "speak",

@@ -19,6 +19,7 @@
 #include "suggest/suggestion_rules.h"
 
 namespace mien::cli {
+
 const VerbCommandLine& suggest_command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "suggest",

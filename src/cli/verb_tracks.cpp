@@ -17,6 +17,7 @@
 #include "schedule/performance_summary.h"
 
 namespace mien::cli {
+
 const VerbCommandLine& tracks_command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "tracks",
