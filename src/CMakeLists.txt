@@ -1,3 +1,14 @@
+# mien_add_part(NAME SOURCES... DEPENDS...): the part NAME (src/NAME) as the static library
+# mien_NAME, which sees every header below src/ and links the parts it DEPENDS on, each listed
+# above it here; held to the strict warning set.
+function(mien_add_part name)
+  cmake_parse_arguments(PART "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_library(mien_${name} STATIC ${PART_SOURCES})
+  target_include_directories(mien_${name} PUBLIC ${MIEN_SOURCE_ROOT}/src)
+  target_link_libraries(mien_${name} PUBLIC ${PART_DEPENDS})
+  target_link_libraries(mien_${name} PRIVATE mien_warnings)
+endfunction()
+
 # Parts in data-flow order: a part links only parts listed above it.
 add_subdirectory(files)
 add_subdirectory(source)

@@ -2,7 +2,7 @@
 # face's AuFrame, the exports of sampled tracks (OpenFace-style CSV, SVG plot), and captured AU
 # tables (OpenFace, py-feat, mien's own CSV) read back as AU curves, and ARKit's 52 shapes in
 # Live Link Face's CSV, written and read.
-add_library(mien_blend STATIC
+mien_add_part(blend SOURCES
   au_blender.cpp
   arkit_shapes.cpp
   au_capture.cpp
@@ -13,7 +13,4 @@ add_library(mien_blend STATIC
   openface_csv.cpp
   performance_sampler.cpp
   tracks_svg.cpp
-)
-target_include_directories(mien_blend PUBLIC ${MIEN_SOURCE_ROOT}/src)
-target_link_libraries(mien_blend PUBLIC mien_schedule mien_lexicon mien_facs mien_source
-                      PRIVATE mien_warnings)
+  DEPENDS mien_schedule mien_lexicon mien_facs mien_source)

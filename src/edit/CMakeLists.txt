@@ -1,9 +1,6 @@
 # Timeline edits made on a script's text (move, retime, intensity, insert, delete, duplicate,
 # split), each changing only the emblem it is about, and the undo history over texts.
-add_library(mien_edit STATIC
+mien_add_part(edit SOURCES
   edit_history.cpp
   script_edit.cpp
-)
-target_include_directories(mien_edit PUBLIC ${MIEN_SOURCE_ROOT}/src)
-target_link_libraries(mien_edit PUBLIC mien_schedule mien_script mien_lexicon mien_timing
-                      mien_source PRIVATE mien_warnings)
+  DEPENDS mien_schedule mien_script mien_lexicon mien_timing mien_source)

@@ -3,12 +3,10 @@
 # the face and the sampled frames, never GL. tinygltf stays inside glb_file.cpp.
 find_package(TinyGLTF REQUIRED)
 
-add_library(mien_export STATIC
+mien_add_part(export SOURCES
   au_morph_targets.cpp
   glb_file.cpp
   own_shape_targets.cpp
   weight_track.cpp
-)
-target_include_directories(mien_export PUBLIC ${MIEN_SOURCE_ROOT}/src)
-target_link_libraries(mien_export PUBLIC mien_face mien_facs PRIVATE mien_warnings)
+  DEPENDS mien_face mien_facs)
 target_link_libraries(mien_export PRIVATE TinyGLTF::TinyGLTF)

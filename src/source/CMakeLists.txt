@@ -1,4 +1,4 @@
-add_library(mien_source STATIC
+mien_add_part(source SOURCES
   ascii_case.cpp
   closest_names.cpp
   data_file.cpp
@@ -10,6 +10,4 @@ add_library(mien_source STATIC
   utf16.cpp
   utf8.cpp
   xml_escape.cpp
-)
-target_include_directories(mien_source PUBLIC ${MIEN_SOURCE_ROOT}/src)
-target_link_libraries(mien_source PUBLIC mien_files PRIVATE mien_warnings)
+  DEPENDS mien_files)

@@ -1,6 +1,6 @@
 # Words -> times. The rate model lives here; synthesis and alignment timings join it later, all
 # producing the same Timeline.
-add_library(mien_timing STATIC
+mien_add_part(timing SOURCES
   rate_model.cpp
   number_words.cpp
   recorded_speech.cpp
@@ -8,6 +8,4 @@ add_library(mien_timing STATIC
   speech_text.cpp
   syllables.cpp
   timeline.cpp
-)
-target_include_directories(mien_timing PUBLIC ${MIEN_SOURCE_ROOT}/src)
-target_link_libraries(mien_timing PUBLIC mien_source mien_speech PRIVATE mien_warnings)
+  DEPENDS mien_source mien_speech)
