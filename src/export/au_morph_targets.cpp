@@ -126,17 +126,10 @@ void au_target_weights(const AuMorphTargets& targets, const AuFrame& frame,
 
 WeightTrack au_weight_track(const AuMorphTargets& targets, std::span<const AuFrame> frames,
                             double fps) {
-    WeightTrack track;
-    track.target_count = targets.targets.size();
-    track.times.reserve(frames.size());
-    track.weights.resize(frames.size() * track.target_count);
-    for (std::size_t k = 0; k < frames.size(); ++k) {
-        track.times.push_back(Seconds(static_cast<double>(k) / fps));
-        au_target_weights(
-            targets, frames[k],
-            std::span<float>(track.weights.data() + k * track.target_count, track.target_count));
-    }
-    return track;
+    return frame_weight_track(targets.targets.size(), frames.size(), fps,
+                              [&](std::size_t k, std::span<float> weights) {
+                                  au_target_weights(targets, frames[k], weights);
+                              });
 }
 
 }  // namespace mien

@@ -88,18 +88,12 @@ void own_shape_target_weights(const OwnShapeMorphTargets& targets, const AuFrame
 
 WeightTrack own_shape_weight_track(const OwnShapeMorphTargets& targets,
                                    std::span<const AuFrame> frames, double fps) {
-    WeightTrack track;
     // Counted from the drives, so that the targets may have been moved into a scene.
-    track.target_count = targets.shape_count + targets.rig_drives.size();
-    track.times.reserve(frames.size());
-    track.weights.resize(frames.size() * track.target_count);
-    for (std::size_t k = 0; k < frames.size(); ++k) {
-        track.times.push_back(Seconds(static_cast<double>(k) / fps));
-        own_shape_target_weights(
-            targets, frames[k],
-            std::span<float>(track.weights.data() + k * track.target_count, track.target_count));
-    }
-    return track;
+    const std::size_t target_count = targets.shape_count + targets.rig_drives.size();
+    return frame_weight_track(target_count, frames.size(), fps,
+                              [&](std::size_t k, std::span<float> weights) {
+                                  own_shape_target_weights(targets, frames[k], weights);
+                              });
 }
 
 }  // namespace mien

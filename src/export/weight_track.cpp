@@ -63,4 +63,18 @@ WeightTrack drop_redundant_keys(const WeightTrack& track, float tolerance) {
     return kept;
 }
 
+WeightTrack frame_weight_track(
+    std::size_t target_count, std::size_t frame_count, double fps,
+    const std::function<void(std::size_t frame, std::span<float> weights)>& weights_of) {
+    WeightTrack track;
+    track.target_count = target_count;
+    track.times.reserve(frame_count);
+    track.weights.resize(frame_count * target_count);
+    for (std::size_t k = 0; k < frame_count; ++k) {
+        track.times.push_back(Seconds(static_cast<double>(k) / fps));
+        weights_of(k, std::span<float>(track.weights.data() + k * target_count, target_count));
+    }
+    return track;
+}
+
 }  // namespace mien

@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cstddef>
+#include <functional>
+#include <span>
 #include <vector>
 
 namespace mien {
@@ -22,6 +24,12 @@ struct WeightTrack {
     // the last key).
     float weight_at(std::size_t target, Seconds t) const;
 };
+
+// A track keyed at every frame: `frame_count` keys 1/fps seconds apart from time 0, key k's
+// `target_count` weights written by `weights_of(k, weights)`.
+WeightTrack frame_weight_track(
+    std::size_t target_count, std::size_t frame_count, double fps,
+    const std::function<void(std::size_t frame, std::span<float> weights)>& weights_of);
 
 // The same track with the keys left out that linear interpolation between the keys kept
 // reproduces within `tolerance` (every weight of every frame left out is within it), so a track

@@ -20,6 +20,20 @@ WeightTrack sampled(std::size_t keys, double fps) {
     return track;
 }
 
+TEST(WeightTrack, AFrameTrackHasAKeyPerFrameAtTheRate) {
+    const WeightTrack track =
+        frame_weight_track(3, 4, 25.0, [](std::size_t k, std::span<float> weights) {
+            ASSERT_EQ(weights.size(), 3u);
+            for (std::size_t i = 0; i < weights.size(); ++i)
+                weights[i] = static_cast<float>(10 * k + i);
+        });
+    EXPECT_EQ(track.target_count, 3u);
+    ASSERT_EQ(track.key_count(), 4u);
+    EXPECT_DOUBLE_EQ(track.times[3].count(), 3 / 25.0);
+    EXPECT_EQ(track.key(2)[1], 21.0f);
+    EXPECT_EQ(track.weights.size(), 12u);
+}
+
 TEST(WeightTrack, InterpolatesLinearlyAndHoldsOutside) {
     WeightTrack track;
     track.target_count = 1;
