@@ -13,20 +13,12 @@
 #include "face/default_head.h"
 #include "face/rig_document.h"
 #include "support/file_text.h"
+#include "support/scratch_folder.h"
 
 namespace mien {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct TempDir {
-    fs::path path;
-    explicit TempDir(const std::string& name) : path(fs::path(testing::TempDir()) / name) {
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() { fs::remove_all(path); }
-};
 
 void write(const fs::path& path, const std::string& text) {
     std::ofstream(path) << text;
@@ -39,9 +31,9 @@ void settle(PlayerSession& session) {
 }
 
 TEST(PlayerSession, LoadsAScriptAndSamplesItsFace) {
-    TempDir dir("session_load");
-    write(dir.path / "a.mien", "@idle off\n{happy} Hello there, my friend.\n");
-    PlayerSession session({(dir.path / "a.mien").string(), {}});
+    const test::ScratchFolder dir("session_load");
+    write(dir.path() / "a.mien", "@idle off\n{happy} Hello there, my friend.\n");
+    PlayerSession session({(dir.path() / "a.mien").string(), {}});
     settle(session);
     ASSERT_NE(session.performance(), nullptr) << format_diagnostics(session.diagnostics());
     EXPECT_GT(session.duration().count(), 1.0);
@@ -64,9 +56,9 @@ TEST(PlayerSession, LoadsAScriptAndSamplesItsFace) {
 // While it moves, mien's head is drawn from its light version: the same face with fewer
 // triangles, deformed by its own rig.
 TEST(PlayerSession, AMovingDefaultHeadHasALightVersionThatPerforms) {
-    TempDir dir("session_light");
-    write(dir.path / "a.mien", "@idle off\nHello.\n");
-    PlayerSession session({(dir.path / "a.mien").string(), {}});
+    const test::ScratchFolder dir("session_light");
+    write(dir.path() / "a.mien", "@idle off\nHello.\n");
+    PlayerSession session({(dir.path() / "a.mien").string(), {}});
     const FaceModel* light = session.motion_model();
     ASSERT_NE(light, nullptr);
     auto triangles = [](const FaceModel& model) {
@@ -87,13 +79,13 @@ TEST(PlayerSession, AMovingDefaultHeadHasALightVersionThatPerforms) {
 
     // Another head has no light version.
     auto other = std::make_shared<const FaceModel>(session.model());
-    PlayerSession with_face({(dir.path / "a.mien").string(), {}, other, nullptr});
+    PlayerSession with_face({(dir.path() / "a.mien").string(), {}, other, nullptr});
     EXPECT_EQ(with_face.motion_model(), nullptr);
 }
 
 TEST(PlayerSession, FollowsEditsOnDiskAndInTheEditor) {
-    TempDir dir("session_reload");
-    const fs::path script = dir.path / "b.mien";
+    const test::ScratchFolder dir("session_reload");
+    const fs::path script = dir.path() / "b.mien";
     write(script, "@idle off\nHello.\n");
     PlayerSession session({script.string(), {}});
     settle(session);
@@ -139,8 +131,8 @@ void replace_atomically(const fs::path& path, const std::string& text) {
 // The player's first frames look at the file before the first load is taken (issue 19): the
 // script must still be loaded, and spoken, once.
 TEST(PlayerSession, LoadsTheScriptOnceAtTheStart) {
-    TempDir dir("session_once");
-    const fs::path script = dir.path / "once.mien";
+    const test::ScratchFolder dir("session_once");
+    const fs::path script = dir.path() / "once.mien";
     write(script, "@idle off\nHello there, my friend.\n");
     PlayerSession session({script.string(), {}});
     const auto until = std::chrono::steady_clock::now() + kQuietSpell;
@@ -159,8 +151,8 @@ TEST(PlayerSession, LoadsTheScriptOnceAtTheStart) {
 // A new stamp alone is no change: touching the file, or saving the same text again (as the
 // player's Save does after the editor's buffer was performed), costs no reload.
 TEST(PlayerSession, ATouchOrTheSameTextSavedAgainIsNoChange) {
-    TempDir dir("session_touch");
-    const fs::path script = dir.path / "touch.mien";
+    const test::ScratchFolder dir("session_touch");
+    const fs::path script = dir.path() / "touch.mien";
     const std::string text = "@idle off\nHello there, my friend.\n";
     write(script, text);
     PlayerSession session({script.string(), {}});
@@ -188,8 +180,8 @@ TEST(PlayerSession, ATouchOrTheSameTextSavedAgainIsNoChange) {
 // save within the same second on a coarse file system): the new inode tells. The worker sees it
 // by itself, and says how the reload went.
 TEST(PlayerSession, SeesAnAtomicReplaceThatKeepsTheModificationTime) {
-    TempDir dir("session_replace");
-    const fs::path script = dir.path / "replace.mien";
+    const test::ScratchFolder dir("session_replace");
+    const fs::path script = dir.path() / "replace.mien";
     write(script, "@idle off\nHello there, my friend.\n");
     const auto modified = fs::last_write_time(script);
     PlayerSession session({script.string(), {}});
@@ -197,7 +189,7 @@ TEST(PlayerSession, SeesAnAtomicReplaceThatKeepsTheModificationTime) {
     ASSERT_NE(session.performance(), nullptr) << format_diagnostics(session.diagnostics());
     const double length = session.duration().count();
 
-    const fs::path temporary = dir.path / "replace.mien.new";
+    const fs::path temporary = dir.path() / "replace.mien.new";
     write(temporary, "@idle off\nHello there, my friend. It is so good to see you again.\n");
     fs::last_write_time(temporary, modified);
     fs::rename(temporary, script);
@@ -220,8 +212,8 @@ TEST(PlayerSession, SeesAnAtomicReplaceThatKeepsTheModificationTime) {
 // A rewrite in place to a text of the same length, its modification time set back: the change
 // time (or, within a clock tick of the first read, the content) tells.
 TEST(PlayerSession, SeesAnInPlaceRewriteOfTheSameSizeAndModificationTime) {
-    TempDir dir("session_rewrite");
-    const fs::path script = dir.path / "rewrite.mien";
+    const test::ScratchFolder dir("session_rewrite");
+    const fs::path script = dir.path() / "rewrite.mien";
     write(script, "@idle off\n{smile} Hello there.\n");
     const auto modified = fs::last_write_time(script);
     PlayerSession session({script.string(), {}});
@@ -240,8 +232,8 @@ TEST(PlayerSession, SeesAnInPlaceRewriteOfTheSameSizeAndModificationTime) {
 // what plays. (A long settle time here, so that a loaded machine cannot stretch the writes'
 // interval past it.)
 TEST(PlayerSession, AFileWrittenAgainWithinTheSettleTimeIsNotShownHalfDone) {
-    TempDir dir("session_half");
-    const fs::path script = dir.path / "half.mien";
+    const test::ScratchFolder dir("session_half");
+    const fs::path script = dir.path() / "half.mien";
     write(script, "@idle off\nHello.\n");
     PlayerSession::Options options{script.string(), {}};
     options.settle = std::chrono::seconds(2);
@@ -266,8 +258,8 @@ TEST(PlayerSession, AFileWrittenAgainWithinTheSettleTimeIsNotShownHalfDone) {
 }
 
 TEST(PlayerSession, AScriptEmptiedOnDiskIsPerformedOnlyOnceItStaysEmpty) {
-    TempDir dir("session_empty");
-    const fs::path script = dir.path / "empty.mien";
+    const test::ScratchFolder dir("session_empty");
+    const fs::path script = dir.path() / "empty.mien";
     write(script, "@idle off\nHello there.\n");
     PlayerSession::Options options{script.string(), {}};
     options.settle = std::chrono::milliseconds(20);
@@ -296,8 +288,8 @@ TEST(PlayerSession, AScriptEmptiedOnDiskIsPerformedOnlyOnceItStaysEmpty) {
 }
 
 TEST(PlayerSession, AnErrorKeepsTheLastGoodPerformance) {
-    TempDir dir("session_error");
-    const fs::path script = dir.path / "c.mien";
+    const test::ScratchFolder dir("session_error");
+    const fs::path script = dir.path() / "c.mien";
     write(script, "@idle off\n{smile} Hello.\n");
     PlayerSession session({script.string(), {}});
     settle(session);
@@ -312,13 +304,13 @@ TEST(PlayerSession, AnErrorKeepsTheLastGoodPerformance) {
 }
 
 TEST(PlayerSession, SavedEntryPassesLexiconCheckAndAppearsAtOnce) {
-    TempDir dir("session_save");
-    const fs::path lexicon = dir.path / "lexicon";
+    const test::ScratchFolder dir("session_save");
+    const fs::path lexicon = dir.path() / "lexicon";
     fs::create_directories(lexicon);
     for (const char* name : {"smile.exp", "blink.exp"}) {
         fs::copy_file(fs::path(MIEN_SOURCE_DIR) / "lexicon" / name, lexicon / name);
     }
-    const fs::path script = dir.path / "d.mien";
+    const fs::path script = dir.path() / "d.mien";
     write(script, "@idle off\nHello.\n");
     PerformRequest options;
     options.lexicon_directory = lexicon.string();
@@ -350,11 +342,11 @@ TEST(PlayerSession, SavedEntryPassesLexiconCheckAndAppearsAtOnce) {
 // The player performs its script again on every edit: the dictionary, the rules and the viseme
 // table are read once while unchanged, and again when they change.
 TEST(PlayerSession, AReloadReadsTheDictionaryAgainOnlyWhenItChanged) {
-    TempDir dir("session_inputs");
-    const fs::path lexicon = dir.path / "lexicon";
+    const test::ScratchFolder dir("session_inputs");
+    const fs::path lexicon = dir.path() / "lexicon";
     fs::create_directories(lexicon);
     fs::copy_file(fs::path(MIEN_SOURCE_DIR) / "lexicon" / "smile.exp", lexicon / "smile.exp");
-    const fs::path script = dir.path / "f.mien";
+    const fs::path script = dir.path() / "f.mien";
     write(script, "@idle off\n{smile} Hello.\n");
     std::this_thread::sleep_for(PerformCache::kSettle + std::chrono::milliseconds(20));
     PerformRequest options;
@@ -401,10 +393,10 @@ float gaze_difference(const AuFrame& a, const AuFrame& b) {
 }
 
 TEST(PlayerSession, MixerOrderChangesTheFaceLiveWhereChannelsConflict) {
-    TempDir dir("session_mixer");
-    const fs::path rules = dir.path / "gaze.rules";
+    const test::ScratchFolder dir("session_mixer");
+    const fs::path rules = dir.path() / "gaze.rules";
     write(rules, kConflictingRules);
-    const fs::path script = dir.path / "e.mien";
+    const fs::path script = dir.path() / "e.mien";
     const std::string text =
         "@idle on\n{look_left} Hello there, it is good to see you again after so long.\n";
     write(script, text);
@@ -471,8 +463,8 @@ TEST(PlayerSession, MixerOrderChangesTheFaceLiveWhereChannelsConflict) {
 // The rig editor's face is the saved file's face: a rig edited in a RigDocument, bound to the
 // session (set_rig_data), deforms the head exactly as the rig read back from the saved file.
 TEST(PlayerSession, TheEditorsRigIsTheSavedFilesRig) {
-    TempDir dir("session_rig");
-    const fs::path rig_path = dir.path / "rig.txt";
+    const test::ScratchFolder dir("session_rig");
+    const fs::path rig_path = dir.path() / "rig.txt";
     write(rig_path, std::string(default_rig_text()));
     RigDocument document(rig_path.string(), std::string(default_rig_text()));
     std::size_t term = 0;
@@ -482,7 +474,7 @@ TEST(PlayerSession, TheEditorsRigIsTheSavedFilesRig) {
     ASSERT_TRUE(document.scale_radii(term, glm::vec3(1.3f, 1.0f, 1.0f)));
     ASSERT_EQ(document.save(), std::nullopt);
 
-    const fs::path script = dir.path / "s.mien";
+    const fs::path script = dir.path() / "s.mien";
     write(script, "@idle off\nHello.\n");
     PlayerSession session({script.string(), {}});
     settle(session);

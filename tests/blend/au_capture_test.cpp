@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "blend/csv_line.h"
+#include "support/shared_data.h"
 
 namespace mien {
 namespace {
@@ -240,12 +241,10 @@ TEST(AuCapture, TablesAreRecognisedByTheirText) {
 }
 
 TEST(AuCapture, TheRealOpenFaceFilePlays) {
-    const std::string path = std::string(MIEN_SHARED_DIR) + "/data/openface/OpenFace_Test.csv";
-    if (!std::filesystem::exists(path))
-        GTEST_SKIP() << "no " << path << " (../shared is absent)";
-    std::string error;
-    const SourceFilePtr file = read_source_file(path, input_limits::kOpenFaceCsv, error);
-    ASSERT_TRUE(file) << error;
+    REQUIRE_SHARED(test::kOpenFaceTestTable);
+    const SourceFilePtr file =
+        test::read_shared_file(test::kOpenFaceTestTable, input_limits::kOpenFaceCsv);
+    ASSERT_TRUE(file);
     EXPECT_TRUE(is_capture_table("renamed.txt", file->text()));
     const CaptureRead capture = read_au_capture(file);
     ASSERT_TRUE(capture.draft) << messages(capture);

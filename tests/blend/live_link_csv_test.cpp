@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/file_text.h"
+
 namespace mien {
 namespace {
 
@@ -108,11 +110,10 @@ TEST(LiveLinkCsv, JsonHoldsTheSameFrames) {
 
 // A take as the app writes it: time of day, subframes, BlendShapeCount 61, across a second.
 TEST(LiveLinkCsv, ReadsATakeInTheAppsLayout) {
-    std::ifstream in(std::string(MIEN_TEST_DIR) + "/takes/live_link_face_take.csv");
-    std::stringstream text;
-    text << in.rdbuf();
-    ASSERT_FALSE(text.str().empty());
-    const LiveLinkRead take = read(text.str());
+    const std::string text =
+        file_text(std::string(MIEN_TEST_DIR) + "/takes/live_link_face_take.csv");
+    ASSERT_FALSE(text.empty());
+    const LiveLinkRead take = read(text);
     ASSERT_TRUE(take.table) << messages(take);
     EXPECT_FALSE(has_errors(take.diagnostics)) << messages(take);
     const LiveLinkTable& table = *take.table;
@@ -125,7 +126,7 @@ TEST(LiveLinkCsv, ReadsATakeInTheAppsLayout) {
     EXPECT_FLOAT_EQ(table.frames[3].shapes[24], 0.3f);        // MouthSmileRight
     EXPECT_FLOAT_EQ(table.frames[0].rotations[1], -0.0872f);  // HeadPitch
     EXPECT_TRUE(table.has_head && table.has_eyes);
-    EXPECT_TRUE(is_live_link_table(text.str()));
+    EXPECT_TRUE(is_live_link_table(text));
 }
 
 TEST(LiveLinkCsv, IsToldByItsFirstTwoColumns) {

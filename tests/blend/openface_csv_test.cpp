@@ -7,6 +7,7 @@
 
 #include "blend/performance_sampler.h"
 #include "perform/perform.h"
+#include "support/shared_data.h"
 
 namespace mien {
 namespace {
@@ -61,12 +62,10 @@ TEST(OpenFaceCsv, APerformanceReadsBackByColumnName) {
 }
 
 TEST(OpenFaceCsv, TheSameReaderReadsOpenFaceOutput) {
-    const std::string path = std::string(MIEN_SHARED_DIR) + "/data/openface/OpenFace_Test.csv";
-    if (!std::filesystem::exists(path))
-        GTEST_SKIP() << "no " << path << " (../shared is absent)";
-    std::string error;
-    const SourceFilePtr file = read_source_file(path, input_limits::kOpenFaceCsv, error);
-    ASSERT_TRUE(file) << error;
+    REQUIRE_SHARED(test::kOpenFaceTestTable);
+    const SourceFilePtr file =
+        test::read_shared_file(test::kOpenFaceTestTable, input_limits::kOpenFaceCsv);
+    ASSERT_TRUE(file);
     const CsvRead read = read_csv_table(file);
     EXPECT_TRUE(read.diagnostics.empty());
     ASSERT_GE(read.table.rows.size(), 90u);

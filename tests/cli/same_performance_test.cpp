@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "support/file_text.h"
 #include "support/scratch_folder.h"
 #include "support/verb_run.h"
 
@@ -19,13 +20,6 @@ namespace {
 namespace fs = std::filesystem;
 using test::ScratchFolder;
 
-std::string read_bytes(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    return bytes.str();
-}
-
 // The text of `verb`'s output file (tracks --csv, export -o), run with `options`.
 std::string output_of(const std::string& verb, const std::string& script, const std::string& out,
                       std::vector<std::string> options) {
@@ -33,7 +27,7 @@ std::string output_of(const std::string& verb, const std::string& script, const 
     args.insert(args.end(), options.begin(), options.end());
     const VerbRun r = run(args);
     EXPECT_EQ(r.code, kExitOk) << verb << ": " << r.err;
-    return read_bytes(out);
+    return file_text(out);
 }
 
 // The frames `render` draws into `folder`, small and few, each as its PNG's bytes.
@@ -51,7 +45,7 @@ std::vector<std::string> frames_of(const std::string& script, const std::string&
         std::snprintf(name, sizeof name, "/%03d.png", i);
         if (!fs::exists(folder + name))
             break;
-        frames.push_back(read_bytes(folder + name));
+        frames.push_back(file_text(folder + name));
     }
     EXPECT_GT(frames.size(), 5u);
     return frames;
@@ -61,7 +55,7 @@ std::vector<std::string> frames_of(const std::string& script, const std::string&
 // it. tracks says so first; render's frames and export's file then agree byte for byte.
 TEST(SamePerformance, RenderAndExportFollowTheRulesTracksFollows) {
     const ScratchFolder scratch;
-    std::string rules = read_bytes(std::string(MIEN_SOURCE_DIR) + "/lexicon/rules/blend.rules");
+    std::string rules = file_text(std::string(MIEN_SOURCE_DIR) + "/lexicon/rules/blend.rules");
     rules += "cap 12 at 0%\n";
     const std::string capped = scratch.write("capped.rules", rules);
     // The same name in two folders, so that the GLB's extras name the same script.

@@ -6,6 +6,7 @@
 #include "render/image.h"
 #include "support/file_text.h"
 #include "support/scratch_folder.h"
+#include "support/shared_data.h"
 #include "support/verb_run.h"
 
 namespace mien::cli {
@@ -222,10 +223,8 @@ TEST(VerbBatch, AScriptLongerThanABatchVideoNeedsADuration) {
 // Faces by row, each loaded once: the default head and another (its rig carried by the landmark
 // fit), stills and videos of both in one run.
 TEST(VerbBatch, EachRowOnItsFace) {
-    const std::string ict =
-        std::string(MIEN_SHARED_DIR) + "/faces/ict-facekit/generic_neutral_mesh.obj";
-    if (!fs::exists(ict))
-        GTEST_SKIP() << "../shared/faces/ict-facekit is absent";
+    const std::string& ict = test::kIctHead;
+    REQUIRE_SHARED(ict);
     ScratchFolder folder;
     const std::string manifest = folder.write("set.csv",
                                               "expression,face,size,duration,fps,output\n"

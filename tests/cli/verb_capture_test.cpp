@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cli/verb.h"
+#include "support/file_text.h"
 #include "support/scratch_folder.h"
 #include "support/verb_run.h"
 
@@ -15,19 +16,12 @@ namespace {
 const std::string kOpenFace = MIEN_SHARED_DIR "/data/openface/OpenFace_Test.csv";
 const std::string kTextGrids = MIEN_SHARED_DIR "/data/textgrid";
 
-std::string read_text(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
 // `mien check capture.csv` said "0 errors" of a file it read as words; `tracks` spoke them.
 TEST(VerbCapture, ACaptureIsCheckedAndTrackedAsAFaceWhateverItsName) {
     if (!std::filesystem::exists(kOpenFace))
         GTEST_SKIP() << "no " << kOpenFace << " (../shared is absent)";
     const test::ScratchFolder scratch;
-    const std::string renamed = scratch.write("capture.txt", read_text(kOpenFace));
+    const std::string renamed = scratch.write("capture.txt", file_text(kOpenFace));
     for (const std::string& path : {kOpenFace, renamed}) {
         const VerbRun check = run({"check", path});
         EXPECT_EQ(check.code, kExitOk) << check.err;

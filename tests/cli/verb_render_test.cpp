@@ -12,6 +12,7 @@
 
 #include "render/image.h"
 #include "render/video_encoder.h"
+#include "support/shared_data.h"
 #include "support/verb_run.h"
 
 namespace mien::cli {
@@ -226,10 +227,8 @@ TEST(VerbRender, ScriptErrorsAreReportedWithTheirPlace) {
 }
 
 TEST(VerbRender, AnotherFaceGetsTheRigAndPerforms) {
-    const std::string ict =
-        std::string(MIEN_SHARED_DIR) + "/faces/ict-facekit/generic_neutral_mesh.obj";
-    if (!fs::exists(ict))
-        GTEST_SKIP() << "../shared/faces/ict-facekit is absent";
+    const std::string& ict = test::kIctHead;
+    REQUIRE_SHARED(ict);
     const fs::path folder = fresh_folder("ict");
     const std::string pattern = (folder / "%02d.png").string();
     const VerbRun r = run({"render", kScript, "--face", ict, "-o", pattern, "--size", "128x128",

@@ -1,10 +1,9 @@
 // A captured AU table (OpenFace 2.0/2.2, py-feat, mien's own CSV) read as curves, with and
 // without a face chosen and smoothing, and the curves built into a performance and sampled.
 
-#include <cstdio>
-#include <cstdlib>
 #include "blend/au_capture.h"
 #include "fuzz_input.h"
+#include "fuzz_own_data.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const mien::SourceFilePtr file = mien::fuzz::source_of(data, size, "fuzz.csv");
@@ -13,19 +12,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (int pass = 0; pass < 2; ++pass) {
         mien::CaptureRead read = mien::read_au_capture(file, options);
         mien::fuzz::format_all(read.diagnostics);
-        if (read.draft && !mien::performance_length_error(*read.draft)) {
-            // The reader must only make drafts the builder takes (it refuses, never mends).
-            mien::PerformanceBuild built = mien::Performance::build(std::move(*read.draft));
-            if (!built.ok()) {
-                std::fputs(mien::format_diagnostics(built.diagnostics).c_str(), stderr);
-                std::abort();
-            }
-            const mien::Performance& performance = *built.performance;
-            mien::ChannelFrames frames;
-            for (double t :
-                 {0.0, performance.duration().count() / 2, performance.duration().count()})
-                performance.sample_channels(mien::Seconds{t}, mien::TrackRules{}, frames);
-        }
+        if (read.draft)
+            mien::fuzz::build_and_sample_channels(std::move(*read.draft));
         options.face_id = 1;
         options.smoothing = mien::Seconds{0.1};
         options.min_confidence = 0.9;

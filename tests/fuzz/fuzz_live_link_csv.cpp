@@ -2,11 +2,9 @@
 // rate found from its timecodes, as a performance through the ARKit mapping's inverse
 // (perform/arkit_capture.h): the curves built and sampled.
 
-#include <cstdio>
-#include <cstdlib>
-
 #include "blend/live_link_csv.h"
 #include "fuzz_input.h"
+#include "fuzz_own_data.h"
 #include "perform/arkit_capture.h"
 #include "perform/arkit_mapping.h"
 
@@ -22,17 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         __builtin_trap();
     mien::CaptureRead capture = mien::read_arkit_capture(file, mapping);
     mien::fuzz::format_all(capture.diagnostics);
-    if (capture.draft && !mien::performance_length_error(*capture.draft)) {
-        // The reader must only make drafts the builder takes (it refuses, never mends).
-        mien::PerformanceBuild built = mien::Performance::build(std::move(*capture.draft));
-        if (!built.ok()) {
-            std::fputs(mien::format_diagnostics(built.diagnostics).c_str(), stderr);
-            std::abort();
-        }
-        const mien::Performance& performance = *built.performance;
-        mien::ChannelFrames frames;
-        for (double t : {0.0, performance.duration().count() / 2, performance.duration().count()})
-            performance.sample_channels(mien::Seconds{t}, mien::TrackRules{}, frames);
-    }
+    if (capture.draft)
+        mien::fuzz::build_and_sample_channels(std::move(*capture.draft));
     return 0;
 }

@@ -2,10 +2,12 @@
 
 // What the targets that resolve against mien's own data share: the dictionary and the blend
 // rules read once (a target that finds neither would only ever report unknown names, so it
-// stops), and a built performance sampled and blended as `mien tracks` does.
+// stops), and a draft built (a refusal is a defect) and sampled, blended as `mien tracks` does
+// or by its channels alone.
 
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 
 #include "blend/blend_rules.h"
 #include "blend/performance_sampler.h"
@@ -13,6 +15,16 @@
 #include "schedule/performance.h"
 
 namespace mien::fuzz {
+
+// `load` as read from mien's own data, which must read without errors: the target aborts
+// otherwise (a target that cannot read them would only ever report unknown names). Called in
+// the initialiser of a function-local static, so each is read once.
+template <typename Load>
+Load own_or_abort(Load load) {
+    if (!load.ok())
+        std::abort();
+    return load;
+}
 
 // mien's lexicon/ folder, read on the first call; aborts when it has no entries.
 inline const Lexicon& own_lexicon() {
@@ -27,20 +39,39 @@ inline const Lexicon& own_lexicon() {
 
 // mien's lexicon/rules/blend.rules, read on the first call; aborts when it has errors.
 inline const BlendRules& own_blend_rules() {
-    static const BlendRulesLoad load = [] {
-        BlendRulesLoad read = load_blend_rules(MIEN_SOURCE_DIR "/lexicon/rules/blend.rules");
-        if (!read.ok())
-            std::abort();  // mien's own rules were not found or do not read
-        return read;
-    }();
+    static const BlendRulesLoad load =
+        own_or_abort(load_blend_rules(MIEN_SOURCE_DIR "/lexicon/rules/blend.rules"));
     return load.rules;
 }
 
-// Builds a draft that a pass made from the input and samples it (sample_performance). A draft
-// too long for mien is refused by the pipeline before it is built (check_length), so it is
-// skipped here; any other refusal means a pass let through what Performance::build does not
-// take, which is a defect: the target aborts, printing why.
+// The performance of a draft that a pass or a reader made from the input. A draft too long for
+// mien is refused by the pipeline before it is built (check_length): none then. Any other
+// refusal means a pass let through what Performance::build does not take (they refuse, never
+// mend), which is a defect: the target aborts, printing why.
+inline std::optional<Performance> build_or_abort(PerformanceDraft draft) {
+    if (performance_length_error(draft))
+        return std::nullopt;
+    PerformanceBuild built = Performance::build(std::move(draft));
+    if (!built.ok()) {
+        std::fputs(format_diagnostics(built.diagnostics).c_str(), stderr);
+        std::abort();
+    }
+    return std::move(built.performance);
+}
+
+// Builds the draft (build_or_abort) and samples it (sample_performance).
 inline void build_and_sample(PerformanceDraft draft);
+
+// Builds the draft (build_or_abort) and samples its channels at its start, middle and end,
+// unblended: what a reader of curves makes, looked at without the rules.
+inline void build_and_sample_channels(PerformanceDraft draft) {
+    const std::optional<Performance> performance = build_or_abort(std::move(draft));
+    if (!performance)
+        return;
+    ChannelFrames frames;
+    for (double t : {0.0, performance->duration().count() / 2, performance->duration().count()})
+        performance->sample_channels(Seconds{t}, TrackRules{}, frames);
+}
 
 // Samples `performance` at 33 evenly spaced times from start to end, blending with mien's rules.
 inline void sample_performance(const Performance& performance) {
@@ -51,14 +82,8 @@ inline void sample_performance(const Performance& performance) {
 }
 
 inline void build_and_sample(PerformanceDraft draft) {
-    if (performance_length_error(draft))
-        return;
-    const PerformanceBuild built = Performance::build(std::move(draft));
-    if (!built.ok()) {
-        std::fputs(format_diagnostics(built.diagnostics).c_str(), stderr);
-        std::abort();
-    }
-    sample_performance(*built.performance);
+    if (const std::optional<Performance> performance = build_or_abort(std::move(draft)))
+        sample_performance(*performance);
 }
 
 }  // namespace mien::fuzz

@@ -15,24 +15,15 @@
 namespace {
 
 const mien::SuggestionRules& own_rules() {
-    static const mien::SuggestionRulesLoad load = [] {
-        mien::SuggestionRulesLoad read = mien::load_suggestion_rules(
-            MIEN_SOURCE_DIR "/lexicon/rules/suggest.rules", mien::fuzz::own_lexicon());
-        if (!read.ok())
-            std::abort();
-        return read;
-    }();
+    static const mien::SuggestionRulesLoad load =
+        mien::fuzz::own_or_abort(mien::load_suggestion_rules(
+            MIEN_SOURCE_DIR "/lexicon/rules/suggest.rules", mien::fuzz::own_lexicon()));
     return load.rules;
 }
 
 const mien::EmotiveWords& own_words() {
-    static const mien::EmotiveWordsLoad load = [] {
-        mien::EmotiveWordsLoad read = mien::load_emotive_words(
-            MIEN_SOURCE_DIR "/lexicon/rules/emotive.words", mien::fuzz::own_lexicon());
-        if (!read.ok())
-            std::abort();
-        return read;
-    }();
+    static const mien::EmotiveWordsLoad load = mien::fuzz::own_or_abort(mien::load_emotive_words(
+        MIEN_SOURCE_DIR "/lexicon/rules/emotive.words", mien::fuzz::own_lexicon()));
     return load.words;
 }
 

@@ -8,6 +8,7 @@
 
 #include "blend/openface_csv.h"
 #include "perform/perform.h"
+#include "support/shared_data.h"
 
 namespace mien {
 namespace {
@@ -60,13 +61,11 @@ TEST(CaptureSource, MiensOwnExportReadsBackIntoTheSameFrames) {
 
 // A capture named .txt is read as a capture, never as words to speak.
 TEST(CaptureSource, ATableRenamedTxtIsNoScript) {
-    const std::string path = std::string(MIEN_SHARED_DIR) + "/data/openface/OpenFace_Test.csv";
-    if (!std::filesystem::exists(path))
-        GTEST_SKIP() << "no " << path << " (../shared is absent)";
-    std::string error;
-    const SourceFilePtr file = read_source_file(path, input_limits::kOpenFaceCsv, error);
-    ASSERT_TRUE(file) << error;
-    const PerformResult as_csv = perform_file(path);
+    REQUIRE_SHARED(test::kOpenFaceTestTable);
+    const SourceFilePtr file =
+        test::read_shared_file(test::kOpenFaceTestTable, input_limits::kOpenFaceCsv);
+    ASSERT_TRUE(file);
+    const PerformResult as_csv = perform_file(test::kOpenFaceTestTable);
     const PerformResult as_txt =
         perform_source(make_source("/tmp/capture.txt", std::string(file->text())));
     for (const PerformResult* result : {&as_csv, &as_txt}) {

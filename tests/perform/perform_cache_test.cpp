@@ -10,6 +10,7 @@
 
 #include "perform/perform.h"
 #include "support/espeak.h"
+#include "support/scratch_folder.h"
 
 namespace mien {
 namespace {
@@ -17,16 +18,15 @@ namespace {
 namespace fs = std::filesystem;
 
 struct Dictionary {
+    test::ScratchFolder scratch;
     fs::path folder;
-    explicit Dictionary(const std::string& name) : folder(fs::path(testing::TempDir()) / name) {
-        fs::remove_all(folder);
-        fs::create_directories(folder);
+    explicit Dictionary(const std::string& name)
+        : scratch(name), folder(scratch.folder("lexicon")) {
         for (const char* entry : {"smile.exp", "blink.exp"})
             fs::copy_file(fs::path(MIEN_SOURCE_DIR) / "lexicon" / entry, folder / entry);
         // Older than the cache's settle time, so that the first read is kept.
         std::this_thread::sleep_for(PerformCache::kSettle + std::chrono::milliseconds(20));
     }
-    ~Dictionary() { fs::remove_all(folder); }
 };
 
 PerformResult perform(const std::string& text, const Dictionary& dictionary, PerformCache& cache) {

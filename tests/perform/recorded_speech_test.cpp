@@ -17,6 +17,7 @@
 #include "support/espeak.h"
 #include "support/golden_file.h"
 #include "support/scratch_folder.h"
+#include "support/shared_data.h"
 
 namespace mien {
 namespace {
@@ -335,45 +336,40 @@ TEST(RecordedSpeech, AnUnknownPhoneIsReportedInTheTextGrid) {
 // Every shared TextGrid times a script of its own words, and the mouth speaks. `@timing`
 // without `@audio` gives the timing and no samples.
 TEST(RecordedSpeech, SharedTextGridsLoadAsTimings) {
-    if (!fs::exists(kShared))
-        GTEST_SKIP() << "../shared/data/textgrid absent";
-    int files = 0;
-    for (const auto& entry : fs::directory_iterator(kShared)) {
-        if (entry.path().extension() != ".TextGrid")
-            continue;
-        ++files;
-        const TextGridRead grid = read_text_grid(entry.path().string());
-        ASSERT_TRUE(grid.ok()) << entry.path();
+    REQUIRE_SHARED(kShared);
+    const std::vector<fs::path> grids = test::files_in(kShared, ".TextGrid");
+    EXPECT_EQ(grids.size(), 6u);
+    for (const fs::path& path : grids) {
+        const TextGridRead grid = read_text_grid(path.string());
+        ASSERT_TRUE(grid.ok()) << path;
         std::string text;
         for (const AlignedInterval& i : grid.grid.word_tier()->intervals)
             text += i.text + " ";
         const PerformResult file = load_beside(
-            kShared, "@idle off\n@timing " + entry.path().filename().string() + "\n" + text + "\n");
-        ASSERT_TRUE(file.ok()) << entry.path() << "\n" << formatted(file);
+            kShared, "@idle off\n@timing " + path.filename().string() + "\n" + text + "\n");
+        ASSERT_TRUE(file.ok()) << path << "\n" << formatted(file);
         ASSERT_NE(file.speech, nullptr);
         EXPECT_TRUE(file.speech->speech.samples.empty());
-        EXPECT_EQ(check_timeline(file.performance.timeline()), "") << entry.path();
-        EXPECT_LE(file.performance.timeline().words.back().end, grid.grid.end) << entry.path();
+        EXPECT_EQ(check_timeline(file.performance.timeline()), "") << path;
+        EXPECT_LE(file.performance.timeline().words.back().end, grid.grid.end) << path;
         // Without a phone tier, espeak-ng's phonemes are fitted into the words.
         if (grid.grid.phone_tier() || EspeakSynthesizer::available()) {
-            ASSERT_NE(file.lip_sync, nullptr) << entry.path();
-            EXPECT_FALSE(file.lip_sync->empty()) << entry.path();
+            ASSERT_NE(file.lip_sync, nullptr) << path;
+            EXPECT_FALSE(file.lip_sync->empty()) << path;
             const Timeline& t = file.performance.timeline();
             for (const PhonemeSegment& p : file.speech->phonemes) {
                 EXPECT_GE(p.start, Seconds(0));
-                EXPECT_LE(p.end, t.end + Seconds(1e-9)) << entry.path();
+                EXPECT_LE(p.end, t.end + Seconds(1e-9)) << path;
             }
         }
         EXPECT_EQ(count_severity(file.diagnostics, Severity::warning), 0) << formatted(file);
     }
-    EXPECT_EQ(files, 6);
 }
 
 // A TextGrid with one interval for the utterance and no phones: espeak-ng's phonemes for the
 // words, fitted into the recording's time, still move the mouth inside the utterance.
 TEST(RecordedSpeech, WithoutAPhoneTierSynthesisedPhonemesFitTheRecording) {
-    if (!fs::exists(kShared))
-        GTEST_SKIP() << "../shared/data/textgrid absent";
+    REQUIRE_SHARED(kShared);
     REQUIRE_ESPEAK();
     const PerformResult file = load_beside(
         kShared,
@@ -398,8 +394,7 @@ TEST(RecordedSpeech, WithoutAPhoneTierSynthesisedPhonemesFitTheRecording) {
 }
 
 TEST(RecordedSpeech, ASharedTextGridAgainstAWrongScript) {
-    if (!fs::exists(kShared))
-        GTEST_SKIP() << "../shared/data/textgrid absent";
+    REQUIRE_SHARED(kShared);
     const PerformResult file = load_beside(
         kShared, "@timing mfa_tests_mfa_michael.TextGrid\nMontreal enforced aligner.\n");
     ASSERT_FALSE(file.ok());

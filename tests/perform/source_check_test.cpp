@@ -10,6 +10,7 @@
 #include "perform/perform.h"
 #include "script/parse_script.h"
 #include "speech/text_grid.h"
+#include "support/shared_data.h"
 
 namespace mien {
 namespace {
@@ -52,24 +53,22 @@ std::vector<Diagnostic> perform(const fs::path& folder, const std::string& text)
 // Every shared TextGrid, against a script of its words and against one with a word changed and
 // one left out: check and perform find the same located problems.
 TEST(SourceCheck, ARecordingIsCheckedAsPerformingTimesIt) {
-    if (!fs::exists(kShared))
-        GTEST_SKIP() << "../shared/data/textgrid absent";
+    REQUIRE_SHARED(kShared);
     PerformCache inputs;
-    int files = 0, mismatches = 0;
-    for (const auto& entry : fs::directory_iterator(kShared)) {
-        if (entry.path().extension() != ".TextGrid")
-            continue;
-        ++files;
-        const TextGridRead grid = read_text_grid(entry.path().string());
-        ASSERT_TRUE(grid.ok()) << entry.path();
+    const std::vector<fs::path> grids = test::files_in(kShared, ".TextGrid");
+    EXPECT_EQ(grids.size(), 6u);
+    int mismatches = 0;
+    for (const fs::path& path : grids) {
+        const TextGridRead grid = read_text_grid(path.string());
+        ASSERT_TRUE(grid.ok()) << path;
         std::vector<std::string> words;
         for (const AlignedInterval& i : grid.grid.word_tier()->intervals) {
             std::istringstream split(i.text);  // an utterance tier holds several words
             for (std::string word; split >> word;)
                 words.push_back(word);
         }
-        ASSERT_GE(words.size(), 3u) << entry.path();
-        const std::string head = "@idle off\n@timing " + entry.path().filename().string() + "\n";
+        ASSERT_GE(words.size(), 3u) << path;
+        const std::string head = "@idle off\n@timing " + path.filename().string() + "\n";
         const auto script = [&](std::size_t changed, const std::string& with) {
             std::string text = head;
             for (std::size_t i = 0; i < words.size(); ++i)
@@ -79,21 +78,18 @@ TEST(SourceCheck, ARecordingIsCheckedAsPerformingTimesIt) {
         for (const std::string& text :
              {script(words.size(), ""), script(1, "zebra"), script(words.size() - 1, "")}) {
             const std::vector<Diagnostic> checked = check(kShared, text, inputs);
-            EXPECT_EQ(problems(checked), problems(perform(kShared, text))) << entry.path() << "\n"
-                                                                           << text;
+            EXPECT_EQ(problems(checked), problems(perform(kShared, text))) << path << "\n" << text;
             if (text.find("zebra") != std::string::npos) {
-                EXPECT_TRUE(has_errors(checked)) << entry.path();
+                EXPECT_TRUE(has_errors(checked)) << path;
                 mismatches += has_errors(checked) ? 1 : 0;
             }
         }
     }
-    EXPECT_EQ(files, 6);
     EXPECT_EQ(mismatches, 6);
 }
 
 TEST(SourceCheck, AMismatchIsLocatedAtTheScriptsWord) {
-    if (!fs::exists(kShared))
-        GTEST_SKIP() << "../shared/data/textgrid absent";
+    REQUIRE_SHARED(kShared);
     PerformCache inputs;
     const std::vector<Diagnostic> checked = check(
         kShared, "@timing mfa_tests_mfa_michael.TextGrid\nMontreal enforced aligner.\n", inputs);
