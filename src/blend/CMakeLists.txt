@@ -4,6 +4,7 @@
 # Live Link Face's CSV, written and read.
 mien_add_part(blend SOURCES
   au_blender.cpp
+  arkit_json_take.cpp
   arkit_shapes.cpp
   au_capture.cpp
   au_mixer.cpp

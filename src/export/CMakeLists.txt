@@ -1,12 +1,10 @@
 # Exports of a performance on a face to files other programs read: glTF 2.0 binaries (GLB) with
 # the head, its AU rig as morph targets and the performance as their weights. Headless: it needs
 # the face and the sampled frames, never GL. tinygltf stays inside glb_file.cpp.
-find_package(TinyGLTF REQUIRED)
-
 mien_add_part(export SOURCES
   au_morph_targets.cpp
   glb_file.cpp
   own_shape_targets.cpp
   weight_track.cpp
   DEPENDS mien_face mien_facs)
-target_link_libraries(mien_export PRIVATE TinyGLTF::TinyGLTF)
+target_link_libraries(mien_export PRIVATE mien_tinygltf)  # src/face/CMakeLists.txt says why

@@ -6,6 +6,7 @@ mien_add_part(suggest SOURCES
   emotive_words.cpp
   strip_emblems.cpp
   suggest_emblems.cpp
+  suggestion_files.cpp
   suggestion_rules.cpp
   suggestion_score.cpp
   word_key.cpp

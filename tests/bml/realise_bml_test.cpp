@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "bml/realise_bml.h"
@@ -77,9 +78,9 @@ struct Realised {
     }
 };
 
-Realised realise(const SourceFilePtr& file) {
+Realised realise(const SourceFilePtr& file, const BmlOptions& bml_options = {}) {
     Realised r;
-    r.bml = realise_bml(file, dictionary());
+    r.bml = realise_bml(file, dictionary(), bml_options);
     r.checked = check_script(r.bml.parse.script, dictionary());
     r.script_diagnostics = r.bml.located_in_bml(script_diagnostics(r.bml.parse, r.checked));
     ScriptPerformanceOptions options;
@@ -88,8 +89,8 @@ Realised realise(const SourceFilePtr& file) {
     return r;
 }
 
-Realised realise_text(const std::string& text) {
-    return realise(make_source("inline.xml", text));
+Realised realise_text(const std::string& text, const BmlOptions& options = {}) {
+    return realise(make_source("inline.xml", text), options);
 }
 
 std::optional<Realised> realise_shared(const std::string& name) {
@@ -154,7 +155,11 @@ TEST(RealiseBmlShared, AsapSummerSchoolLandsEverySyncReferenceOnItsWord) {
     EXPECT_EQ(h3.shape, EmblemShape::point);
     EXPECT_EQ(h3.offset, std::chrono::milliseconds(-500));
     EXPECT_EQ(h3.duration, std::chrono::milliseconds(750));
-    EXPECT_NEAR(h3.intensity, 0.05, 1e-9);
+    // AsapRealizer's amount is the nod's angle in radians: 0.05 rad is 2.86 degrees, AU54 at
+    // 2.86 / 20 (the rig's head pitch at 100 %), the nod entry (AU54 at 30 %) at 47.7 %.
+    constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+    EXPECT_NEAR(h3.intensity, 0.477, 1e-9);  // written to a tenth of a percent
+    EXPECT_NEAR(0.05 * kDegrees / 20.0 / 0.30, 0.477, 5e-4);
     EXPECT_EQ(r.anchor_word("h3"), "state-of-the-art");
     expect_starts_on_its_word(r, h3);
 
@@ -165,6 +170,8 @@ TEST(RealiseBmlShared, AsapSummerSchoolLandsEverySyncReferenceOnItsWord) {
     EXPECT_EQ(h1.shape, EmblemShape::span);
     ASSERT_NE(h1.entry, nullptr);
     EXPECT_EQ(h1.offset, std::chrono::milliseconds(-250) + h1.entry->onset_time());
+    // amount 0.1 rad: 5.73 degrees of tilt, AU55 at 5.73 / 20, the entry (AU55 at 30 %) at 95.5 %.
+    EXPECT_NEAR(h1.intensity, 0.955, 1e-9);
     const ExpressionInstance* tilt = r.instance(h1);
     ASSERT_NE(tilt, nullptr);
     ASSERT_LT(tilt->first_word, r.draft.timeline.words.size());
@@ -272,7 +279,9 @@ TEST(RealiseBmlShared, MeaningMinerGazeShiftTurnsEyesAndHeadDown) {
     EXPECT_TRUE(r.checked.ok()) << format_diagnostics(r.script_diagnostics);
     EXPECT_EQ(r.bml.parse.script.words.size(), 16u);  // "That" ... "organized" "."
     // DOWN 30 degrees with modality TORSO: the eyes take 15 (60 % of their 25), the head 15
-    // (75 % of its 20), from 1 s after the first word for 9 s.
+    // (75 % of its 20), from 1 s after the first word for 9 s. Without the words' times a point
+    // (performed, a span over "That": BmlVerbs.MeaningMinersHeldGazeRisesInItsOwnTimeAndHolds).
+    EXPECT_TRUE(r.bml.wants_beat_times);
     const ResolvedEmblem& gaze = r.emblem("gaze1");
     EXPECT_EQ(r.head(gaze), "64@60+54@75");
     EXPECT_EQ(gaze.offset, std::chrono::milliseconds(1000));
@@ -304,9 +313,11 @@ TEST(RealiseBmlShared, AsapInterruptIsAWarning) {
 TEST(RealiseBmlShared, AsapNodWithoutSpeechPlaysOnAPauseOfItsLength) {
     SHARED_OR_SKIP(r, "asap_bmlscripts__bml3.xml");
     EXPECT_EQ(r.count(Severity::error) + r.count(Severity::warning), 0);
+    // amount 0.2 rad (11.5 degrees) is past the nod entry's own reach (AU54 at 30 %: 6 degrees):
+    // its AU as a FACS code at the intensity that turns that far, for the nod's own 600 ms.
     const ResolvedEmblem& nod = r.emblem("h1");
-    EXPECT_EQ(nod.entry ? nod.entry->name : "", "nod");
-    EXPECT_NEAR(nod.intensity, 0.2, 1e-9);
+    EXPECT_EQ(r.head(nod), "54@57.3");
+    EXPECT_EQ(nod.duration, std::chrono::milliseconds(600));
     ASSERT_LT(nod.anchor, r.checked.beats.size());
     EXPECT_EQ(r.checked.beats[nod.anchor].kind, BeatKind::pause);
     EXPECT_EQ(r.checked.pauses[r.checked.beats[nod.anchor].index].length,
@@ -416,9 +427,12 @@ TEST(RealiseBml, ConstraintsAlignAndOrderTheBehaviours) {
     EXPECT_EQ(r.anchor_word("f3"), "there");
     EXPECT_EQ(r.emblem("f3").offset, std::chrono::milliseconds(100));
 
-    // g1 ends 1.5 s after "Hello": before "there" or not depends on the words' times.
+    // g1 ends 1.5 s after "Hello": before "there" or not depends on the words' times, which
+    // decide it when the file is performed (a note here; BeforeAndAfterAreDecidedByTheWordsTimes).
     const Diagnostic* unknown = r.warning_containing("whether 'g1:end' comes before 's1:a'");
     ASSERT_NE(unknown, nullptr);
+    EXPECT_EQ(unknown->severity, Severity::note);
+    EXPECT_TRUE(r.bml.wants_beat_times);
     EXPECT_EQ(at(r, *unknown), (LineColumn{11, 33}));
     EXPECT_EQ(r.emblem("g1").offset, std::chrono::milliseconds(1000));
     // Two sync points of the speech cannot be reordered.
@@ -426,7 +440,141 @@ TEST(RealiseBml, ConstraintsAlignAndOrderTheBehaviours) {
     ASSERT_NE(fixed, nullptr);
     EXPECT_EQ(at(r, *fixed), (LineColumn{12, 32}));
     EXPECT_EQ(r.warning_containing("<constraint>"), nullptr);
-    EXPECT_EQ(r.count(Severity::warning), 2) << format_diagnostics(r.bml.diagnostics);
+    EXPECT_EQ(r.count(Severity::warning), 1) << format_diagnostics(r.bml.diagnostics);
+}
+
+// An order that depends on how long the words take is only noted without their times; with the
+// times of a first realisation's beats it is decided, and a behaviour that breaks it moves to
+// the moment it is held to, exactly.
+TEST(RealiseBml, BeforeAndAfterAreDecidedByTheWordsTimes) {
+    const std::string text =
+        "<bml id=\"b\">\n"
+        "<speech id=\"s1\"><text>Hello <sync id=\"a\"/>there my <sync id=\"b\"/>dear "
+        "friend.</text></speech>\n"
+        "<gaze id=\"g1\" offsetDirection=\"LEFT\" offsetAngle=\"20\" start=\"1\" end=\"1.5\"/>\n"
+        "<faceLexeme id=\"f1\" lexeme=\"smile\" start=\"1\" end=\"1.4\"/>\n"
+        "<faceLexeme id=\"f2\" lexeme=\"frown\" start=\"s1:b-0.6\" end=\"s1:b-0.2\"/>\n"
+        "<constraint>\n"
+        "  <before ref=\"s1:a\"><sync ref=\"g1:end\"/></before>\n"
+        "  <after ref=\"s1:a\"><sync ref=\"f1:start\"/></after>\n"
+        "  <after ref=\"s1:a+0.4\"><sync ref=\"f2:start\"/></after>\n"
+        "</constraint>\n"
+        "</bml>\n";
+    const Realised untimed = realise_text(text);
+    EXPECT_TRUE(untimed.bml.wants_beat_times);
+    EXPECT_EQ(untimed.count(Severity::warning), 0) << format_diagnostics(untimed.bml.diagnostics);
+    EXPECT_EQ(untimed.count(Severity::note), 3) << format_diagnostics(untimed.bml.diagnostics);
+    EXPECT_NE(untimed.warning_containing("whether 'g1:end' comes before 's1:a' depends on how "
+                                         "long the words between them take"),
+              nullptr);
+    EXPECT_EQ(untimed.emblem("g1").offset, std::chrono::milliseconds(1000));  // as written
+    ASSERT_EQ(untimed.bml.beats.size(), 5u);
+
+    // Hello 0-0.4, there 0.4-0.7, my 0.7-0.9, dear 0.9-1.2, friend. 1.2-1.6 (seconds).
+    BmlOptions options;
+    options.beat_times = {{0.0, 0.4}, {0.4, 0.7}, {0.7, 0.9}, {0.9, 1.2}, {1.2, 1.6}};
+    const Realised r = realise_text(text, options);
+    EXPECT_FALSE(r.bml.wants_beat_times);
+    EXPECT_EQ(r.count(Severity::warning), 0) << format_diagnostics(r.bml.diagnostics);
+    EXPECT_EQ(r.count(Severity::note), 0) << format_diagnostics(r.bml.diagnostics);
+    EXPECT_TRUE(r.checked.ok()) << format_diagnostics(r.script_diagnostics);
+    // g1 would end 1.5 s after "Hello" began, after "there" (0.4 s): it moves back whole to end
+    // as "there" starts, keeping its 500 ms.
+    const ResolvedEmblem& g1 = r.emblem("g1");
+    EXPECT_EQ(r.anchor_word("g1"), "there");
+    EXPECT_EQ(g1.offset, std::chrono::milliseconds(-500));
+    EXPECT_EQ(g1.duration, std::chrono::milliseconds(500));
+    // f1 starts at 1.0 s, after "there" (0.4 s): already satisfied, it stays as written.
+    EXPECT_EQ(r.anchor_word("f1"), "Hello");
+    EXPECT_EQ(r.emblem("f1").offset, std::chrono::milliseconds(1000));
+    // f2 would start at 0.3 s, before s1:a+0.4 (0.8 s): it moves forward to that moment.
+    const ResolvedEmblem& f2 = r.emblem("f2");
+    EXPECT_EQ(r.anchor_word("f2"), "there");
+    EXPECT_EQ(f2.offset, std::chrono::milliseconds(400));
+    EXPECT_EQ(f2.duration, std::chrono::milliseconds(400));
+}
+
+// A behaviour held between two moments of one word: without the words' times a point (which
+// would rise over ONSET % of its whole length); with them a span over that word that rises in
+// its own time and holds until the behaviour's end. Head movements and blinks stay strokes.
+TEST(RealiseBml, ABehaviourHeldWithinOneWordIsASpanOverIt) {
+    const std::string text =
+        "<bml id=\"b\"><speech id=\"s1\"><text>Hello <sync id=\"a\"/>there my dear.</text>"
+        "</speech>\n"
+        "<ext:faceFacs xmlns:ext=\"http://www.bml-initiative.org/bml/coreextensions-1.0\" "
+        "id=\"f\" au=\"1\" amount=\"0.8\" start=\"s1:a\" end=\"s1:a+3\"/>\n"
+        "<head id=\"h\" lexeme=\"NOD\" start=\"s1:a\" end=\"s1:a+3\"/>\n"
+        "<faceLexeme id=\"k\" lexeme=\"smile\" start=\"s1:a\" end=\"s1:a+0.5\"/>\n"
+        "</bml>\n";
+    const Realised untimed = realise_text(text);
+    EXPECT_TRUE(untimed.bml.wants_beat_times);
+    EXPECT_EQ(untimed.emblem("f").shape, EmblemShape::point);
+    EXPECT_EQ(untimed.emblem("f").duration, std::chrono::milliseconds(3000));
+
+    BmlOptions options;
+    options.beat_times = {{0.0, 0.4}, {0.4, 0.7}, {0.7, 0.9}, {0.9, 1.3}};
+    const Realised r = realise_text(text, options);
+    EXPECT_TRUE(r.checked.ok()) << format_diagnostics(r.script_diagnostics);
+    const ResolvedEmblem& f = r.emblem("f");
+    EXPECT_EQ(f.shape, EmblemShape::span);
+    EXPECT_EQ(r.anchor_word("f"), "there");
+    EXPECT_EQ(r.last_word("f"), "there");
+    // The apex after a FACS code's rise (250 ms); held until 3 s after "there" began, which is
+    // 2.7 s after it ends (the close counts from the end of the word it follows).
+    EXPECT_EQ(f.offset, std::chrono::milliseconds(250));
+    EXPECT_EQ(f.close_offset, std::chrono::milliseconds(2700));
+    const ExpressionInstance* i = r.instance(f);
+    ASSERT_NE(i, nullptr);
+    // In the rate model's timeline, whatever its words' times: the hold ends 3 s after the
+    // apex's word starts only when the times given are the timeline's; here it ends 2.7 s after
+    // the word's own end.
+    const TimedWord& there = r.draft.timeline.words[i->first_word];
+    EXPECT_NEAR(i->envelope.apex_end.count(), there.end.count() + 2.7, 1e-6);
+    // The nod stays a point of 3 s (a stroke is not held), and so does the smile held for less
+    // than its entry plays by itself.
+    EXPECT_EQ(r.emblem("h").shape, EmblemShape::point);
+    EXPECT_EQ(r.emblem("k").shape, EmblemShape::point);
+    EXPECT_EQ(r.emblem("k").duration, std::chrono::milliseconds(500));
+}
+
+// A BML rotation's amount is its angle in radians (AsapRealizer): past the head's reach it turns
+// as far as it goes, with a warning at the amount; its strokes are the entry's AUs as codes.
+TEST(RealiseBml, AHeadRotationsAmountIsItsAngle) {
+    const Realised r = realise_text(
+        "<bml id=\"b\"><speech id=\"s\"><text>No, never.</text></speech>\n"
+        "<head id=\"h\" lexeme=\"SHAKE\" amount=\"1\" repetition=\"1\" start=\"s:start\"/>\n"
+        "<head id=\"n\" lexeme=\"NOD\" amount=\"0.0524\" start=\"s:start\"/>\n"
+        "</bml>\n");
+    const Diagnostic* reach = r.warning_containing(
+        "amount 1 is 57 degrees, past the head's reach (30 degrees): it turns as far as it goes");
+    ASSERT_NE(reach, nullptr) << format_diagnostics(r.bml.diagnostics);
+    EXPECT_EQ(at(r, *reach), (LineColumn{2, 37}));
+    const auto strokes = r.emblems("h");
+    ASSERT_EQ(strokes.size(), 2u);
+    EXPECT_EQ(r.head(*strokes[0]), "51@100");  // the turn, then back
+    EXPECT_EQ(r.head(*strokes[1]), "52@100");
+    // 0.0524 rad is 3 degrees: half the nod entry's 6 (AU54 at 30 % of 20 degrees).
+    EXPECT_NEAR(r.emblem("n").intensity, 0.5, 1e-3);
+}
+
+// mien has no scene: a gaze target is straight ahead, then the offset, with a warning at the
+// target; the camera (the viewer) is what the face looks at anyway, silently.
+TEST(RealiseBml, AGazeTargetIsADirectionWithAWarning) {
+    const Realised r = realise_text(
+        "<bml id=\"b\"><speech id=\"s\"><text>look over there now</text></speech>\n"
+        "<gaze id=\"g\" target=\"table\" offsetDirection=\"RIGHT\" offsetAngle=\"20\" "
+        "influence=\"EYES\" start=\"s:start\" end=\"s:end\"/>\n"
+        "<gaze id=\"c\" target=\"camera\" offsetDirection=\"LEFT\" offsetAngle=\"15\" "
+        "influence=\"EYES\" start=\"s:end\"/>\n"
+        "</bml>\n");
+    const Diagnostic* target =
+        r.warning_containing("gaze target 'table' is read as straight ahead");
+    ASSERT_NE(target, nullptr) << format_diagnostics(r.bml.diagnostics);
+    EXPECT_EQ(at(r, *target), (LineColumn{2, 14}));
+    EXPECT_EQ(r.count(Severity::warning), 1) << format_diagnostics(r.bml.diagnostics);
+    // RIGHT 20 degrees with the eyes only: AU62 at 20 / 30 of the eyes' reach.
+    EXPECT_EQ(r.head(r.emblem("g")), "62@66.7");
+    EXPECT_EQ(r.head(r.emblem("c")), "61@50");
 }
 
 // A speech's sync point cannot move: a constraint that names one moves the behaviour on its other
@@ -608,6 +756,30 @@ TEST(RealiseBml, ARootThatIsNotBmlIsAnError) {
     const Realised r = realise_text("<svg><rect/></svg>");
     ASSERT_EQ(r.count(Severity::error), 1);
     EXPECT_NE(r.bml.diagnostics[0].message.find("not a BML file"), std::string::npos);
+}
+
+// SmartBody's convention: a recording named as its BML file, with its alignment beside it.
+TEST(BmlFileKind, TheRecordingBesideAFileIsNamedAsIt) {
+    const std::set<std::string> files{"dir/turn.TextGrid", "dir/turn.wav", "dir/alone.wav",
+                                      "dir/sub.srt"};
+    const auto exists = [&](const std::string& p) { return files.count(p) > 0; };
+    const BmlRecording turn = bml_recording_beside("dir/turn.xml", exists);
+    EXPECT_EQ(turn.timing, "turn.TextGrid");
+    EXPECT_EQ(turn.audio, "turn.wav");
+    // A recording without its alignment is not used (mien does not align recordings itself).
+    EXPECT_EQ(bml_recording_beside("dir/alone.xml", exists).timing, "");
+    EXPECT_EQ(bml_recording_beside("dir/alone.xml", exists).audio, "");
+    EXPECT_EQ(bml_recording_beside("dir/sub.xml", exists).timing, "sub.srt");
+    EXPECT_EQ(bml_recording_beside("dir/sub.xml", exists).audio, "");
+    BmlOptions options;
+    options.audio = turn.audio;
+    options.timing = turn.timing;
+    const Realised r = realise(
+        make_source("dir/turn.xml", "<bml><speech id=\"s\"><text>Hello.</text></speech></bml>"),
+        options);
+    EXPECT_NE(r.bml.script_file->text().find("@audio \"turn.wav\"\n@timing \"turn.TextGrid\"\n"),
+              std::string::npos)
+        << r.bml.script_file->text();
 }
 
 TEST(BmlFileKind, ByExtensionOrContent) {
