@@ -10,6 +10,7 @@
 #include "cli/head_stills.h"
 #include "cli/option_table.h"
 #include "cli/output_option.h"
+#include "cli/verb_arguments.h"
 #include "cli/verb_list.h"
 #include "facs/action_unit.h"
 #include "facs/au_frame.h"
@@ -22,9 +23,8 @@
 #endif
 
 namespace mien::cli {
-namespace {
 
-const VerbCommandLine& command_line() {
+const VerbCommandLine& aus_command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "aus",
         "[CODE]",
@@ -40,6 +40,8 @@ const VerbCommandLine& command_line() {
     }};
     return verb;
 }
+
+namespace {
 
 // The part of the face a gallery picture is a close-up of.
 enum class Framing { upper, middle, lower, cheeks, neck, head };
@@ -288,13 +290,8 @@ ViewPreset preset_of(GalleryView view) {
 
 int render_gallery(const Arguments& args, VerbContext& context) {
     int width = 180, height = 180;
-    if (const auto size = args.value("--size");
-        size && !parse_size(*size, 16, 8192, width, height)) {
-        context.report() << "--size wants WIDTHxHEIGHT in pixels, 16 to 8192 (such as "
-                            "180x180), not '"
-                         << *size << "'\n";
+    if (!read_picture_size(args, context, width, height))
         return kExitUsage;
-    }
 #if !MIEN_HAVE_GRAPHICS
     context.report() << "this mien was built without graphics (MIEN_BUILD_RENDERER=OFF), so "
                         "it cannot render the gallery; configure with -DMIEN_BUILD_RENDERER=ON\n";
@@ -364,17 +361,14 @@ int render_gallery(const Arguments& args, VerbContext& context) {
 #endif
 }
 
+}  // namespace
+
 int run_aus(VerbContext& context) {
-    std::string error;
-    const auto args = parse_arguments(context.args, command_line().specs, error);
-    if (!args) {
-        context.report() << error << '\n';
+    const auto args = read_arguments(context, aus_command_line());
+    if (!args)
         return kExitUsage;
-    }
-    if ((args->has("--gallery") || args->has("--markdown")) && !args->positional.empty()) {
-        context.report() << "--gallery and --markdown take no CODE\n" << command_line().help;
-        return kExitUsage;
-    }
+    if ((args->has("--gallery") || args->has("--markdown")) && !args->positional.empty())
+        return usage_problem(context, aus_command_line(), "--gallery and --markdown take no CODE");
     if (args->has("--markdown")) {
         print_gallery_page(context.out);
         return kExitOk;
@@ -385,9 +379,7 @@ int run_aus(VerbContext& context) {
         list_catalogue(context.out);
         return kExitOk;
     }
-    std::string text;
-    for (const std::string& part : args->positional)
-        text += (text.empty() ? "" : " ") + part;
+    const std::string text = joined_operands(*args);
     const FacsCode code = parse_facs_code(text);
     std::vector<Diagnostic> diagnostics;
     append_facs_diagnostics(code, make_source("<code>", text), 0, diagnostics);
@@ -405,14 +397,6 @@ int run_aus(VerbContext& context) {
     }
     context.out << "canonical: " << format_facs_code(code.activations) << '\n';
     return kExitOk;
-}
-
-}  // namespace
-
-const Verb& aus_verb() {
-    static const Verb verb{"aus", "list the FACS action units, or decode a FACS code",
-                           command_line().help, run_aus, &command_line().options};
-    return verb;
 }
 
 }  // namespace mien::cli

@@ -9,6 +9,7 @@
 #include "cli/face_choice.h"
 #include "cli/option_table.h"
 #include "cli/output_option.h"
+#include "cli/verb_arguments.h"
 #include "cli/verb_list.h"
 #include "cli/view_option.h"
 #include "face/default_head.h"
@@ -31,9 +32,8 @@
 #endif
 
 namespace mien::cli {
-namespace {
 
-const VerbCommandLine& command_line() {
+const VerbCommandLine& pose_command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "pose",
         "CODE|NAME",
@@ -46,6 +46,8 @@ const VerbCommandLine& command_line() {
     }};
     return verb;
 }
+
+namespace {
 
 // The AU frame the words ask for: a FACS code, "neutral", or a dictionary entry's AUs.
 bool frame_for(const std::string& text, VerbContext& context, AuFrame& frame,
@@ -83,39 +85,23 @@ bool frame_for(const std::string& text, VerbContext& context, AuFrame& frame,
     return true;
 }
 
+}  // namespace
+
 int run_pose(VerbContext& context) {
-    std::string error;
-    const auto args = parse_arguments(context.args, command_line().specs, error);
-    if (!args) {
-        context.report() << error << '\n';
+    const auto args = read_arguments(context, pose_command_line());
+    if (!args)
         return kExitUsage;
-    }
-    if (args->positional.empty()) {
-        context.report() << "give a FACS code or a dictionary name (or 'neutral')\n"
-                         << command_line().help;
-        return kExitUsage;
-    }
-    std::string text;
-    for (const std::string& part : args->positional)
-        text += (text.empty() ? "" : " ") + part;
+    if (args->positional.empty())
+        return usage_problem(context, pose_command_line(),
+                             "give a FACS code or a dictionary name (or 'neutral')");
+    const std::string text = joined_operands(*args);
 
     const std::string output = args->value("--output").value_or("pose.png");
     int width = 800, height = 800, samples = 4, supersample = 2;
-    if (const auto size = args->value("--size");
-        size && !parse_size(*size, 16, 8192, width, height)) {
-        context.report() << "--size wants WIDTHxHEIGHT in pixels, 16 to 8192 (such as "
-                            "800x800), not '"
-                         << *size << "'\n";
+    if (!read_picture_size(*args, context, width, height) ||
+        !read_count_option(*args, context, "--samples", 1, 64, samples) ||
+        !read_count_option(*args, context, "--supersample", 1, 4, supersample))
         return kExitUsage;
-    }
-    if (const auto s = args->value("--samples"); s && !parse_count(*s, 1, 64, samples)) {
-        context.report() << "--samples wants a whole number from 1 to 64, not '" << *s << "'\n";
-        return kExitUsage;
-    }
-    if (const auto s = args->value("--supersample"); s && !parse_count(*s, 1, 4, supersample)) {
-        context.report() << "--supersample wants 1, 2, 3 or 4, not '" << *s << "'\n";
-        return kExitUsage;
-    }
 #if MIEN_HAVE_GRAPHICS
     ViewPreset view = ViewPreset::front;
     if (!read_view_option(*args, context, view))
@@ -172,6 +158,7 @@ int run_pose(VerbContext& context) {
                          << " picture; try a smaller --size or --supersample\n";
         return kExitUnavailable;
     }
+    std::string error;
     if (!write_png(image, output, error, read_output_options(*args))) {
         context.report() << error << '\n';
         return kExitIo;
@@ -180,14 +167,6 @@ int run_pose(VerbContext& context) {
                 << view_preset_name(view) << ", " << description << ", " << face_name << ")\n";
     return kExitOk;
 #endif
-}
-
-}  // namespace
-
-const Verb& pose_verb() {
-    static const Verb verb{"pose", "render a still of the face showing an expression",
-                           command_line().help, run_pose, &command_line().options};
-    return verb;
 }
 
 }  // namespace mien::cli

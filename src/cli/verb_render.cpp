@@ -18,10 +18,12 @@
 #include "cli/option_table.h"
 #include "cli/performance_options.h"
 #include "cli/progress_bar.h"
+#include "cli/verb_arguments.h"
 #include "cli/verb_list.h"
 #include "cli/view_option.h"
 #include "files/temporary_file.h"
 #include "perform/perform.h"
+#include "source/ascii_case.h"
 #include "source/closest_names.h"
 #include "speech/wav_file.h"
 
@@ -36,9 +38,8 @@
 #endif
 
 namespace mien::cli {
-namespace {
 
-const VerbCommandLine& command_line() {
+const VerbCommandLine& render_command_line() {
     static const VerbCommandLine verb{VerbOptions{
         "render",
         "SCRIPT",
@@ -55,6 +56,8 @@ const VerbCommandLine& command_line() {
     }};
     return verb;
 }
+
+namespace {
 
 bool is_image_pattern(const std::string& path) {
     return path.find('%') != std::string::npos;
@@ -124,14 +127,10 @@ bool read_request(const Arguments& args, RenderRequest& request, VerbContext& co
             return false;
         }
     }
-    if (const auto fps = args.value("--fps")) {
-        int whole = 0;
-        if (!parse_count(*fps, 1, 240, whole)) {
-            context.report() << "--fps wants a whole number from 1 to 240, not '" << *fps << "'\n";
-            return false;
-        }
-        request.fps = whole;
-    }
+    int fps = static_cast<int>(request.fps);
+    if (!read_count_option(args, context, "--fps", 1, 240, fps))
+        return false;
+    request.fps = fps;
     for (const char* name : {"--from", "--to"}) {
         if (const auto text = args.value(name)) {
             double seconds = 0.0;
@@ -148,14 +147,9 @@ bool read_request(const Arguments& args, RenderRequest& request, VerbContext& co
                          << *request.from << " s)\n";
         return false;
     }
-    if (const auto s = args.value("--samples"); s && !parse_count(*s, 1, 64, request.samples)) {
-        context.report() << "--samples wants a whole number from 1 to 64, not '" << *s << "'\n";
+    if (!read_count_option(args, context, "--samples", 1, 64, request.samples) ||
+        !read_count_option(args, context, "--quality", 0, 51, request.quality))
         return false;
-    }
-    if (const auto q = args.value("--quality"); q && !parse_count(*q, 0, 51, request.quality)) {
-        context.report() << "--quality wants a whole number from 0 to 51, not '" << *q << "'\n";
-        return false;
-    }
     if (const auto preset = args.value("--preset")) {
         static const std::vector<std::string> presets = {
             "ultrafast", "superfast", "veryfast", "faster",   "fast",
@@ -179,9 +173,8 @@ bool read_request(const Arguments& args, RenderRequest& request, VerbContext& co
     if (!read_performance_options(args, context, request.performance))
         return false;
     if (!is_image_pattern(request.output)) {
-        std::string extension = std::filesystem::path(request.output).extension().string();
-        for (char& c : extension)
-            c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        const std::string extension =
+            lower_ascii(std::filesystem::path(request.output).extension().string());
         if (extension != ".mp4" && extension != ".mov" && extension != ".mkv" &&
             extension != ".webm") {
             context.report()
@@ -309,11 +302,8 @@ int render_performance(const RenderRequest& request, const Arguments& args, View
                        VerbContext& context) {
     HeadsMadeAhead heads(args, !request.best);
     PerformResult file = perform_file(request.script, request.performance);
-    context.err << format_diagnostics(file.diagnostics, {context.colour, true});
-    if (!file.readable)
-        return kExitIo;
-    if (!file.ok())
-        return kExitInputErrors;
+    if (const int failed = report_performance(context, file))
+        return failed;
 
     const double duration = file.performance.duration().count();
     const double from = request.from.value_or(0.0);
@@ -463,17 +453,13 @@ int render_performance(const RenderRequest& request, const Arguments& args, View
 
 #endif
 
+}  // namespace
+
 int run_render(VerbContext& context) {
-    std::string error;
-    const auto args = parse_arguments(context.args, command_line().specs, error);
-    if (!args) {
-        context.report() << error << '\n';
+    const auto args = read_arguments_with_one_operand(context, render_command_line(),
+                                                      "give one script to render");
+    if (!args)
         return kExitUsage;
-    }
-    if (args->positional.size() != 1) {
-        context.report() << "give one script to render\n" << command_line().help;
-        return kExitUsage;
-    }
     RenderRequest request;
     if (!read_request(*args, request, context))
         return kExitUsage;
@@ -487,14 +473,6 @@ int run_render(VerbContext& context) {
                         "so it cannot render; configure with -DMIEN_BUILD_RENDERER=ON\n";
     return kExitUnavailable;
 #endif
-}
-
-}  // namespace
-
-const Verb& render_verb() {
-    static const Verb verb{"render", "render a performance to a video or images, without a display",
-                           command_line().help, run_render, &command_line().options};
-    return verb;
 }
 
 }  // namespace mien::cli

@@ -1,5 +1,7 @@
-add_library(mien_source STATIC
+mien_add_part(source SOURCES
+  ascii_case.cpp
   closest_names.cpp
+  data_file.cpp
   diagnostic.cpp
   input_file.cpp
   line_words.cpp
@@ -8,6 +10,4 @@ add_library(mien_source STATIC
   utf16.cpp
   utf8.cpp
   xml_escape.cpp
-)
-target_include_directories(mien_source PUBLIC ${MIEN_SOURCE_ROOT}/src)
-target_link_libraries(mien_source PUBLIC mien_files PRIVATE mien_warnings)
+  DEPENDS mien_files)
