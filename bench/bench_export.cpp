@@ -19,6 +19,7 @@
 #include "export/glb_file.h"
 #include "face/default_head.h"
 #include "face/face_rig.h"
+#include "face/face_rig_deform.h"
 #include "perform/perform.h"
 
 namespace {

@@ -1,5 +1,6 @@
 #include "app/player_session.h"
 
+#include "face/face_rig_deform.h"
 #include "lexicon/entry_writer.h"
 #include "perform/source_kinds.h"
 #include "source/input_file.h"

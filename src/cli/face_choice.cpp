@@ -11,6 +11,7 @@
 
 #include "cli/output_option.h"
 #include "face/default_head.h"
+#include "face/face_rig_deform.h"
 #include "face/gltf_shapes.h"
 #include "face/landmark_fit.h"
 #include "face/mapping_presets.h"

@@ -5,6 +5,7 @@
 
 #include "cli/face_choice.h"
 #include "face/face_rig.h"
+#include "face/face_rig_deform.h"
 #include "source/diagnostic.h"
 
 #if MIEN_HAVE_GRAPHICS

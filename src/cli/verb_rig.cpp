@@ -14,6 +14,7 @@
 #include "face/data_file.h"
 #include "face/displacement_target.h"
 #include "face/face_rig.h"
+#include "face/face_rig_deform.h"
 #include "face/landmark_fit.h"
 #include "face/marker_file.h"
 #include "face/model_import.h"

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "face/face_rig_deform.h"
+
 namespace mien {
 namespace {
 

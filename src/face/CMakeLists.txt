@@ -24,7 +24,8 @@ add_library(mien_face STATIC
   default_head.cpp
   displacement_target.cpp
   face_model.cpp
-  face_rig.cpp
+  face_rig_build.cpp
+  face_rig_deform.cpp
   gltf_shapes.cpp
   head_sculpt.cpp
   landmarks.cpp

@@ -4,6 +4,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "face/face_rig_deform.h"
 #include "facs/action_unit.h"
 
 namespace mien {

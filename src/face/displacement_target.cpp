@@ -4,6 +4,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "face/face_rig_deform.h"
 #include "face/point_grid.h"
 #include "facs/au_frame.h"
 

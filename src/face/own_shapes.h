@@ -10,6 +10,7 @@
 
 #include "face/face_model.h"
 #include "face/face_rig.h"
+#include "face/face_rig_deform.h"
 #include "face/sculpted_shapes.h"
 #include "face/shape_mapping.h"
 #include "facs/action_unit.h"

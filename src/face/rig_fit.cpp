@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "face/eyeball_guard.h"
+#include "face/face_rig_deform.h"
 #include "facs/action_unit.h"
 
 namespace mien {

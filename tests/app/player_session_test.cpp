@@ -11,6 +11,7 @@
 
 #include "cli/verb.h"
 #include "face/default_head.h"
+#include "face/face_rig_deform.h"
 #include "face/rig_document.h"
 #include "support/file_text.h"
 

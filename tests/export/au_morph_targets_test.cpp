@@ -9,6 +9,7 @@
 
 #include "face/default_head.h"
 #include "face/face_rig.h"
+#include "face/face_rig_deform.h"
 #include "facs/action_unit.h"
 #include "support/default_rig.h"
 

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "export/glb_file.h"
+#include "face/face_rig_deform.h"
 #include "face/gltf_face.h"
 #include "face/gltf_shapes.h"
 #include "face/landmark_fit.h"

@@ -8,6 +8,7 @@
 
 #include "face/default_head.h"
 #include "face/face_rig.h"
+#include "face/face_rig_deform.h"
 #include "face/lip_gap.h"
 #include "face/rig_data.h"
 #include "face/skin_cover.h"

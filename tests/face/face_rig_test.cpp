@@ -7,6 +7,7 @@
 
 #include "face/default_head.h"
 #include "face/face_rig.h"
+#include "face/face_rig_deform.h"
 #include "face/ict_head.h"
 #include "face/lip_gap.h"
 #include "face/skin_cover.h"

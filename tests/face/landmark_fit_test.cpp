@@ -15,6 +15,7 @@
 
 #include "face/default_head.h"
 #include "face/face_rig.h"
+#include "face/face_rig_deform.h"
 #include "face/ict_head.h"
 #include "face/landmark_fit.h"
 #include "face/model_import.h"

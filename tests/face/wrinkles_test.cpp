@@ -6,6 +6,7 @@
 
 #include "face/default_head.h"
 #include "face/face_rig.h"
+#include "face/face_rig_deform.h"
 #include "face/wrinkles.h"
 #include "facs/action_unit.h"
 

@@ -4,6 +4,7 @@
 
 #include "face/default_head.h"
 #include "face/face_rig.h"
+#include "face/face_rig_deform.h"
 #include "perform/perform.h"
 #include "speech/espeak_synthesizer.h"
 #include "support/default_rig.h"

@@ -6,6 +6,7 @@
 
 #include "face/default_head.h"
 #include "face/face_rig.h"
+#include "face/face_rig_deform.h"
 #include "face/rig_data.h"
 #include "facs/facs_code.h"
 #include "render/reference_images.h"

@@ -9,6 +9,7 @@
 
 #include "face/default_head.h"
 #include "face/face_rig.h"
+#include "face/face_rig_deform.h"
 #include "render/renderer.h"
 #include "render/test_scene.h"
 #include "support/default_rig.h"

@@ -8,6 +8,7 @@
 
 #include "face/default_head.h"
 #include "face/face_rig.h"
+#include "face/face_rig_deform.h"
 #include "face/rig_data.h"
 #include "render/renderer.h"
 #include "render/test_scene.h"
