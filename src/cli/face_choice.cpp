@@ -13,6 +13,7 @@
 #include "face/default_head.h"
 #include "face/face_rig_deform.h"
 #include "face/gltf_shapes.h"
+#include "face/landmark_file.h"
 #include "face/landmark_fit.h"
 #include "face/mapping_presets.h"
 #include "face/model_import.h"

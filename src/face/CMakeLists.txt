@@ -29,6 +29,7 @@ add_library(mien_face STATIC
   gltf_shapes.cpp
   head_sculpt.cpp
   landmarks.cpp
+  landmark_file.cpp
   landmark_fit.cpp
   isolated_import.cpp
   mapping_presets.cpp

@@ -16,7 +16,8 @@
 // Landmarks for heads made elsewhere, so the AU rig (written in the landmark-normalised face
 // frame) can be carried to them: mien's default head, whose landmarks are known by construction,
 // is fitted to the other head's skin and its landmarks are carried across. A sidecar file beside
-// the model can give some or all of them instead. Ceres and Eigen stay inside landmark_fit.cpp.
+// the model (face/landmark_file.h) can give some or all of them instead. Ceres and Eigen stay
+// inside landmark_fit.cpp.
 namespace mien {
 
 // y = translation + scale · rotation · x (model units, metres after import).
@@ -65,38 +66,6 @@ LandmarkFit fit_landmarks(const FaceModel& target, const FaceModel& reference,
 
 // The same with mien's default head as the reference.
 LandmarkFit fit_landmarks(const FaceModel& target, const LandmarkFitOptions& options = {});
-
-// ---------------------------------------------------------------------------------------------
-// The sidecar landmarks file (docs/face.md, "Loading other faces"):
-//
-//   mien-landmarks 1
-//   # comments
-//   nose_tip 0.0 1.62 0.11
-//   ...
-//
-// One landmark per line, `name x y z`, in the model file's units along mien's axes after import
-// (+Y up, +Z out of the face; for OBJ, PLY and glTF the file's own axes). Landmarks it does not
-// name come from the fit.
-
-struct LandmarkFile {
-    std::array<std::optional<glm::vec3>, kLandmarkCount> given;  // metres
-    std::vector<Diagnostic> diagnostics;
-    bool ok() const { return !has_errors(diagnostics); }
-    std::size_t count() const;
-};
-
-// Parses a sidecar's text; `metres_per_unit` converts its numbers.
-LandmarkFile parse_landmark_file(const SourceFilePtr& source, float metres_per_unit);
-
-// Writes `landmarks` (metres) in the sidecar format, in file units.
-void write_landmark_file(std::ostream& out, const FaceLandmarks& landmarks, float metres_per_unit,
-                         const std::string& comment);
-
-// "head.obj" → "head.landmarks", beside the model.
-std::string sidecar_landmark_path(const std::string& model_path);
-
-// `fitted` with every landmark the file gives replaced by the file's.
-FaceLandmarks apply_landmark_file(const FaceLandmarks& fitted, const LandmarkFile& file);
 
 // ---------------------------------------------------------------------------------------------
 // Both together, for the verbs that take --face: the sidecar (an explicit path, or

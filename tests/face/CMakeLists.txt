@@ -5,7 +5,7 @@ mien_add_tests(mien_face_tests
 mien_add_tests(mien_model_import_tests SOURCES model_import_test.cpp hostile_models_test.cpp
   LIBS mien_face)
 mien_add_tests(mien_landmark_fit_tests
-  SOURCES landmark_fit_test.cpp ict_head.cpp
+  SOURCES landmark_fit_test.cpp landmark_file_test.cpp ict_head.cpp
   LIBS mien_face)
 mien_add_tests(mien_rig_fit_tests
   SOURCES rig_fit_test.cpp ict_head.cpp

@@ -1,7 +1,7 @@
 // A model's sidecar landmarks file (`head.landmarks` beside `head.obj`), read in centimetres as
 // for a model in those units, and laid over a set of fitted landmarks as `--face` does.
 
-#include "face/landmark_fit.h"
+#include "face/landmark_file.h"
 #include "fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
