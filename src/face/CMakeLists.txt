@@ -36,6 +36,7 @@ add_library(mien_face STATIC
   marker_file.cpp
   own_shapes.cpp
   model_import.cpp
+  import_tidy.cpp
   painted_brows.cpp
   point_grid.cpp
   rig_data.cpp

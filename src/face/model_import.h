@@ -55,17 +55,8 @@ struct ModelImport {
 // Never throws; every problem is a Diagnostic that names the file.
 ModelImport import_face_model(const std::string& path, const ImportOptions& options = {});
 
-// The kind of part a mesh is, from its mesh/material/node names ("M_ScleraLeft", "helper-tongue",
-// "teeth_lower"), or nullopt when the names say nothing. Eyes come back as eye_left and the
-// importer decides the side from the position (the subject's left is +X), because files name
-// sides from the viewer's as often as from the subject's.
-std::optional<PartKind> guess_part_kind(std::string_view names);
-
-// True for helper and overlay meshes that only make sense with a special shader or are not part
-// of a face at all (MakeHuman's proxy helpers and joint cubes; ICT's eye occlusion, eye blend and
-// lacrimal fluid; corneas; eyelash strips, which need alpha textures): drawn opaque they would
-// hide the eyes, draw black rings round them or clothe the head.
-bool is_helper_part(std::string_view names);
+// What import does with the parts it reads (kinds from names, helpers left out, eyes, teeth,
+// palette): face/import_tidy.h.
 
 // JSON nested deeper than this is refused before a reader sees it: Assimp's JSON parser
 // (RapidJSON) and tinygltf's (nlohmann) recurse once per level, and a glTF of a million '['

@@ -2,7 +2,7 @@ mien_add_tests(mien_face_tests
   SOURCES default_head_test.cpp rig_data_test.cpp rig_lint_test.cpp face_rig_test.cpp wrinkles_test.cpp ict_head.cpp lip_gap.cpp skin_cover.cpp
           painted_brows_test.cpp
   LIBS mien_face)
-mien_add_tests(mien_model_import_tests SOURCES model_import_test.cpp hostile_models_test.cpp
+mien_add_tests(mien_model_import_tests SOURCES model_import_test.cpp import_tidy_test.cpp hostile_models_test.cpp
   LIBS mien_face)
 mien_add_tests(mien_landmark_fit_tests
   SOURCES landmark_fit_test.cpp landmark_file_test.cpp ict_head.cpp
