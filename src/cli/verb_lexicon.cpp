@@ -20,6 +20,7 @@
 #include "facs/facs_code.h"
 #include "lexicon/entry_search.h"
 #include "lexicon/lexicon.h"
+#include "lexicon/lexicon_page.h"
 #include "source/closest_names.h"
 #include "source/path_policy.h"
 
@@ -158,29 +159,6 @@ std::string fit(std::string_view text, int width) {
     return out + "...";
 }
 
-std::string join(const std::vector<std::string>& words, std::string_view separator = " ") {
-    std::string out;
-    for (const std::string& word : words) {
-        if (!out.empty())
-            out += separator;
-        out += word;
-    }
-    return out;
-}
-
-std::string facs_of(const LexiconEntry& entry) {
-    return entry.aus.empty() ? "-" : format_facs_code(entry.aus);
-}
-
-std::vector<const LexiconEntry*> sorted_entries(const Lexicon& lexicon) {
-    std::vector<const LexiconEntry*> all;
-    for (const LexiconEntry& entry : lexicon.entries())
-        all.push_back(&entry);
-    std::sort(all.begin(), all.end(),
-              [](const LexiconEntry* a, const LexiconEntry* b) { return a->name < b->name; });
-    return all;
-}
-
 // The width to fit the table to: --width, else $COLUMNS, else the terminal's; 0 for no limit
 // (output to a pipe or file is never cut).
 std::optional<int> table_width(const Arguments& args, std::ostream& err) {
@@ -211,9 +189,9 @@ void print_table(const std::vector<const LexiconEntry*>& entries, int width, std
     int name_width = 4, symbols_width = 7, region_width = 6, facs_width = 4;
     for (const LexiconEntry* e : entries) {
         name_width = std::max(name_width, display_width(e->name));
-        symbols_width = std::max(symbols_width, display_width(join(e->symbols)));
+        symbols_width = std::max(symbols_width, display_width(join_words(e->symbols)));
         region_width = std::max(region_width, display_width(region_name(e->effective_region())));
-        facs_width = std::max(facs_width, display_width(facs_of(*e)));
+        facs_width = std::max(facs_width, display_width(entry_facs_code(*e)));
     }
     const int used = name_width + symbols_width + region_width + facs_width + 8;
     const int meaning_width = width > 0 ? std::max(12, width - used) : 0;
@@ -230,36 +208,12 @@ void print_table(const std::vector<const LexiconEntry*>& entries, int width, std
     };
     row("name", "symbols", "region", "FACS", "meaning");
     for (const LexiconEntry* e : entries) {
-        row(e->name, join(e->symbols), region_name(e->effective_region()), facs_of(*e), e->meaning);
+        row(e->name, join_words(e->symbols), region_name(e->effective_region()),
+            entry_facs_code(*e), e->meaning);
     }
-}
-
-// A Markdown table cell: '|' would end the cell, so it is escaped (also inside code spans).
-std::string cell(std::string_view text) {
-    std::string out;
-    for (char c : text) {
-        if (c == '|')
-            out += '\\';
-        out += c;
-    }
-    return out;
 }
 
 namespace fs = std::filesystem;
-
-// The docs/ folder beside a dictionary folder: where the gallery page and the pictures live.
-fs::path docs_folder(const std::string& lexicon_folder) {
-    return (fs::path(lexicon_folder) / ".." / "docs").lexically_normal();
-}
-
-// Where an entry's picture is: its PICTURE (relative to its file), else
-// docs/images/lexicon/NAME.png beside the dictionary folder. Entry names are unique by their
-// name_key, so no two entries share a file, even on a case-insensitive file system.
-fs::path picture_path(const LexiconEntry& e, const std::string& lexicon_folder) {
-    if (!e.picture.empty() && e.file)
-        return (fs::path(e.file->path()).parent_path() / e.picture).lexically_normal();
-    return docs_folder(lexicon_folder) / "images" / "lexicon" / (e.name + ".png");
-}
 
 // True when `path`, every symbolic link followed, lies inside `folder`.
 [[maybe_unused]] bool inside_folder(const fs::path& path, const std::string& folder) {
@@ -276,85 +230,6 @@ std::string shown_path(const fs::path& path) {
         return path.string();
     const fs::path relative = path.lexically_proximate(here);
     return relative.native().starts_with("../..") ? path.string() : relative.string();
-}
-
-// The three-quarter picture beside an entry's picture: NAME-3q.png for NAME.png.
-fs::path three_quarter_path(const fs::path& picture) {
-    fs::path p = picture;
-    p.replace_filename(picture.stem().string() + "-3q" + picture.extension().string());
-    return p;
-}
-
-// The pictures of an entry (front, and three-quarter when there is one) as image links from the
-// docs/ folder; while the front one does not exist yet, a note to render it.
-std::string picture_cell(const LexiconEntry& e, const std::string& lexicon_folder) {
-    const fs::path picture = picture_path(e, lexicon_folder);
-    const auto link = [&](const fs::path& p) {
-        return p.lexically_relative(docs_folder(lexicon_folder)).generic_string();
-    };
-    std::error_code error;
-    if (!fs::exists(picture, error))
-        return "`" + link(picture) + "` (not rendered yet)";
-    std::string cell = "<img src=\"" + link(picture) + "\" width=\"160\" alt=\"" + e.name + "\">";
-    const fs::path side = three_quarter_path(picture);
-    if (fs::exists(side, error)) {
-        cell += "<img src=\"" + link(side) + "\" width=\"160\" alt=\"" + e.name +
-                " from three-quarters\">";
-    }
-    return cell;
-}
-
-// The action units of an entry: its FACS code, then one line per AU with its FACS name.
-std::string aus_cell(const LexiconEntry& e) {
-    if (e.aus.empty())
-        return "- (the face at rest)";
-    std::string text = "**" + cell(facs_of(e)) + "**";
-    std::vector<int> seen;
-    for (const AuActivation& a : e.aus) {
-        if (std::find(seen.begin(), seen.end(), a.au) != seen.end())
-            continue;
-        seen.push_back(a.au);
-        const ActionUnit* au = find_au(a.au);
-        text += "<br>" + std::to_string(a.au) + " " + std::string(au ? au->name : "?");
-    }
-    return text;
-}
-
-void print_markdown(const Lexicon& lexicon, const std::string& folder, std::ostream& out) {
-    out << "# The expression dictionary\n\n"
-           "Every entry of mien's non-verbal dictionary (the `lexicon/` folder) with a picture of\n"
-           "mien's default head at the entry's apex: its name (and aliases), the symbols a script\n"
-           "may write instead of the name, what it communicates (and its tags) and its action\n"
-           "units. Scripts use an entry as `{name}`, `{alias}` or `{symbol}`; names and aliases\n"
-           "ignore case, `-`, `_` and spaces. `mien lexicon show NAME` prints an entry's timing,\n"
-           "action units and picture; [lexicon-format.md](lexicon-format.md) describes the entry\n"
-           "files, [au-gallery.md](au-gallery.md) shows each action unit alone.\n\n"
-           "This page and its pictures are generated: edit the entry files, then run\n\n"
-           "    mien lexicon render                # docs/images/lexicon/NAME.png, NAME-3q.png\n"
-           "    mien lexicon list --markdown > docs/lexicon.md\n\n"
-           "The pictures are 200x200 stills from the front and from three-quarters (the\n"
-           "subject's left), lit by the studio lights of [rendering.md](rendering.md);\n"
-           "`mien pose NAME` renders a larger one.\n"
-           "The FACS codes use the intensity letters A-E (15/30/55/85/100 %; no letter: 100 %),\n"
-           "`@n` for other percentages, and L/R for one side of the face (the subject's: on the\n"
-           "right of a picture for L).\n\n"
-           "| picture | name | symbols | meaning | action units |\n"
-           "|---|---|---|---|---|\n";
-    for (const LexiconEntry* e : sorted_entries(lexicon)) {
-        std::string symbols;
-        for (const std::string& s : e->symbols) {
-            symbols += (symbols.empty() ? "" : " ") + ("`" + cell(s) + "`");
-        }
-        std::string name = "`" + e->name + "`";
-        if (!e->aliases.empty())
-            name += "<br>" + cell(join(e->aliases, ", "));
-        std::string meaning = cell(e->meaning);
-        if (!e->tags.empty())
-            meaning += "<br>*" + cell(join(e->tags, ", ")) + "*";
-        out << "| " << picture_cell(*e, folder) << " | " << name << " | " << symbols << " | "
-            << meaning << " | " << aus_cell(*e) << " |\n";
-    }
-    out << "\n" << lexicon.size() << " entries.\n";
 }
 
 const char* side_name(Side side) {
@@ -375,13 +250,13 @@ void print_entry(const LexiconEntry& e, const std::string& folder, std::ostream&
             out << pad(label, 10) << value << '\n';
     };
     line("name", e.name);
-    line("aliases", join(e.aliases, ", "));
-    line("symbols", join(e.symbols));
+    line("aliases", join_words(e.aliases, ", "));
+    line("symbols", join_words(e.symbols));
     line("meaning", e.meaning);
     line("region", std::string(region_name(e.effective_region())) +
                        (e.region ? "" : " (from its strongest action unit)"));
-    line("tags", join(e.tags, ", "));
-    line("FACS", facs_of(e));
+    line("tags", join_words(e.tags, ", "));
+    line("FACS", entry_facs_code(e));
     line("duration", std::to_string(e.duration.count()) + " ms");
     line("onset", "apex reached at " + std::to_string(e.onset_percent) + "% (" +
                       std::to_string(e.onset_time().count()) + " ms)");
@@ -389,7 +264,7 @@ void print_entry(const LexiconEntry& e, const std::string& folder, std::ostream&
                        std::to_string(e.offset_time().count()) + " ms)");
     if (e.file)
         line("file", e.file->path());
-    const fs::path picture = picture_path(e, folder);
+    const fs::path picture = entry_picture_path(e, folder);
     std::error_code missing;
     line("picture", shown_path(picture) + (fs::exists(picture, missing)
                                                ? ""
@@ -524,7 +399,7 @@ int run_render(const Arguments& args, const std::string& directory, VerbContext&
 
     std::vector<const LexiconEntry*> entries;
     if (args.positional.size() <= 1) {
-        entries = sorted_entries(lexicon);
+        entries = entries_by_name(lexicon);
     }
     for (std::size_t i = 1; i < args.positional.size(); ++i) {
         const LexiconEntry* entry = lexicon.find(args.positional[i]);
@@ -559,10 +434,10 @@ int run_render(const Arguments& args, const std::string& directory, VerbContext&
     const int width = static_cast<int>(std::to_string(entries.size()).size());
     for (std::size_t i = 0; i < entries.size(); ++i) {
         const LexiconEntry& e = *entries[i];
-        const fs::path front =
-            out_folder ? fs::path(*out_folder) / (e.name + ".png") : picture_path(e, directory);
+        const fs::path front = out_folder ? fs::path(*out_folder) / (e.name + ".png")
+                                          : entry_picture_path(e, directory);
         for (const ViewPreset shown : views) {
-            const fs::path path = shown == view ? front : three_quarter_path(front);
+            const fs::path path = shown == view ? front : three_quarter_picture_path(front);
             options.view = shown;
             const Camera camera = frame_view(portrait_bounds(*stills, shown), shown,
                                              float(options.width) / float(options.height), 0.04f);
@@ -659,9 +534,9 @@ int run_lexicon(VerbContext& context) {
 
     if (command == "list") {
         if (args->has("--markdown")) {
-            print_markdown(lexicon, directory, context.out);
+            write_lexicon_page(lexicon, directory, context.out);
         } else {
-            print_table(sorted_entries(lexicon), *width, context.out);
+            print_table(entries_by_name(lexicon), *width, context.out);
         }
         return kExitOk;
     }
@@ -679,7 +554,7 @@ int run_lexicon(VerbContext& context) {
         return kExitOk;
     }
     std::vector<const LexiconEntry*> found;
-    for (const LexiconEntry* e : sorted_entries(lexicon)) {
+    for (const LexiconEntry* e : entries_by_name(lexicon)) {
         if (entry_matches(*e, query))
             found.push_back(e);
     }

@@ -6,6 +6,7 @@ add_library(mien_lexicon STATIC
   entry_writer.cpp
   lexicon.cpp
   lexicon_directory.cpp
+  lexicon_page.cpp
   name_key.cpp
 )
 target_include_directories(mien_lexicon PUBLIC ${MIEN_SOURCE_ROOT}/src)

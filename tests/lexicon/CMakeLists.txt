@@ -4,6 +4,7 @@ mien_add_tests(mien_lexicon_tests
     entry_reader_test.cpp
     entry_writer_test.cpp
     lexicon_directory_test.cpp
+    lexicon_page_test.cpp
     lexicon_test.cpp
     round_trip_test.cpp
   LIBS mien_lexicon)
