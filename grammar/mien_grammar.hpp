@@ -127,20 +127,20 @@ struct duration_number : number {};
 struct duration_unit : time_unit {};
 // duration = "~" ^duration_number ^duration_unit ^modifier_end ;
 struct duration : if_must<one<'~'>, duration_number, duration_unit, modifier_end> {};
-// offset_number = number ;
-struct offset_number : number {};
-// offset_unit = time_unit ;
-struct offset_unit : time_unit {};
-// offset = ( "+" | "-" ) ^offset_number ^offset_unit ^modifier_end ;
-struct offset : if_must<one<'+', '-'>, offset_number, offset_unit, modifier_end> {};
+// shift_number = number ;
+struct shift_number : number {};
+// shift_unit = time_unit ;
+struct shift_unit : time_unit {};
+// shift = ( "+" | "-" ) ^shift_number ^shift_unit ^modifier_end ;
+struct shift : if_must<one<'+', '-'>, shift_number, shift_unit, modifier_end> {};
 // bare_duration = number time_unit token_end ;
 struct bare_duration : seq<number, time_unit, token_end> {};
 // unknown_modifier = token ;
 struct unknown_modifier : token {};
-// modifier = intensity | bare_duration | intensity_letter | side | duration | offset
+// modifier = intensity | bare_duration | intensity_letter | side | duration | shift
 //          | unknown_modifier ;
 struct modifier
-    : sor<intensity, bare_duration, intensity_letter, side, duration, offset, unknown_modifier> {};
+    : sor<intensity, bare_duration, intensity_letter, side, duration, shift, unknown_modifier> {};
 
 // facs_start = [ "L" | "R" | "l" | "r" ] [ ( "A" | "a" ) ( "U" | "u" ) ] digit ;
 struct facs_start : seq<opt<one<'L', 'R', 'l', 'r'>>, opt<one<'A', 'a'>, one<'U', 'u'>>, digit> {};

@@ -67,7 +67,7 @@ std::string milliseconds_text(long long ms, const char* sign_for_positive) {
 long long rounded_ms(Seconds t) {
     return std::llround(t.count() * 1000.0);
 }
-std::string offset_text(long long ms) {
+std::string shift_text(long long ms) {
     return ms == 0 ? std::string() : milliseconds_text(ms, "+");
 }
 
@@ -75,10 +75,10 @@ std::string offset_text(long long ms) {
 struct ModifierChanges {
     std::optional<std::string> intensity;  // `60%`; replaces a letter too
     std::optional<std::string> duration;   // `~800ms`
-    std::optional<std::string> offset;     // `+200ms`
+    std::optional<std::string> shift;      // `+200ms`
 };
 
-enum class ModifierGroup { intensity, duration, offset, other };
+enum class ModifierGroup { intensity, duration, shift, other };
 ModifierGroup group_of(ModifierKind kind) {
     switch (kind) {
         case ModifierKind::intensity_percent:
@@ -86,8 +86,8 @@ ModifierGroup group_of(ModifierKind kind) {
             return ModifierGroup::intensity;
         case ModifierKind::duration:
             return ModifierGroup::duration;
-        case ModifierKind::offset:
-            return ModifierGroup::offset;
+        case ModifierKind::shift:
+            return ModifierGroup::shift;
         default:
             return ModifierGroup::other;
     }
@@ -120,7 +120,7 @@ std::string rewritten(const Script& script, const Emblem* emblem, Span span,
                       const ModifierChanges& changes) {
     const std::string_view text = script.text(span);
     const std::optional<std::string>* wanted[3] = {&changes.intensity, &changes.duration,
-                                                   &changes.offset};
+                                                   &changes.shift};
     if (!emblem) {
         std::string added;
         for (const auto* w : wanted)
@@ -427,9 +427,9 @@ EditOutcome ScriptEditor::move(std::size_t emblem, Seconds start, Snap snap) con
     const Script& script = parse_->script;
     const std::string_view old_text = text();
     const std::size_t to = nearest_start(start, 0, words_.size() - 1);
-    const long long offset = snap == Snap::free ? rounded_ms(start - word_start_time(to)) : 0;
+    const long long shift = snap == Snap::free ? rounded_ms(start - word_start_time(to)) : 0;
     const std::string opening = rewritten(script, ast_emblem(e.span), e.span,
-                                          {std::nullopt, std::nullopt, offset_text(offset)});
+                                          {std::nullopt, std::nullopt, shift_text(shift)});
     std::vector<Replacement> replacements;
     const bool same_word = e.first_word && *e.first_word == to;
     if (same_word) {
@@ -479,8 +479,8 @@ EditOutcome ScriptEditor::set_start(std::size_t emblem, Seconds start, Snap snap
     }
     const std::size_t to = nearest_start(start, from, to_word);
     const Seconds placed = snap == Snap::free ? start : word_start_time(to);
-    const long long offset = rounded_ms(placed - word_start_time(to));
-    ModifierChanges changes{std::nullopt, std::nullopt, offset_text(offset)};
+    const long long shift = rounded_ms(placed - word_start_time(to));
+    ModifierChanges changes{std::nullopt, std::nullopt, shift_text(shift)};
     if (e.shape == EmblemShape::point) {
         const long long length = rounded_ms(e.end - placed);
         if (length < rounded_ms(kShortestPoint))
@@ -528,9 +528,9 @@ EditOutcome ScriptEditor::set_end(std::size_t emblem, Seconds end, Snap snap) co
     if (!placed_words(emblem, first, last))
         return refuse("this span starts or ends at a pause: change it in the text");
     const std::size_t to = nearest_end(end, first, paragraph_words(words_[first].paragraph).second);
-    const long long offset = snap == Snap::free ? rounded_ms(end - words_[to].end) : 0;
+    const long long shift = snap == Snap::free ? rounded_ms(end - words_[to].end) : 0;
     const std::string close = rewritten(script, ast_emblem(e.close_span), e.close_span,
-                                        {std::nullopt, std::nullopt, offset_text(offset)});
+                                        {std::nullopt, std::nullopt, shift_text(shift)});
     std::vector<Replacement> replacements;
     replacements.push_back({e.span, std::string(script.text(e.span))});  // the marker
     if (to == last) {
@@ -567,10 +567,10 @@ EditOutcome ScriptEditor::insert(std::string_view head, Seconds start, Snap snap
             "'" + std::string(head) +
             "' is not one name, symbol or FACS code (no blanks, braces, '#', '/' or '\\')");
     const std::size_t to = nearest_start(start, 0, words_.size() - 1);
-    const long long offset = snap == Snap::free ? rounded_ms(start - word_start_time(to)) : 0;
+    const long long shift = snap == Snap::free ? rounded_ms(start - word_start_time(to)) : 0;
     std::string emblem = "{" + std::string(head);
-    if (offset != 0)
-        emblem += " " + offset_text(offset);
+    if (shift != 0)
+        emblem += " " + shift_text(shift);
     emblem += "}";
     return finish({{Span{words_[to].source.begin, words_[to].source.begin}, emblem + " "}}, 1, 0,
                   0);
@@ -597,9 +597,9 @@ EditOutcome ScriptEditor::duplicate(std::size_t emblem, Seconds start, Snap snap
     const EditableEmblem& e = emblems_[emblem];
     const Script& script = parse_->script;
     const std::size_t to = nearest_start(start, 0, words_.size() - 1);
-    const long long offset = snap == Snap::free ? rounded_ms(start - word_start_time(to)) : 0;
+    const long long shift = snap == Snap::free ? rounded_ms(start - word_start_time(to)) : 0;
     const std::string opening = rewritten(script, ast_emblem(e.span), e.span,
-                                          {std::nullopt, std::nullopt, offset_text(offset)});
+                                          {std::nullopt, std::nullopt, shift_text(shift)});
     std::vector<Replacement> replacements{
         {Span{words_[to].source.begin, words_[to].source.begin}, opening + " "}};
     if (e.shape == EmblemShape::span) {

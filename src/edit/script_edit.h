@@ -26,14 +26,14 @@ namespace mien {
 //
 // Times are the scheduler's (schedule/scheduler.h), before the envelope's ramps are evened out:
 //   start  where the emblem starts: a point's rise begins there, a span's apex (its rise comes
-//          before it); = start of its word - anticipation + its offset modifier
+//          before it); = start of its word - anticipation + its shift modifier
 //   end    a point's end (start + its duration), a span's apex end (end of its last word + the
-//          close tag's offset)
+//          close tag's shift)
 // The entry's ONSET and OFFSET percentages (where a point reaches and leaves its apex) are the
 // dictionary's and have no modifier in the language, so an edit moves them with the start and
 // end and cannot set them apart.
 
-// Whether a time given to an edit is taken as it is (written as an offset from the nearest word)
+// Whether a time given to an edit is taken as it is (written as a shift from the nearest word)
 // or moved to the nearest word start (a start) or word end (an end).
 enum class Snap : bool { free, to_words };
 
@@ -93,14 +93,14 @@ class ScriptEditor {
     std::optional<std::size_t> emblem_at(std::size_t begin) const;
 
     // Moves the emblem so that it starts at `start`: to the word whose start is nearest (the
-    // offset modifier then says the rest, or is taken away with Snap::to_words). A span keeps
-    // its number of words (fewer at a paragraph's end) and its close tag's offset.
+    // shift modifier then says the rest, or is taken away with Snap::to_words). A span keeps
+    // its number of words (fewer at a paragraph's end) and its close tag's shift.
     EditOutcome move(std::size_t emblem, Seconds start, Snap snap) const;
     // The start alone, the end staying where it is: a point's duration (`~`) changes with it; a
     // span's opening moves to another of its words or before them.
     EditOutcome set_start(std::size_t emblem, Seconds start, Snap snap) const;
     // The end alone: a point's duration (`~`), a span's close tag (to the word whose end is
-    // nearest, in its paragraph, and its offset).
+    // nearest, in its paragraph, and its shift).
     EditOutcome set_end(std::size_t emblem, Seconds end, Snap snap) const;
     // `60%`, rounded to a whole percent (a letter A-E is replaced); 100 % takes it away.
     EditOutcome set_intensity(std::size_t emblem, double percent) const;
@@ -111,7 +111,7 @@ class ScriptEditor {
     // A copy that starts at `start` (a span: over as many words).
     EditOutcome duplicate(std::size_t emblem, Seconds start, Snap snap) const;
     // A span cut in two before the enclosed word whose start is nearest `at`: `{smile 60%} a b
-    // {/smile} {smile 60%} c d {/smile}`; the first keeps the offset, the second the close tag.
+    // {/smile} {smile 60%} c d {/smile}`; the first keeps the shift, the second the close tag.
     EditOutcome split(std::size_t emblem, Seconds at) const;
 
   private:

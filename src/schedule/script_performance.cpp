@@ -135,13 +135,13 @@ std::vector<EmblemPlacement> script_placements(const CheckedScript& checked,
         p.first = anchor_of_beat(checked, emblem.anchor, timeline);
         if (emblem.shape == EmblemShape::span && emblem.end_beat > emblem.anchor) {
             p.last = anchor_of_beat(checked, emblem.end_beat - 1, timeline);
-            p.end_shift = std::chrono::duration_cast<Seconds>(emblem.close_offset);
+            p.end_shift = std::chrono::duration_cast<Seconds>(emblem.close_shift);
         }
         if (emblem.explicit_duration && emblem.shape == EmblemShape::point) {
             p.duration_override = std::chrono::duration_cast<Seconds>(emblem.duration);
         }
         p.intensity = emblem.intensity;
-        p.shift = std::chrono::duration_cast<Seconds>(emblem.offset);
+        p.shift = std::chrono::duration_cast<Seconds>(emblem.shift);
         p.side = emblem.side;
         p.file = script.file;
         p.source = emblem.span;

@@ -56,7 +56,7 @@ class Dumper {
             case ModifierKind::intensity_letter:
                 break;
             case ModifierKind::duration:
-            case ModifierKind::offset:
+            case ModifierKind::shift:
             case ModifierKind::bare_duration:
                 out << " = " << number(m.time.count()) << "ms";
                 break;
@@ -200,15 +200,15 @@ std::string dump_checked(const CheckedScript& c) {
             out << " side " << (r.side == Side::left ? "L" : "R");
         if (r.explicit_duration)
             out << " duration " << r.duration.count() << "ms";
-        if (r.offset.count() != 0)
-            out << " offset " << r.offset.count() << "ms";
+        if (r.shift.count() != 0)
+            out << " shift " << r.shift.count() << "ms";
         if (r.shape == EmblemShape::span) {
             out << " beats [" << r.anchor << ", " << r.end_beat << ") (" << beat_text(c, r.anchor);
             if (r.end_beat > r.anchor + 1)
                 out << " .. " << beat_text(c, r.end_beat - 1);
             out << ") closed at " << d.where(r.close_span);
-            if (r.close_offset.count() != 0)
-                out << " offset " << r.close_offset.count() << "ms";
+            if (r.close_shift.count() != 0)
+                out << " shift " << r.close_shift.count() << "ms";
         } else {
             out << " at beat " << r.anchor << " (" << beat_text(c, r.anchor) << ')';
         }

@@ -21,7 +21,7 @@ namespace {
 
 using std::chrono::milliseconds;
 
-// Longest duration or offset accepted; beyond it a value is surely a typo (and would overflow).
+// Longest duration or shift accepted; beyond it a value is surely a typo (and would overflow).
 constexpr double kMaxMilliseconds = 3600.0 * 1000.0;
 // Highest intensity accepted: above 100% exaggerates (with a warning), beyond this it is a typo
 // (and a product with it would overflow).
@@ -142,7 +142,7 @@ struct KeyState {
 struct ModifierSet {
     const Modifier* intensity = nullptr;  // percent or letter
     const Modifier* duration = nullptr;
-    const Modifier* offset = nullptr;
+    const Modifier* shift = nullptr;
     const Modifier* side = nullptr;
     const Modifier* length = nullptr;  // bare duration
 };
@@ -272,9 +272,9 @@ class ScriptChecker {
                     slot = &set.duration;
                     what = "a duration";
                     break;
-                case ModifierKind::offset:
-                    slot = &set.offset;
-                    what = "an offset";
+                case ModifierKind::shift:
+                    slot = &set.shift;
+                    what = "a shift";
                     break;
                 case ModifierKind::side:
                     slot = &set.side;
@@ -315,7 +315,7 @@ class ScriptChecker {
 
     void pause(const Emblem& e) {
         const ModifierSet set = sort_modifiers(e);
-        for (const Modifier* m : {set.intensity, set.offset, set.side}) {
+        for (const Modifier* m : {set.intensity, set.shift, set.side}) {
             if (m) {
                 error(m->span, "a pause takes only its length",
                       "write {pause} or {pause 500ms}; put expressions in their own emblems");
@@ -415,7 +415,7 @@ class ScriptChecker {
         return hint;
     }
 
-    // Applies the intensity, duration, offset and side modifiers to an opening or point emblem.
+    // Applies the intensity, duration, shift and side modifiers to an opening or point emblem.
     void apply(const ModifierSet& set, ResolvedEmblem& r, std::string_view shown_name) {
         if (set.intensity) {
             const Modifier& m = *set.intensity;
@@ -436,9 +436,9 @@ class ScriptChecker {
                 }
             }
         }
-        if (set.offset) {
-            if (const auto t = time_of(*set.offset, false))
-                r.offset = *t;
+        if (set.shift) {
+            if (const auto t = time_of(*set.shift, false))
+                r.shift = *t;
         }
         if (set.duration) {
             if (const auto t = time_of(*set.duration, true)) {
@@ -450,7 +450,7 @@ class ScriptChecker {
             const std::string written(script_.text(set.length->span));
             error(set.length->span, "a bare time means nothing here",
                   "write ~" + written + " for a duration or +" + written +
-                      " for an offset; a bare length belongs to {pause " + written + "}");
+                      " for a shift; a bare length belongs to {pause " + written + "}");
         }
         if (set.side)
             apply_side(*set.side, r, shown_name);
@@ -501,7 +501,7 @@ class ScriptChecker {
         const ModifierSet set = sort_modifiers(e);
         for (const Modifier* m : {set.intensity, set.duration, set.side, set.length}) {
             if (m) {
-                error(m->span, "a closing emblem takes only an offset",
+                error(m->span, "a closing emblem takes only a shift",
                       "put '" + std::string(script_.text(m->span)) +
                           "' on the opening emblem; {/x +200ms} ends the span later");
             }
@@ -545,9 +545,9 @@ class ScriptChecker {
         opening.shape = EmblemShape::span;
         opening.close_span = e.span;
         opening.end_beat = out_.beats.size();
-        if (set.offset) {
-            if (const auto t = time_of(*set.offset, false))
-                opening.close_offset = *t;
+        if (set.shift) {
+            if (const auto t = time_of(*set.shift, false))
+                opening.close_shift = *t;
         }
         if (const Modifier* duration = duration_modifiers_[candidate.resolved]) {
             const Span* duration_span = &duration->span;

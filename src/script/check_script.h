@@ -63,9 +63,9 @@ struct ResolvedEmblem {
     // length comes from the beats they enclose).
     std::chrono::milliseconds duration{0};
     bool explicit_duration = false;
-    std::chrono::milliseconds offset{0};        // `+200ms`: start later; `-0.1s`: earlier
-    std::chrono::milliseconds close_offset{0};  // spans: the `{/x +200ms}` shift of the end
-    Side side = Side::both;                     // `L` / `R`; already applied to aus()
+    std::chrono::milliseconds shift{0};        // `+200ms`: start later; `-0.1s`: earlier
+    std::chrono::milliseconds close_shift{0};  // spans: the `{/x +200ms}` shift of the end
+    Side side = Side::both;                    // `L` / `R`; already applied to aus()
 
     // Index in CheckedScript::beats of the first beat after the emblem (the word, pause or
     // paragraph break it starts at); beats.size() when nothing follows it.

@@ -218,9 +218,9 @@ struct syntax_error<g::emblem_close> {
 };
 
 SyntaxError missing_number(const ParseState& s, std::size_t at, char sign) {
-    const std::string what = sign == '~' ? "a duration" : "an offset";
-    std::string hint = sign == '~' ? "a duration is written ~2s or ~500ms"
-                                   : "an offset is written +200ms or -0.1s";
+    const std::string what = sign == '~' ? "a duration" : "a shift";
+    std::string hint =
+        sign == '~' ? "a duration is written ~2s or ~500ms" : "a shift is written +200ms or -0.1s";
     if (sign == '+')
         hint += "; FACS codes are written without blanks, as in {1+2}";
     const std::size_t end = std::max(token_end(s.text, at), at + (at < s.text.size() ? 1 : 0));
@@ -257,7 +257,7 @@ struct syntax_error<g::duration_number> {
     }
 };
 template <>
-struct syntax_error<g::offset_number> {
+struct syntax_error<g::shift_number> {
     static SyntaxError describe(const ParseState& s, std::size_t at) {
         return missing_number(s, at, at > 0 ? s.text[at - 1] : '+');
     }
@@ -267,7 +267,7 @@ struct syntax_error<g::duration_unit> {
     static SyntaxError describe(const ParseState& s, std::size_t at) { return bad_unit(s, at); }
 };
 template <>
-struct syntax_error<g::offset_unit> {
+struct syntax_error<g::shift_unit> {
     static SyntaxError describe(const ParseState& s, std::size_t at) { return bad_unit(s, at); }
 };
 
@@ -542,10 +542,10 @@ struct action<g::duration> {
     }
 };
 template <>
-struct action<g::offset> {
+struct action<g::shift> {
     template <typename Input>
     static void apply(const Input& in, ParseState& s) {
-        Modifier m{ModifierKind::offset, span_of(in, s)};
+        Modifier m{ModifierKind::shift, span_of(in, s)};
         m.time = parse_time(std::string_view(in.begin() + 1, in.size() - 1));
         if (*in.begin() == '-')
             m.time = -m.time;
@@ -583,7 +583,7 @@ std::string unknown_modifier_hint(std::string_view t) {
         }
         const std::string number(t.substr(0, n));
         return "write ~" + number + "s for a duration or +" + number +
-               "s for an offset; the time units are s and ms";
+               "s for a shift; the time units are s and ms";
     }
     if (t == "l" || t == "r") {
         return "sides are written in upper case: " + std::string(1, t == "l" ? 'L' : 'R');
@@ -599,7 +599,7 @@ std::string unknown_modifier_hint(std::string_view t) {
         return "an emblem names one expression; write {smile} {nod} for two, or use a "
                "modifier: 80%, C, ~2s, +200ms, L or R";
     }
-    return "modifiers are an intensity (80% or a letter A-E), a duration (~2s), an offset "
+    return "modifiers are an intensity (80% or a letter A-E), a duration (~2s), a shift "
            "(+200ms, -0.1s) or a side (L, R)";
 }
 

@@ -72,8 +72,8 @@ const char* modifier_kind_name(ModifierKind kind) {
             return "letter";
         case ModifierKind::duration:
             return "duration";
-        case ModifierKind::offset:
-            return "offset";
+        case ModifierKind::shift:
+            return "shift";
         case ModifierKind::bare_duration:
             return "length";
         case ModifierKind::side:

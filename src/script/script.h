@@ -48,7 +48,7 @@ enum class ModifierKind : std::uint8_t {
     intensity_percent,  // `80%`
     intensity_letter,   // `C` (a FACS letter A-E)
     duration,           // `~2s`, `~500ms`
-    offset,             // `+200ms`, `-0.1s`
+    shift,              // `+200ms`, `-0.1s`: a shift in time
     bare_duration,      // `500ms`: the length of a pause
     side,               // `L`, `R`
 };
@@ -59,7 +59,7 @@ struct Modifier {
     Span span;
     double percent = 0.0;                               // intensity_percent: 80 for `80%`
     char letter = 0;                                    // intensity_letter: 'A'..'E'
-    std::chrono::duration<double, std::milli> time{0};  // duration, offset (signed), bare_duration
+    std::chrono::duration<double, std::milli> time{0};  // duration, shift (signed), bare_duration
     Side side = Side::both;                             // side: left for `L`, right for `R`
 };
 

@@ -122,7 +122,7 @@ void expect_starts_on_its_word(const Realised& r, const ResolvedEmblem& e) {
     EXPECT_EQ(r.word_at(e.anchor).rfind(timed, 0), 0u) << timed << " / " << r.word_at(e.anchor);
     const double word_start = r.draft.timeline.words[i->first_word].start.count();
     const double expected = word_start - ScheduleOptions{}.anticipation.count() +
-                            std::chrono::duration<double>(e.offset).count();
+                            std::chrono::duration<double>(e.shift).count();
     const double start =
         e.shape == EmblemShape::span ? i->envelope.apex_start.count() : i->envelope.start.count();
     EXPECT_NEAR(start, expected, 1.0 / 30.0);
@@ -152,7 +152,7 @@ TEST(RealiseBmlShared, AsapSummerSchoolLandsEverySyncReferenceOnItsWord) {
     const ResolvedEmblem& h3 = r.emblem("h3");
     EXPECT_EQ(h3.entry ? h3.entry->name : "", "nod");
     EXPECT_EQ(h3.shape, EmblemShape::point);
-    EXPECT_EQ(h3.offset, std::chrono::milliseconds(-500));
+    EXPECT_EQ(h3.shift, std::chrono::milliseconds(-500));
     EXPECT_EQ(h3.duration, std::chrono::milliseconds(750));
     EXPECT_NEAR(h3.intensity, 0.05, 1e-9);
     EXPECT_EQ(r.anchor_word("h3"), "state-of-the-art");
@@ -164,7 +164,7 @@ TEST(RealiseBmlShared, AsapSummerSchoolLandsEverySyncReferenceOnItsWord) {
     EXPECT_EQ(h1.entry ? h1.entry->name : "", "tilt_left");
     EXPECT_EQ(h1.shape, EmblemShape::span);
     ASSERT_NE(h1.entry, nullptr);
-    EXPECT_EQ(h1.offset, std::chrono::milliseconds(-250) + h1.entry->onset_time());
+    EXPECT_EQ(h1.shift, std::chrono::milliseconds(-250) + h1.entry->onset_time());
     const ExpressionInstance* tilt = r.instance(h1);
     ASSERT_NE(tilt, nullptr);
     ASSERT_LT(tilt->first_word, r.draft.timeline.words.size());
@@ -172,7 +172,7 @@ TEST(RealiseBmlShared, AsapSummerSchoolLandsEverySyncReferenceOnItsWord) {
                 r.draft.timeline.words[tilt->first_word].start.count() - 0.25 -
                     ScheduleOptions{}.anticipation.count(),
                 1.0 / 30.0);
-    EXPECT_EQ(h1.close_offset, std::chrono::milliseconds(250));
+    EXPECT_EQ(h1.close_shift, std::chrono::milliseconds(250));
     EXPECT_EQ(r.anchor_word("h1"), "and");
     EXPECT_EQ(r.last_word("h1"), "and");
     EXPECT_EQ(r.anchor_word("h2"), "and");
@@ -180,7 +180,7 @@ TEST(RealiseBmlShared, AsapSummerSchoolLandsEverySyncReferenceOnItsWord) {
     // gaze RIGHT 30 degrees, eyes only, ready (turned) at s1:start, held until the next gaze.
     const ResolvedEmblem& gaze1 = r.emblem("gaze1");
     EXPECT_EQ(r.head(gaze1), "62@100");
-    EXPECT_EQ(gaze1.offset, std::chrono::milliseconds(0));
+    EXPECT_EQ(gaze1.shift, std::chrono::milliseconds(0));
     expect_starts_on_its_word(r, gaze1);
     // It starts to turn before "If": the speech waits 400 ms for it (its rise and the
     // anticipation), so that it is not cut at the performance's start.
@@ -218,7 +218,7 @@ TEST(RealiseBmlShared, GretaWelcomePlacesAbsoluteTimesFromTheFirstWord) {
     const auto faces = r.emblems("b1_1");
     ASSERT_EQ(faces.size(), 1u);
     EXPECT_EQ(faces[0]->entry ? faces[0]->entry->name : "", "happy");
-    EXPECT_EQ(faces[0]->offset, std::chrono::milliseconds(-600));
+    EXPECT_EQ(faces[0]->shift, std::chrono::milliseconds(-600));
     EXPECT_EQ(faces[0]->duration, std::chrono::milliseconds(2725));
     EXPECT_EQ(r.word_at(faces[0]->anchor), "Hello,");
 
@@ -226,7 +226,7 @@ TEST(RealiseBmlShared, GretaWelcomePlacesAbsoluteTimesFromTheFirstWord) {
     const auto heads = r.emblems("pa2_0");
     ASSERT_EQ(heads.size(), 1u);
     EXPECT_EQ(r.head(*heads[0]), "54@30+56@30");
-    EXPECT_EQ(heads[0]->offset, std::chrono::milliseconds(-564));
+    EXPECT_EQ(heads[0]->shift, std::chrono::milliseconds(-564));
     EXPECT_EQ(heads[0]->duration, std::chrono::milliseconds(2247));
 
     // "Hstar", Greta's face signal of a high pitch accent, raises the brows (an alias of
@@ -234,7 +234,7 @@ TEST(RealiseBmlShared, GretaWelcomePlacesAbsoluteTimesFromTheFirstWord) {
     const auto hstar = r.emblems("pa2_1");
     ASSERT_EQ(hstar.size(), 1u);
     EXPECT_EQ(hstar[0]->entry ? hstar[0]->entry->name : "", "question_brows");
-    EXPECT_EQ(hstar[0]->offset, std::chrono::milliseconds(-600));
+    EXPECT_EQ(hstar[0]->shift, std::chrono::milliseconds(-600));
     EXPECT_EQ(hstar[0]->duration, std::chrono::milliseconds(2283));
     EXPECT_EQ(r.warning_containing("Hstar"), nullptr);
 
@@ -246,7 +246,7 @@ TEST(RealiseBmlShared, GretaWelcomePlacesAbsoluteTimesFromTheFirstWord) {
                                               return o && o->element == "head" && o->id == "b1_0";
                                           });
     ASSERT_NE(second_head, r.checked.emblems.end());
-    EXPECT_EQ(second_head->offset, std::chrono::milliseconds(-250));
+    EXPECT_EQ(second_head->shift, std::chrono::milliseconds(-250));
     EXPECT_EQ(second_head->duration, std::chrono::milliseconds(750));
 
     // Every behaviour starts before "Hello,": the speech waits for the earliest to rise whole,
@@ -275,7 +275,7 @@ TEST(RealiseBmlShared, MeaningMinerGazeShiftTurnsEyesAndHeadDown) {
     // (75 % of its 20), from 1 s after the first word for 9 s.
     const ResolvedEmblem& gaze = r.emblem("gaze1");
     EXPECT_EQ(r.head(gaze), "64@60+54@75");
-    EXPECT_EQ(gaze.offset, std::chrono::milliseconds(1000));
+    EXPECT_EQ(gaze.shift, std::chrono::milliseconds(1000));
     EXPECT_EQ(gaze.duration, std::chrono::milliseconds(9000));
     EXPECT_EQ(r.anchor_word("gaze1"), "That");
     expect_starts_on_its_word(r, gaze);
@@ -360,7 +360,7 @@ TEST(RealiseBml, FaceLexemesByBmlNameAliasAndMeaning) {
     EXPECT_EQ(r.last_word("x"), "three");
     EXPECT_EQ(r.emblem("y").entry->name, "frown");
     EXPECT_NEAR(r.emblem("y").intensity, 0.5, 1e-9);
-    EXPECT_EQ(r.emblem("y").offset, std::chrono::milliseconds(200));
+    EXPECT_EQ(r.emblem("y").shift, std::chrono::milliseconds(200));
     EXPECT_EQ(r.emblem("z").entry->name, "pout");  // its meaning: "sulking or mock displeasure"
     EXPECT_NE(r.warning_containing("'pout'"), nullptr);
     const Diagnostic* unknown = r.warning_containing("unknown lexeme 'smiel'");
@@ -399,28 +399,28 @@ TEST(RealiseBml, ConstraintsAlignAndOrderTheBehaviours) {
     EXPECT_EQ(r.anchor_word("h1"), "dear");
     const LexiconEntry* nod = dictionary().find_name("nod");
     ASSERT_NE(nod, nullptr);
-    EXPECT_EQ(h1.offset, -std::chrono::duration_cast<std::chrono::milliseconds>(nod->onset_time()));
+    EXPECT_EQ(h1.shift, -std::chrono::duration_cast<std::chrono::milliseconds>(nod->onset_time()));
     // The smile keeps its second and moves to 200 ms before "there", the moment it is held to.
     const ResolvedEmblem& f1 = r.emblem("f1");
     EXPECT_EQ(r.anchor_word("f1"), "there");
-    EXPECT_EQ(f1.offset, std::chrono::milliseconds(-200));
+    EXPECT_EQ(f1.shift, std::chrono::milliseconds(-200));
     EXPECT_EQ(f1.duration, std::chrono::milliseconds(1000));
     expect_starts_on_its_word(r, f1);
     // The frown would start after "dear": it moves back to start there, keeping its 500 ms.
     const ResolvedEmblem& f2 = r.emblem("f2");
     EXPECT_EQ(r.anchor_word("f2"), "dear");
-    EXPECT_EQ(f2.offset, std::chrono::milliseconds(0));
+    EXPECT_EQ(f2.shift, std::chrono::milliseconds(0));
     EXPECT_EQ(f2.duration, std::chrono::milliseconds(500));
     expect_starts_on_its_word(r, f2);
     // The blink already comes after s1:a: it stays.
     EXPECT_EQ(r.anchor_word("f3"), "there");
-    EXPECT_EQ(r.emblem("f3").offset, std::chrono::milliseconds(100));
+    EXPECT_EQ(r.emblem("f3").shift, std::chrono::milliseconds(100));
 
     // g1 ends 1.5 s after "Hello": before "there" or not depends on the words' times.
     const Diagnostic* unknown = r.warning_containing("whether 'g1:end' comes before 's1:a'");
     ASSERT_NE(unknown, nullptr);
     EXPECT_EQ(at(r, *unknown), (LineColumn{11, 33}));
-    EXPECT_EQ(r.emblem("g1").offset, std::chrono::milliseconds(1000));
+    EXPECT_EQ(r.emblem("g1").shift, std::chrono::milliseconds(1000));
     // Two sync points of the speech cannot be reordered.
     const Diagnostic* fixed = r.warning_containing("'s1:b' cannot be after 's1:c'");
     ASSERT_NE(fixed, nullptr);
@@ -443,11 +443,11 @@ TEST(RealiseBml, ConstraintsMoveTheSideThatCan) {
     EXPECT_EQ(r.count(Severity::warning), 0) << format_diagnostics(r.bml.diagnostics);
     // "s:x before f:start" moves f after s:x: it starts on "two", keeping its 400 ms.
     EXPECT_EQ(r.anchor_word("f"), "two");
-    EXPECT_EQ(r.emblem("f").offset, std::chrono::milliseconds(0));
+    EXPECT_EQ(r.emblem("f").shift, std::chrono::milliseconds(0));
     EXPECT_EQ(r.emblem("f").duration, std::chrono::milliseconds(400));
     // k:start+0.1 is at g:start (s:x+0.3): the blink starts 200 ms into "two".
     EXPECT_EQ(r.anchor_word("k"), "two");
-    EXPECT_EQ(r.emblem("k").offset, std::chrono::milliseconds(200));
+    EXPECT_EQ(r.emblem("k").shift, std::chrono::milliseconds(200));
     expect_starts_on_its_word(r, r.emblem("k"));
 }
 
@@ -458,7 +458,7 @@ TEST(RealiseBml, ContradictoryConstraintsAreAWarningAndTheLastHolds) {
         "<constraint><after ref=\"s:x+0.5\"><sync ref=\"f:start\"/></after>\n"
         "<before ref=\"s:x+0.2\"><sync ref=\"f:start\"/></before></constraint></bml>\n");
     const ResolvedEmblem& f = r.emblem("f");
-    EXPECT_EQ(f.offset, std::chrono::milliseconds(200));
+    EXPECT_EQ(f.shift, std::chrono::milliseconds(200));
     EXPECT_EQ(f.duration, std::chrono::milliseconds(400));
     const Diagnostic* contradiction = r.warning_containing("'f:start' cannot be after 's:x+0.5'");
     ASSERT_NE(contradiction, nullptr) << format_diagnostics(r.bml.diagnostics);
@@ -511,13 +511,13 @@ TEST(RealiseBml, AppendedBlocksFollowAndCountTheirTimesFromTheirOwnStart) {
         "end=\"0.8\"/></bml></bmls>");
     EXPECT_EQ(r.count(Severity::error), 0);
     EXPECT_EQ(r.anchor_word("t"), "second");
-    EXPECT_EQ(r.emblem("t").offset, std::chrono::milliseconds(500));
+    EXPECT_EQ(r.emblem("t").shift, std::chrono::milliseconds(500));
     // SHAKE twice in 1.2 s: four strokes of 300 ms, turning one way and back.
     const auto strokes = r.emblems("n");
     ASSERT_EQ(strokes.size(), 4u);
     EXPECT_EQ(strokes[0]->entry ? strokes[0]->entry->name : "", "shake");
     EXPECT_EQ(r.head(*strokes[1]), "52@30");
-    EXPECT_EQ(strokes[3]->offset, std::chrono::milliseconds(900));
+    EXPECT_EQ(strokes[3]->shift, std::chrono::milliseconds(900));
     EXPECT_EQ(strokes[3]->duration, std::chrono::milliseconds(300));
     EXPECT_EQ(r.word_at(strokes[0]->anchor), "block");
     // The last block has no speech: it plays on a pause after the second block.
@@ -537,9 +537,9 @@ TEST(RealiseBml, AStrokeReferenceIsTheOtherBehavioursApex) {
     const LexiconEntry* smile = dictionary().find_name("smile");
     ASSERT_NE(smile, nullptr);
     EXPECT_EQ(r.anchor_word("n"), "two");
-    EXPECT_EQ(r.emblem("n").offset,
+    EXPECT_EQ(r.emblem("n").shift,
               std::chrono::duration_cast<std::chrono::milliseconds>(smile->onset_time()));
-    EXPECT_EQ(r.emblem("e").offset, std::chrono::milliseconds(1300));
+    EXPECT_EQ(r.emblem("e").shift, std::chrono::milliseconds(1300));
 }
 
 TEST(RealiseBml, BadReferencesAreWarningsAtTheAttribute) {

@@ -65,7 +65,7 @@ TEST(CheckScript, PointEmblemAnchorsToTheNextBeatAndTakesTheEntryDuration) {
     EXPECT_EQ(e[1].anchor, 3u);  // nothing follows: the warning below
     EXPECT_EQ(e[1].duration, milliseconds(2000));
     EXPECT_TRUE(e[1].explicit_duration);
-    EXPECT_EQ(e[1].offset, milliseconds(100));
+    EXPECT_EQ(e[1].shift, milliseconds(100));
     EXPECT_EQ(messages(c->all), "1:27 warning: emblem at the end with no text after it\n");
 }
 
@@ -77,7 +77,7 @@ TEST(CheckScript, SpansCoverTheirWords) {
     EXPECT_EQ(r.shape, EmblemShape::span);
     EXPECT_EQ(r.anchor, 1u);
     EXPECT_EQ(r.end_beat, 4u);
-    EXPECT_EQ(r.close_offset, milliseconds(200));
+    EXPECT_EQ(r.close_shift, milliseconds(200));
     EXPECT_EQ(r.duration, milliseconds(0));
     EXPECT_EQ(c->parse.script.text(r.close_span), "{/smile +200ms}");
 }

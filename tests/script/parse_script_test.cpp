@@ -128,7 +128,7 @@ TEST(ParseScript, Modifiers) {
     EXPECT_DOUBLE_EQ(m[0].percent, 80.0);
     EXPECT_EQ(m[1].kind, ModifierKind::duration);
     EXPECT_DOUBLE_EQ(m[1].time.count(), 2000.0);
-    EXPECT_EQ(m[2].kind, ModifierKind::offset);
+    EXPECT_EQ(m[2].kind, ModifierKind::shift);
     EXPECT_DOUBLE_EQ(m[2].time.count(), 200.0);
     EXPECT_DOUBLE_EQ(m[3].time.count(), -100.0);
     EXPECT_EQ(m[4].kind, ModifierKind::side);
