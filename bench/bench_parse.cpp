@@ -16,6 +16,7 @@
 #include "lexicon/lexicon.h"
 #include "script/check_script.h"
 #include "script/parse_script.h"
+#include "source/source_file.h"
 
 namespace mien {
 namespace {
@@ -168,6 +169,31 @@ void BM_CheckScript(benchmark::State& state) {
     state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * file->text().size()));
 }
 BENCHMARK(BM_CheckScript)->Unit(benchmark::kMillisecond);
+
+// line:column of every emblem of 100,000 on one line (1.3 MB), as the `tracks` summary and
+// diagnostics ask for them: each lookup must cost a block of counting, not the line before it
+// (the issue-16 case took 25 s when it rescanned the line). Compare with the same emblems on
+// separate lines (`/1`).
+void BM_LineColumnOfEmblems(benchmark::State& state) {
+    const bool one_line = state.range(0) == 0;
+    std::string text;
+    for (int i = 0; i < 100000; ++i) {
+        if (i > 0)
+            text += one_line ? ' ' : '\n';
+        text += "{smile} word";
+    }
+    const SourceFilePtr file = make_source("emblems.mien", std::move(text));
+    const ScriptParse parse = parse_script(file);
+    std::size_t columns = 0;
+    for (auto _ : state) {
+        columns = 0;
+        for (const Emblem& e : parse.script.emblems)
+            columns += static_cast<std::size_t>(file->line_column(e.span.begin).column);
+        benchmark::DoNotOptimize(columns);
+    }
+    state.counters["emblems"] = static_cast<double>(parse.script.emblems.size());
+}
+BENCHMARK(BM_LineColumnOfEmblems)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace mien
