@@ -89,6 +89,11 @@ std::string percent_text(double fraction) {
     return buffer;
 }
 
+// The head's rotations on mien's default rig at 100 % (assets/rig/default_rig.txt): AU51/52 turn
+// it, AU53/54 raise and lower it, AU55/56 tilt it.
+constexpr double kRigHeadYawDegrees = 30.0;
+constexpr double kRigHeadPitchRollDegrees = 20.0;
+
 // ---- the behaviours, before they are written
 // ------------------------------------------------------
 
@@ -889,10 +894,25 @@ class Realiser {
     }
 
     enum class Order { before, same, after, unknown };
-    // Two moments without the times of the words: certain only on one beat, or when the offsets
-    // do not undo the beats' order.
-    static Order order(const Moment& a, const Moment& b) {
+    // Whether the beats' times are known (BmlOptions::beat_times, one per beat).
+    bool timed() const { return !beats_.empty() && options_.beat_times.size() == beats_.size(); }
+    // A moment's time when timed(): its beat's start and its offset; after the last beat, that
+    // beat's end.
+    double time_of(const Moment& m) const {
+        if (m.at < beats_.size())
+            return options_.beat_times[m.at].start + m.offset;
+        return options_.beat_times.back().end + m.offset;
+    }
+    // The order of two moments: by the words' times when they are known; without them certain
+    // only on one beat, or when the offsets do not undo the beats' order.
+    Order order(const Moment& a, const Moment& b) const {
         constexpr double kSame = 0.0005;  // half a millisecond: the script's resolution
+        if (timed() && a.at != b.at) {
+            const double ta = time_of(a), tb = time_of(b);
+            if (std::abs(ta - tb) < kSame)
+                return Order::same;
+            return ta < tb ? Order::before : Order::after;
+        }
         if (a.at == b.at) {
             if (std::abs(a.offset - b.offset) < kSame)
                 return Order::same;
@@ -965,13 +985,16 @@ class Realiser {
             if (satisfied(c->kind, o))
                 continue;
             if (o == Order::unknown && c->kind != Constraint::Kind::align) {
-                warn_once(c->at->value_span,
-                          "whether '" + c->at->value + "' comes " +
-                              (c->kind == Constraint::Kind::before ? "before" : "after") + " '" +
-                              c->anchor->value +
-                              "' depends on how long the words between them take: left as written",
-                          "write both on the same word, or the constrained point before the word "
-                          "of the other with an offset of at most the other's");
+                // Decided when the speech is timed: the performing verbs realise the file again
+                // with its words' times (BmlOptions::beat_times).
+                out_.wants_beat_times = true;
+                if (warned_at_.insert(c->at->value_span.begin).second)
+                    note(c->at->value_span,
+                         "whether '" + c->at->value + "' comes " +
+                             (c->kind == Constraint::Kind::before ? "before" : "after") + " '" +
+                             c->anchor->value +
+                             "' depends on how long the words between them take: the words' "
+                             "times decide it when the file is performed (tracks, play, render)");
                 continue;
             }
             move(timing, current, target);
@@ -1312,6 +1335,9 @@ class Realiser {
         const std::string name = bml_name(lexeme->value);
         std::vector<std::string> strokes;
         const LexiconEntry* entry = lexicon_.find_name(name);
+        std::optional<double> scale = amount;
+        if (amount && entry && is_bml_rotation(lexeme->value))
+            scale = rotation_scale(*entry, *amount, *element.attribute("amount"));
         if (name == "shake") {
             // A shake turns one way and then the other; the entry holds the first turn.
             for (int i = 0; i < repetition; ++i) {
@@ -1335,9 +1361,33 @@ class Realiser {
         if (!timing)
             return;
         if (!timing->end)
-            timing->end = default_end(element, block);
+            timing->end = after_start(default_end(element, block), *timing);
+        double own_length = 0.0;  // of the strokes as the dictionary plays them
+        for (const std::string& stroke : strokes) {
+            const LexiconEntry* e = lexicon_.find_name(stroke);
+            own_length += e ? std::chrono::duration<double>(e->duration).count() : 0.7;
+        }
+        // Past an entry's own reach (a nod's 6 degrees at 100 %), a stroke is written as its
+        // head AUs at the intensity that turns that far: an entry above 100 % would be warned
+        // about as exaggerated, which the BML did not ask for.
+        std::optional<double> intensity = scale;
+        if (scale && *scale > 1.0 + 1e-9) {
+            for (std::string& stroke : strokes) {
+                if (const LexiconEntry* e = lexicon_.find_name(stroke)) {
+                    if (strokes.size() == 1 && !timing->end)
+                        timing->end =
+                            Moment{timing->start.at,
+                                   timing->start.offset +
+                                       std::chrono::duration<double>(e->duration).count()};
+                    stroke = scaled_code(e->aus, *scale);
+                } else if (name == "shake") {
+                    stroke = shake_back(*scale);
+                }
+            }
+            intensity = std::nullopt;
+        }
         if (strokes.size() == 1) {
-            emit(element, strokes.front(), amount, *timing, rise);
+            emit(element, strokes.front(), intensity, *timing, rise);
             return;
         }
         // Repeated strokes share the behaviour's time: each its part of the whole.
@@ -1349,10 +1399,7 @@ class Realiser {
                 warn(element.name_span,
                      "the strokes of a repeated head movement that spans words play for "
                      "their own duration each");
-            for (const std::string& stroke : strokes) {
-                const LexiconEntry* e = lexicon_.find_name(stroke);
-                total += e ? std::chrono::duration<double>(e->duration).count() : 0.7;
-            }
+            total = own_length;
         }
         if (total <= 0.0) {
             warn(element.name_span, "this head movement ends before it starts: not realised");
@@ -1363,12 +1410,58 @@ class Realiser {
             Timing stroke;
             stroke.start = {timing->start.at, timing->start.offset + each * static_cast<double>(i)};
             stroke.end = Moment{stroke.start.at, stroke.start.offset + each};
-            emit(element, strokes[i], amount, stroke, rise);
+            emit(element, strokes[i], intensity, stroke, rise);
         }
     }
 
-    // The turn back of a shake: the other side of the shake entry's turn.
-    std::string shake_back() const {
+    // BML 1.0's head rotations: <head lexeme="NOD|SHAKE|TILT">.
+    static bool is_bml_rotation(std::string_view lexeme) {
+        const std::string name = lower(trim(lexeme));
+        return name == "nod" || name == "shake" || name == "tilt";
+    }
+
+    // A rotation's amount is its angle in radians, as AsapRealizer reads it (its gesture binding
+    // passes `amount` to the procedural nod, shake and tilt as their angle: its own scripts
+    // write amount="0.05" for a beat nod, 2.9 degrees, and "0.1" for a tilt). The scale of the
+    // entry that turns the head by that much on mien's rig (AUs 51/52 turn it 30 degrees at
+    // 100 %, 53-56 20 degrees); an angle past the AU's reach is held at it, with a warning.
+    double rotation_scale(const LexiconEntry& entry, double radians, const XmlAttribute& amount) {
+        const AuActivation* head = nullptr;
+        for (const AuActivation& a : entry.aus) {
+            if (a.au >= 51 && a.au <= 56 && (!head || a.intensity > head->intensity))
+                head = &a;
+        }
+        if (!head || head->intensity <= 0.0)
+            return radians;  // an entry that does not turn the head: amount as its intensity
+        constexpr double kDegreesPerRadian = 57.29577951308232;
+        const double reach = head->au <= 52 ? kRigHeadYawDegrees : kRigHeadPitchRollDegrees;
+        const double scale = radians * kDegreesPerRadian / (reach * head->intensity);
+        if (scale * head->intensity > 1.0 + 1e-9) {
+            char degrees[32];
+            std::snprintf(degrees, sizeof degrees, "%.0f", radians * kDegreesPerRadian);
+            warn(amount.value_span,
+                 "amount " + amount.value + " is " + degrees + " degrees, past the head's reach (" +
+                     std::to_string(static_cast<int>(reach)) +
+                     " degrees): it turns as far as it goes",
+                 "a head rotation's amount is its angle in radians, as AsapRealizer reads it");
+            return 1.0 / head->intensity;
+        }
+        return scale;
+    }
+
+    // `aus` at `scale` times their intensity (each at most 100 %) as a FACS code: "54@57.3".
+    static std::string scaled_code(const std::vector<AuActivation>& aus, double scale) {
+        std::string code;
+        for (const AuActivation& a : aus) {
+            if (!code.empty())
+                code += '+';
+            code += std::to_string(a.au) + "@" + percent_text(std::min(1.0, a.intensity * scale));
+        }
+        return code;
+    }
+
+    // The turn back of a shake: the other side of the shake entry's turn (times `scale`).
+    std::string shake_back(double scale = 1.0) const {
         double intensity = 0.3;
         if (const LexiconEntry* shake = lexicon_.find_name("shake")) {
             for (const AuActivation& a : shake->aus) {
@@ -1376,7 +1469,7 @@ class Realiser {
                     intensity = a.intensity;
             }
         }
-        return "52@" + percent_text(intensity);
+        return "52@" + percent_text(std::min(1.0, intensity * scale));
     }
 
     // Greta's directional head lexemes: "Down_Aside_Right", "UP", "Aside_Left" (aside: tilted).
@@ -1546,7 +1639,16 @@ class Realiser {
                  (other->start.at == timing.start.at && other->start.offset > timing.start.offset)))
                 return other->start;
         }
-        return Moment{std::max(block.end_beat, block.first_beat + 1), 0.0};
+        return after_start(Moment{std::max(block.end_beat, block.first_beat + 1), 0.0}, timing);
+    }
+
+    // `end` when it comes after the behaviour's start; none otherwise (a gaze or a shift that
+    // starts at its block's end, `s1:end`: it plays for its own duration).
+    static std::optional<Moment> after_start(std::optional<Moment> end, const Timing& timing) {
+        if (end && (end->at < timing.start.at ||
+                    (end->at == timing.start.at && end->offset <= timing.start.offset)))
+            return std::nullopt;
+        return end;
     }
 
     void place(const XmlElement& element, Block& block, const std::string& head,
@@ -1555,7 +1657,7 @@ class Realiser {
         if (!timing)
             return;
         if (!timing->end)
-            timing->end = fallback_end;
+            timing->end = after_start(fallback_end, *timing);
         emit(element, head, intensity, *timing, rise);
     }
 
@@ -1579,6 +1681,17 @@ class Realiser {
                 if (length <= 0.0) {
                     warn(element.name_span,
                          "this behaviour ends before it starts: it plays for its own duration");
+                } else if (holds_over_its_word(element, e, length)) {
+                    if (timed()) {
+                        // A span over the one word: it rises as its entry does and holds to
+                        // its end. A close before the next beat counts from the word's end.
+                        const BmlBeatTime& word = options_.beat_times[e.start.at];
+                        e.close = Moment{e.start.at + 1, end.offset - (word.end - word.start)};
+                        e.start.offset += rise;
+                    } else {
+                        out_.wants_beat_times = true;
+                        e.duration = length;
+                    }
                 } else {
                     e.duration = length;
                 }
@@ -1596,6 +1709,20 @@ class Realiser {
         if (e.start.at >= beats_.size() && !e.close)
             trailing_ = std::max(trailing_, e.start.offset + length_of(e));
         emblems_.push_back(std::move(e));
+    }
+
+    // Whether a behaviour that starts and ends within the one word `e` starts at is held: an
+    // expression or a gaze (not a head movement or a blink, which are strokes) that lasts longer
+    // than its entry plays by itself. As a point it would rise for its entry's ONSET % of the
+    // whole length; as a span over the word it rises in its own time and holds.
+    bool holds_over_its_word(const XmlElement& element, const Emblem& e, double length) const {
+        const std::string_view local = element.local();
+        if (local != "faceLexeme" && local != "faceShift" && local != "face" &&
+            local != "faceFacs" && local != "gaze" && local != "gazeShift")
+            return false;
+        if (e.start.at >= beats_.size() || beats_[e.start.at].pause)
+            return false;  // a span encloses a word
+        return length > length_of(e) + 1e-9;
     }
 
     // How long a point emblem plays: its duration, else its entry's, else a FACS code's second.
@@ -1624,6 +1751,11 @@ class Realiser {
                            " by mien (docs/bml.md); edit it and go on in mien's language.\n";
         if (!voice_.empty())
             text += "@voice " + voice_ + "\n";
+        if (!options_.timing.empty()) {
+            if (!options_.audio.empty())
+                text += "@audio \"" + options_.audio + "\"\n";
+            text += "@timing \"" + options_.timing + "\"\n";
+        }
         if (idle_)
             text += "@idle on\n";
 
@@ -1663,10 +1795,17 @@ class Realiser {
         double lead = 0.0;
         const Emblem* earliest = nullptr;
         for (const Emblem& e : emblems_) {
-            if (e.start.at != first)
+            // How far before the first beat it starts: by its offset on that beat, or, with the
+            // words' times, from any later beat (a constraint may have moved it back there).
+            double before_first = 0.0;
+            if (e.start.at == first)
+                before_first = -e.start.offset;
+            else if (timed() && e.start.at > first && e.start.at < count)
+                before_first = time_of(Moment{first, 0.0}) - time_of(e.start);
+            else
                 continue;
             constexpr double kAnticipation = 0.12;  // ScheduleOptions::anticipation
-            const double needed = -e.start.offset + kAnticipation + (e.close ? e.rise : 0.0);
+            const double needed = before_first + kAnticipation + (e.close ? e.rise : 0.0);
             if (needed > lead) {
                 lead = needed;
                 earliest = &e;
@@ -1732,6 +1871,7 @@ class Realiser {
             }
         }
         text += '\n';
+        out_.beats = beat_spans;
         for (const Lip& lip : lips_) {
             const Span anchor = lip.start.at < count ? beat_spans[lip.start.at] : Span{};
             out_.lips.push_back({lip.phone, anchor, lip.start.offset, lip.end, lip.bml});
@@ -1836,6 +1976,29 @@ BmlRealisation realise_bml(const SourceFilePtr& file, const Lexicon& lexicon,
     }
     sort_diagnostics(result.diagnostics);
     return result;
+}
+
+BmlRecording bml_recording_beside(std::string_view path,
+                                  const std::function<bool(const std::string&)>& exists) {
+    BmlRecording found;
+    const std::size_t slash = path.find_last_of('/');
+    const std::size_t dot = path.find_last_of('.');
+    if (dot == std::string_view::npos || (slash != std::string_view::npos && dot < slash))
+        return found;
+    const std::string folder(path.substr(0, slash == std::string_view::npos ? 0 : slash + 1));
+    const std::string stem(path.substr(folder.size(), dot - folder.size()));
+    // A name the script would have to quote around a quote is not used.
+    if (stem.empty() || stem.find('"') != std::string::npos)
+        return found;
+    for (const char* extension : {".TextGrid", ".textgrid", ".srt", ".vtt"}) {
+        if (exists(folder + stem + extension)) {
+            found.timing = stem + extension;
+            break;
+        }
+    }
+    if (!found.timing.empty() && exists(folder + stem + ".wav"))
+        found.audio = stem + ".wav";
+    return found;
 }
 
 bool has_bml_extension(std::string_view path) {
