@@ -11,7 +11,9 @@
 
 #include "cli/output_option.h"
 #include "face/default_head.h"
+#include "face/face_rig_deform.h"
 #include "face/gltf_shapes.h"
+#include "face/landmark_file.h"
 #include "face/landmark_fit.h"
 #include "face/mapping_presets.h"
 #include "face/model_import.h"

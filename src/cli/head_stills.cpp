@@ -5,6 +5,7 @@
 
 #include "cli/face_choice.h"
 #include "face/face_rig.h"
+#include "face/face_rig_deform.h"
 #include "face/gaze.h"
 #include "source/diagnostic.h"
 

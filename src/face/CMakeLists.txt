@@ -24,17 +24,20 @@ add_library(mien_face STATIC
   default_head.cpp
   displacement_target.cpp
   face_model.cpp
-  face_rig.cpp
+  face_rig_build.cpp
+  face_rig_deform.cpp
   gaze.cpp
   gltf_shapes.cpp
   head_sculpt.cpp
   landmarks.cpp
+  landmark_file.cpp
   landmark_fit.cpp
   isolated_import.cpp
   mapping_presets.cpp
   marker_file.cpp
   own_shapes.cpp
   model_import.cpp
+  import_tidy.cpp
   painted_brows.cpp
   point_grid.cpp
   rig_data.cpp

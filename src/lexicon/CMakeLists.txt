@@ -5,6 +5,7 @@ mien_add_part(lexicon SOURCES
   entry_writer.cpp
   lexicon.cpp
   lexicon_directory.cpp
+  lexicon_page.cpp
   name_key.cpp
   DEPENDS mien_facs mien_source)
 # The last place default_lexicon_directory() looks: the dictionary of the source tree it was
