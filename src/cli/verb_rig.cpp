@@ -235,6 +235,13 @@ int run_fit(VerbContext& context, const Arguments& args) {
         for (int au : mapping.mapping.aus()) {
             if (!wanted(au))
                 continue;
+            const auto links = mapping.mapping.links_of(au);
+            if (std::none_of(links.begin(), links.end(), [&](const ShapeLink* l) {
+                    return shapes.shapes->shapes.count(l->shape) > 0;
+                })) {
+                context.out << "AU" << au << ": none of its shapes is here, not fitted\n";
+                continue;
+            }
             DisplacementTarget target = shapes_target(mapping.mapping, *shapes.shapes, au);
             if (source) {
                 match_target_kinds(target, source->rig, 5e-4f);

@@ -227,11 +227,16 @@ std::vector<Diagnostic> check_shape_names(const ShapeMapping& mapping,
     for (const ShapeLink& l : mapping.links) {
         if (names.count(l.shape))
             continue;
-        std::string hint = did_you_mean(closest_names(l.shape, available));
-        if (hint.empty())
-            hint = "the shapes are the files in " + where;
-        out.push_back(make_error(mapping.source, l.shape_span,
-                                 "no shape '" + l.shape + "' in " + where, hint));
+        const std::string near = did_you_mean(closest_names(l.shape, available));
+        if (!near.empty()) {
+            out.push_back(make_error(mapping.source, l.shape_span,
+                                     "no shape '" + l.shape + "' in " + where, near));
+        } else {
+            out.push_back(
+                make_warning(mapping.source, l.shape_span, "no shape '" + l.shape + "' in " + where,
+                             "AU" + std::to_string(l.au) +
+                                 " moves without it (the shapes are the files in " + where + ")"));
+        }
     }
     return out;
 }

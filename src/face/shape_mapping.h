@@ -56,8 +56,10 @@ ShapeMappingResult parse_shape_mapping(const SourceFilePtr& source);
 // Reads and parses a mapping file; a missing file is one error naming the path.
 ShapeMappingResult load_shape_mapping(const std::string& path);
 
-// Errors (with "did you mean") for shapes the mapping names that are not among `available`;
-// `where` says where the shapes were looked for ("../shared/faces/ict-facekit/shapes").
+// The shapes the mapping names that are not among `available`: an error when one of them is a
+// near spelling ("did you mean", a typo), else a warning (a preset names shapes a face may lack:
+// ICT has no tongueOut), the AUs of such a shape moving without it. `where` says where the shapes
+// were looked for ("../shared/faces/ict-facekit/shapes").
 std::vector<Diagnostic> check_shape_names(const ShapeMapping& mapping,
                                           const std::vector<std::string>& available,
                                           const std::string& where);

@@ -311,13 +311,23 @@ const IctShapes* ict_shapes() {
     return loaded ? &*loaded : nullptr;
 }
 
-TEST(RigFit, IctShapesAreAllNamedByThePreset) {
+// The ARKit preset names every shape ICT has for an AU; the one ICT lacks (tongueOut, AU19) is a
+// warning, not an error: a preset is written for every face. A near spelling is a typo: an error.
+TEST(RigFit, IctShapesAreNamedByThePresetButTheTongue) {
     const IctShapes* ict = ict_shapes();
     if (!ict)
         GTEST_SKIP() << "../shared/faces/ict-facekit is absent";
     EXPECT_EQ(ict->shapes.shapes.size(), 57u);
     const auto d = check_shape_names(ict->mapping, ict->shapes.names(), "shapes");
-    EXPECT_TRUE(d.empty()) << format_diagnostics(d, {});
+    ASSERT_EQ(d.size(), 1u) << format_diagnostics(d, {});
+    EXPECT_EQ(d[0].severity, Severity::warning);
+    EXPECT_NE(d[0].message.find("'tongueOut'"), std::string::npos) << d[0].message;
+    std::vector<std::string> misspelt = ict->shapes.names();
+    for (std::string& name : misspelt)
+        if (name == "jawOpen")
+            name = "jawOpne";
+    const auto typo = check_shape_names(ict->mapping, misspelt, "shapes");
+    EXPECT_TRUE(has_errors(typo)) << format_diagnostics(typo, {});
 }
 
 // What docs/rigging.md states for ICT's own head: AU12 and AU26 meet the goal (mean direction
