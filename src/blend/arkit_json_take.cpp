@@ -23,16 +23,19 @@ struct Json {
     Kind kind = Kind::null;
     Span span{};
     double number = 0;
-    std::string text;                                   // a string's value
-    std::vector<Json> items;                            // an array's, when not all numbers
-    std::vector<double> numbers;                        // an array's, while all numbers
-    std::vector<std::size_t> number_at;                 // where each of `numbers` begins
-    std::vector<std::pair<std::string, Json>> members;  // an object's, in order
+    std::string text;                    // a string's value
+    std::vector<Json> items;             // an array's, when not all numbers
+    std::vector<double> numbers;         // an array's, while all numbers
+    std::vector<std::size_t> number_at;  // where each of `numbers` begins
+    // An object's members, in order, as two lists: a vector of pairs holding Json would need Json
+    // complete where it is declared (clang's libstdc++ refuses it; a vector of Json may not).
+    std::vector<std::string> member_names;
+    std::vector<Json> member_values;
 
     const Json* member(std::string_view key) const {
-        for (const auto& [name, value] : members) {
-            if (name == key)
-                return &value;
+        for (std::size_t i = 0; i < member_names.size(); ++i) {
+            if (member_names[i] == key)
+                return &member_values[i];
         }
         return nullptr;
     }
@@ -324,7 +327,8 @@ class JsonParser {
             Json value;
             if (!value_into(value, depth + 1))
                 return false;
-            out.members.emplace_back(std::move(key), std::move(value));
+            out.member_names.push_back(std::move(key));
+            out.member_values.push_back(std::move(value));
             blanks();
             if (pos_ < text_.size() && text_[pos_] == ',') {
                 ++pos_;

@@ -67,13 +67,15 @@ TEST(VerbBatch, RendersStillsAndVideosWithTheirAus) {
     EXPECT_NE(video.find("\"AU12_left\": 0, \"AU12_right\": "), std::string::npos) << video;
 }
 
+// Batch keeps the eyes ahead (its sidecar's AUs are all that is drawn), as `pose --gaze ahead`.
 TEST(VerbBatch, AStillIsWhatPoseDraws) {
     ScratchFolder folder;
     const std::string manifest =
         folder.write("set.csv", "expression,view,size,output\nsmile,3q,160x120,smile.png\n");
     ASSERT_EQ(cli::run({"batch", manifest, "--supersample", "2"}).code, 0);
     const VerbRun pose =
-        cli::run({"pose", "smile", "--view", "3q", "--size", "160x120", "-o", folder / "pose.png"});
+        cli::run({"pose", "smile", "--view", "3q", "--size", "160x120", "--gaze", "ahead", "-o",
+                  folder / "pose.png"});
     ASSERT_EQ(pose.code, 0) << pose.err;
     EXPECT_EQ(file_text(folder / "smile.png"), file_text(folder / "pose.png"));
 }

@@ -56,7 +56,7 @@ TEST(VerbLexicon, ListIsATableOfEveryEntry) {
         found_fear = true;
         EXPECT_NE(line.find("D: 😨"), std::string::npos);
         // Aligned: the FACS code starts under its heading (the emoji's bytes shift the meaning).
-        EXPECT_EQ(line.find("1D+2+4@25+5+20+25+26@40"),
+        EXPECT_EQ(line.find("1+2@70+4@50+5+7@40+20+25+26@25"),
                   facs_column + 2);  // "😨": 4 bytes, 2 columns
         EXPECT_NE(line.find("threat: danger is near, 'watch out'"), std::string::npos);
     }
@@ -85,7 +85,7 @@ TEST(VerbLexicon, MarkdownIsTheDictionaryPage) {
                          "near, 'watch out'"),
               std::string::npos);
     EXPECT_NE(
-        r.out.find("**1D+2+4@25+5+20+25+26@40**<br>1 inner brow raiser<br>2 outer brow raiser<br>"),
+        r.out.find("**1+2@70+4@50+5+7@40+20+25+26@25**<br>1 inner brow raiser<br>2 outer brow raiser<br>"),
         std::string::npos);
     EXPECT_NE(r.out.find("`:-\\|`"), std::string::npos);  // '|' escaped inside the table
     // A picture that exists is shown; one still to be rendered says so.
@@ -218,7 +218,7 @@ TEST(VerbLexicon, ShowPrintsEverything) {
     ASSERT_EQ(r.code, kExitOk) << r.err;
     for (const char* part :
          {"name      fear\n", "aliases   scared, afraid, fearful\n",
-          "FACS      1D+2+4@25+5+20+25+26@40\n", "duration  2000 ms\n",
+          "FACS      1+2@70+4@50+5+7@40+20+25+26@25\n", "duration  2000 ms\n",
           "onset     apex reached at 15% (300 ms)\n", "offset    apex left at 75% (1500 ms)\n",
           "  AU20   lip stretcher           both   100%   E\n"}) {
         EXPECT_NE(r.out.find(part), std::string::npos) << part << "\nin\n" << r.out;
