@@ -73,9 +73,8 @@ TEST(VerbBatch, AStillIsWhatPoseDraws) {
     const std::string manifest =
         folder.write("set.csv", "expression,view,size,output\nsmile,3q,160x120,smile.png\n");
     ASSERT_EQ(cli::run({"batch", manifest, "--supersample", "2"}).code, 0);
-    const VerbRun pose =
-        cli::run({"pose", "smile", "--view", "3q", "--size", "160x120", "--gaze", "ahead", "-o",
-                  folder / "pose.png"});
+    const VerbRun pose = cli::run({"pose", "smile", "--view", "3q", "--size", "160x120", "--gaze",
+                                   "ahead", "-o", folder / "pose.png"});
     ASSERT_EQ(pose.code, 0) << pose.err;
     EXPECT_EQ(file_text(folder / "smile.png"), file_text(folder / "pose.png"));
 }

@@ -85,7 +85,8 @@ TEST(VerbLexicon, MarkdownIsTheDictionaryPage) {
                          "near, 'watch out'"),
               std::string::npos);
     EXPECT_NE(
-        r.out.find("**1+2@70+4@50+5+7@40+20+25+26@25**<br>1 inner brow raiser<br>2 outer brow raiser<br>"),
+        r.out.find(
+            "**1+2@70+4@50+5+7@40+20+25+26@25**<br>1 inner brow raiser<br>2 outer brow raiser<br>"),
         std::string::npos);
     EXPECT_NE(r.out.find("`:-\\|`"), std::string::npos);  // '|' escaped inside the table
     // A picture that exists is shown; one still to be rendered says so.
