@@ -17,6 +17,12 @@
 
 namespace mien {
 namespace {
+// A viseme's reach (how long the mouth takes to form it) beyond which a table is refused: ten
+// seconds is far past any articulation, and keeps the conversion to milliseconds exact.
+constexpr int kLongestReachMs = 10000;
+}  // namespace
+
+namespace {
 
 using Word = LineWord;
 
@@ -96,8 +102,17 @@ struct VisemeTableLoader {
                         viseme.closure = true;
                     } else if (name == "dominance" && numeric && number > 0) {
                         viseme.dominance = number;
-                    } else if (name == "reach" && numeric && number > 0) {
+                    } else if (name == "reach" && numeric && number > 0 &&
+                               number <= kLongestReachMs) {
                         viseme.reach = std::chrono::milliseconds(static_cast<int>(number));
+                    } else if (name == "reach" && numeric && number > kLongestReachMs) {
+                        // Found by fuzz_viseme_table: reach=8e78 overflowed the conversion.
+                        diagnostics.push_back(make_error(
+                            file, span_of(words[w]),
+                            "a reach of " + std::string(value) +
+                                " ms is longer than any mouth "
+                                "movement",
+                            "reach=MS with 0 < MS <= " + std::to_string(kLongestReachMs)));
                     } else {
                         const std::vector<std::string> known{"dominance", "closure", "reach"};
                         std::string hint = did_you_mean(closest_names(name, known));

@@ -74,6 +74,17 @@ TEST(VisemeTable, BadTableIsDiagnosed) {
     EXPECT_EQ(load.diagnostics[4].start(), (LineColumn{5, 10}));
 }
 
+// A reach past any mouth movement is refused at its option (fuzz_viseme_table found reach=8e78
+// overflowing the conversion to milliseconds; tests/fuzz/regressions/viseme_table/).
+TEST(VisemeTable, AReachBeyondTenSecondsIsRefused) {
+    const VisemeTableLoad load = parse_viseme_table(make_source(
+        "v.txt", "viseme rest -\nviseme PP 24B reach=8e78\nviseme AA 26 reach=10000\n"));
+    ASSERT_EQ(load.diagnostics.size(), 1u) << format_diagnostics(load.diagnostics);
+    EXPECT_EQ(load.diagnostics[0].start(), (LineColumn{2, 15}));
+    EXPECT_NE(load.diagnostics[0].message.find("longer than any mouth movement"), std::string::npos)
+        << load.diagnostics[0].message;
+}
+
 // A phonetically varied text per supported voice; every phoneme espeak-ng emits for it must have
 // a viseme. A new voice joins the list once this passes for it.
 struct VoiceText {
