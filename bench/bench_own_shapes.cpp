@@ -1,5 +1,7 @@
 #include <benchmark/benchmark.h>
 
+#include "ict_own_shapes.h"
+
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -33,35 +35,13 @@
 
 namespace {
 
-struct Ict {
-    std::string glb;
-    mien::FaceModel model;
-    mien::FaceRig rig;
-    mien::OwnShapes shapes;
-};
-
-const Ict* ict() {
-    static const std::optional<Ict> face = []() -> std::optional<Ict> {
-        const auto meshes = mien::testing::ict_gltf_meshes(MIEN_SHARED_DIR);
-        if (!meshes)
-            return std::nullopt;
+const IctOwnShapes* ict() {
+    static const std::optional<IctOwnShapes> face = [] {
         const std::string glb = (std::filesystem::temp_directory_path() /
                                  ("mien_bench_own_shapes_" + std::to_string(::getpid()) + ".glb"))
                                     .string();
-        mien::testing::write_bytes(glb,
-                                   mien::testing::glb_bytes(mien::testing::gltf_face(*meshes)));
-        mien::ModelImport import = mien::import_face_model(glb);
-        const mien::SculptedShapesLoad load = mien::load_gltf_shapes(glb);
-        if (!import.ok() || !load.ok())
-            return std::nullopt;
-        const auto found = mien::landmarks_for_face(*import.model, glb, 1.0f);
-        if (!found.landmarks)
-            return std::nullopt;
-        mien::OwnShapesBinding bound = mien::bind_own_shapes(
-            *import.model, *load.shapes, *mien::mapping_preset("arkit"), "arkit", false);
-        mien::FaceRig rig =
-            mien::FaceRig::build(*import.model, *found.landmarks, mien::default_rig_data().data);
-        return Ict{glb, std::move(*import.model), std::move(rig), std::move(*bound.shapes)};
+        std::optional<IctOwnShapes> loaded = load_ict_own_shapes(glb);
+        return loaded;
     }();
     return face ? &*face : nullptr;
 }
@@ -81,7 +61,7 @@ mien::AuFrame eight_aus() {
 }
 
 void BM_IctGlb_ReadTargetsAndBind(benchmark::State& state) {
-    const Ict* face = ict();
+    const IctOwnShapes* face = ict();
     if (!face) {
         state.SkipWithError("../shared/faces/ict-facekit is absent");
         return;
@@ -97,7 +77,7 @@ void BM_IctGlb_ReadTargetsAndBind(benchmark::State& state) {
 
 template <bool own>
 void deform_frame(benchmark::State& state, const mien::AuFrame& frame) {
-    const Ict* face = ict();
+    const IctOwnShapes* face = ict();
     if (!face) {
         state.SkipWithError("../shared/faces/ict-facekit is absent");
         return;
@@ -223,7 +203,7 @@ BENCHMARK(BM_IctGlb_RigAlone_8AUs)->Unit(benchmark::kMicrosecond);
 int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
-    if (const Ict* face = ict())
+    if (const IctOwnShapes* face = ict())
         std::filesystem::remove(face->glb);
     std::filesystem::remove(large_glb());
     return 0;

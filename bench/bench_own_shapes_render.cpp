@@ -1,5 +1,7 @@
 #include <benchmark/benchmark.h>
 
+#include "ict_own_shapes.h"
+
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -40,39 +42,15 @@ double process_cpu_seconds() {
     return seconds(usage.ru_utime) + seconds(usage.ru_stime);
 }
 
-struct Ict {
-    std::string glb;
-    mien::FaceModel model;
-    mien::FaceRig rig;
-    mien::OwnShapes shapes;
-};
-
-const Ict* ict() {
-    static const std::optional<Ict> face = []() -> std::optional<Ict> {
-        const auto meshes = mien::testing::ict_gltf_meshes(MIEN_SHARED_DIR);
-        if (!meshes)
-            return std::nullopt;
+const IctOwnShapes* ict() {
+    static const std::optional<IctOwnShapes> face = [] {
         const std::string glb =
             (std::filesystem::temp_directory_path() /
              ("mien_bench_own_shapes_render_" + std::to_string(::getpid()) + ".glb"))
                 .string();
-        mien::testing::write_bytes(glb,
-                                   mien::testing::glb_bytes(mien::testing::gltf_face(*meshes)));
-        mien::ModelImport import = mien::import_face_model(glb);
-        const mien::SculptedShapesLoad load = mien::load_gltf_shapes(glb);
+        std::optional<IctOwnShapes> loaded = load_ict_own_shapes(glb);
         std::filesystem::remove(glb);
-        if (!import.ok() || !load.ok())
-            return std::nullopt;
-        const auto found = mien::landmarks_for_face(*import.model, glb, 1.0f);
-        if (!found.landmarks)
-            return std::nullopt;
-        mien::OwnShapesBinding bound = mien::bind_own_shapes(
-            *import.model, *load.shapes, *mien::mapping_preset("arkit"), "arkit", false);
-        if (!bound.ok())
-            return std::nullopt;
-        mien::FaceRig rig =
-            mien::FaceRig::build(*import.model, *found.landmarks, mien::default_rig_data().data);
-        return Ict{glb, std::move(*import.model), std::move(rig), std::move(*bound.shapes)};
+        return loaded;
     }();
     return face ? &*face : nullptr;
 }
@@ -93,7 +71,7 @@ mien::AuFrame moving_frame(int i) {
 
 template <bool own>
 void BM_IctFrame1280x720(benchmark::State& state) {
-    const Ict* face = ict();
+    const IctOwnShapes* face = ict();
     if (!face) {
         state.SkipWithError("../shared/faces/ict-facekit is absent");
         return;

@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "source/ascii_case.h"
-#include "source/utf8.h"
+#include "source/json_string.h"
 
 namespace mien {
 namespace {
@@ -164,89 +164,19 @@ class JsonLine {
         }
         return fail({at_, at_ + 1}, std::string("expected ") + what);
     }
-    bool read_hex4(unsigned& code) {
-        if (at_ + 4 > end_)
-            return fail({at_, end_}, "\\u wants four hexadecimal digits");
-        code = 0;
-        for (int i = 0; i < 4; ++i) {
-            const char c = text_[at_ + i];
-            const int digit = std::isdigit(static_cast<unsigned char>(c)) ? c - '0'
-                              : (c >= 'a' && c <= 'f')                    ? c - 'a' + 10
-                              : (c >= 'A' && c <= 'F')                    ? c - 'A' + 10
-                                                                          : -1;
-            if (digit < 0)
-                return fail({at_, at_ + 4}, "\\u wants four hexadecimal digits");
-            code = code * 16 + static_cast<unsigned>(digit);
-        }
-        at_ += 4;
-        return true;
-    }
     // A JSON string at `at_` (on its opening quote).
     bool read_string(std::string& out, Span& content) {
-        const std::size_t start = at_++;
-        content = {at_, at_};
-        while (at_ < end_ && text_[at_] != '"') {
-            const char c = text_[at_];
-            if (static_cast<unsigned char>(c) < 0x20)
-                return fail({at_, at_ + 1}, "a control character inside a string",
-                            "write it escaped: \\t, \\n or \\u00XX");
-            if (c != '\\') {
-                out += c;
-                ++at_;
-                continue;
-            }
-            const std::size_t escape = at_++;
-            const char e = peek();
-            ++at_;
-            switch (e) {
-                case '"':
-                    out += '"';
-                    break;
-                case '\\':
-                    out += '\\';
-                    break;
-                case '/':
-                    out += '/';
-                    break;
-                case 'b':
-                    out += '\b';
-                    break;
-                case 'f':
-                    out += '\f';
-                    break;
-                case 'n':
-                    out += '\n';
-                    break;
-                case 'r':
-                    out += '\r';
-                    break;
-                case 't':
-                    out += '\t';
-                    break;
-                case 'u': {
-                    unsigned code = 0;
-                    if (!read_hex4(code))
-                        return false;
-                    if (code >= 0xD800 && code < 0xDC00 && at_ + 1 < end_ && text_[at_] == '\\' &&
-                        text_[at_ + 1] == 'u') {
-                        at_ += 2;
-                        unsigned low = 0;
-                        if (!read_hex4(low))
-                            return false;
-                        if (low >= 0xDC00 && low < 0xE000)
-                            code = 0x10000 + ((code - 0xD800) << 10) + (low - 0xDC00);
-                    }
-                    append_utf8(out, code);
-                    break;
-                }
-                default:
-                    return fail({escape, escape + 2}, "an unknown escape in a string",
-                                "JSON's escapes are \\\" \\\\ \\/ \\b \\f \\n \\r \\t \\uXXXX");
-            }
+        const std::size_t start = at_;
+        const JsonStringRead read =
+            read_json_string(text_.substr(start + 1, end_ - start - 1), out);
+        if (!read.ok) {
+            if (read.unclosed)
+                return fail({start, start + 1}, read.error);
+            return fail({start + 1 + read.error_span.begin, start + 1 + read.error_span.end},
+                        read.error, read.hint);
         }
-        if (at_ >= end_)
-            return fail({start, start + 1}, "this string is never closed");
-        content.end = at_++;
+        content = {start + 1, start + 1 + read.close};
+        at_ = content.end + 1;
         return true;
     }
     bool read_value(ManifestCell& cell) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "source/closest_names.h"
+#include "source/json_string.h"
 
 namespace mien {
 namespace {
@@ -166,100 +167,18 @@ class JsonParser {
         (void)end;
         return true;
     }
-    bool hex4(unsigned& out) {
-        out = 0;
-        for (int i = 0; i < 4; ++i, ++pos_) {
-            if (pos_ >= text_.size())
-                return fail("the JSON ends inside a \\u escape");
-            const char c = text_[pos_];
-            const int digit = c >= '0' && c <= '9'   ? c - '0'
-                              : c >= 'a' && c <= 'f' ? c - 'a' + 10
-                              : c >= 'A' && c <= 'F' ? c - 'A' + 10
-                                                     : -1;
-            if (digit < 0)
-                return fail("expected four hexadecimal digits after \\u");
-            out = out * 16 + static_cast<unsigned>(digit);
-        }
-        return true;
-    }
-    static void append_utf8(std::string& out, unsigned code) {
-        if (code < 0x80) {
-            out += static_cast<char>(code);
-        } else if (code < 0x800) {
-            out += static_cast<char>(0xC0 | (code >> 6));
-            out += static_cast<char>(0x80 | (code & 0x3F));
-        } else if (code < 0x10000) {
-            out += static_cast<char>(0xE0 | (code >> 12));
-            out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
-            out += static_cast<char>(0x80 | (code & 0x3F));
-        } else {
-            out += static_cast<char>(0xF0 | (code >> 18));
-            out += static_cast<char>(0x80 | ((code >> 12) & 0x3F));
-            out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
-            out += static_cast<char>(0x80 | (code & 0x3F));
-        }
-    }
     bool string_into(std::string& out) {
-        ++pos_;  // the opening quote
-        while (true) {
-            if (pos_ >= text_.size())
+        const JsonStringRead read = read_json_string(text_.substr(pos_ + 1), out);
+        if (!read.ok) {
+            if (read.unclosed) {
+                pos_ = text_.size();
                 return fail("the JSON ends inside a string (a '\"' missing?)");
-            const char c = text_[pos_];
-            if (c == '"') {
-                ++pos_;
-                return true;
             }
-            if (static_cast<unsigned char>(c) < 0x20)
-                return fail("a control character inside a string (write it as an escape)");
-            if (c != '\\') {
-                out += c;
-                ++pos_;
-                continue;
-            }
-            ++pos_;
-            if (pos_ >= text_.size())
-                return fail("the JSON ends inside a string's escape");
-            const char e = text_[pos_++];
-            switch (e) {
-                case '"':
-                case '\\':
-                case '/':
-                    out += e;
-                    break;
-                case 'b':
-                    out += '\b';
-                    break;
-                case 'f':
-                    out += '\f';
-                    break;
-                case 'n':
-                    out += '\n';
-                    break;
-                case 'r':
-                    out += '\r';
-                    break;
-                case 't':
-                    out += '\t';
-                    break;
-                case 'u': {
-                    unsigned code = 0;
-                    if (!hex4(code))
-                        return false;
-                    if (code >= 0xD800 && code < 0xDC00 && text_.substr(pos_, 2) == "\\u") {
-                        pos_ += 2;
-                        unsigned low = 0;
-                        if (!hex4(low))
-                            return false;
-                        code = 0x10000 + ((code - 0xD800) << 10) + (low - 0xDC00);
-                    }
-                    append_utf8(out, code);
-                    break;
-                }
-                default:
-                    --pos_;
-                    return fail(std::string("'\\") + e + "' is no JSON escape");
-            }
+            pos_ += 1 + read.error_span.begin;
+            return fail(read.error);
         }
+        pos_ += 1 + read.close + 1;
+        return true;
     }
     bool array_into(Json& out, int depth) {
         if (depth >= kDeepest)

@@ -5,11 +5,12 @@
 
 #include <glm/geometric.hpp>
 
+#include "face/face_rig_build.h"
+
 namespace mien {
 
 glm::vec3 term_centre_direction(const LinearTerm& term) {
-    const float a = term.angles.x, b = term.angles.y;
-    return {std::cos(a) * std::cos(b), std::sin(b), std::sin(a) * std::cos(b)};
+    return rig_build::term_direction(term, term.centre);  // the rig's own ψ, at the centre
 }
 
 glm::vec2 angles_of_direction(glm::vec3 direction, float keep_alpha) {

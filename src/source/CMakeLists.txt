@@ -4,6 +4,7 @@ mien_add_part(source SOURCES
   data_file.cpp
   diagnostic.cpp
   input_file.cpp
+  json_string.cpp
   line_words.cpp
   path_policy.cpp
   source_file.cpp

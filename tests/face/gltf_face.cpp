@@ -248,6 +248,11 @@ std::optional<std::vector<GltfMeshSpec>> ict_gltf_meshes(const std::string& shar
     return meshes;
 }
 
+bool write_ict_glb(const std::string& shared_dir, const std::string& path) {
+    const std::optional<std::vector<GltfMeshSpec>> meshes = ict_gltf_meshes(shared_dir);
+    return meshes && write_bytes(path, glb_bytes(gltf_face(*meshes)));
+}
+
 glm::vec3 ict_shape_delta(const std::string& shared_dir, const std::string& shape,
                           std::uint32_t vertex) {
     const auto deltas = read_delta(shared_dir + "/faces/ict-facekit/shapes/" + shape + ".delta");

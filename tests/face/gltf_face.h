@@ -44,6 +44,10 @@ bool write_bytes(const std::string& path, const std::string& bytes);
 // sparse) as targets, in metres; nullopt when ../shared is absent.
 std::optional<std::vector<GltfMeshSpec>> ict_gltf_meshes(const std::string& shared_dir);
 
+// ICT FaceKit's GLB (ict_gltf_meshes as one file) written to `path`; false when ../shared is
+// absent or the file cannot be written.
+bool write_ict_glb(const std::string& shared_dir, const std::string& path);
+
 // The ICT displacement of one shape at one neutral vertex (the OBJ's index), metres; for tests to
 // compare with.
 glm::vec3 ict_shape_delta(const std::string& shared_dir, const std::string& shape,
