@@ -31,7 +31,8 @@ if ! cmp -s "$here/package-lock.json" "$work/package-lock.json" || [ ! -d "$work
   cp "$here/package.json" "$here/package-lock.json" "$work/"
   (cd "$work" && npm ci --no-audit --no-fund --loglevel=error)
 fi
-cp "$here/validate_glb.mjs" "$here/load_in_three.mjs" "$here/load_own_shapes_in_three.mjs" "$work/"
+cp "$here/validate_glb.mjs" "$here/three_checks.mjs" "$here/load_in_three.mjs" \
+  "$here/load_own_shapes_in_three.mjs" "$work/"
 
 demo="$source_dir/scripts/demo.mien"
 fps=30

@@ -8,34 +8,17 @@
 // usage: node load_in_three.mjs GLB CSV FPS TARGET_COUNT [TOLERANCE]
 import { readFile } from 'node:fs/promises';
 import * as THREE from 'three';
-import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { check, checkMorphTargets, loadGlb, outcome } from './three_checks.mjs';
 
 const [glbPath, csvPath, fpsText, countText, toleranceText] = process.argv.slice(2);
 const fps = Number(fpsText);
 const expectedCount = Number(countText);
 const tolerance = Number(toleranceText ?? 0) + 1e-4;
-let failures = 0;
-function check(ok, what) {
-  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
-  if (!ok) failures++;
-}
 
-const bytes = await readFile(glbPath);
-const buffer = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength);
-const gltf = await new Promise((resolve, reject) => new GLTFLoader().parse(buffer, '', resolve, reject));
+const gltf = await loadGlb(glbPath);
 
 // The morph targets.
-const meshes = [];
-gltf.scene.traverse((o) => { if (o.isMesh) meshes.push(o); });
-check(meshes.length > 0, `${meshes.length} meshes (one per part)`);
-const names = gltf.parser.json.meshes[0].extras.targetNames;
-for (const mesh of meshes) {
-  const count = mesh.geometry.morphAttributes.position?.length ?? 0;
-  const dictionary = mesh.morphTargetDictionary ?? {};
-  check(count === expectedCount && Object.keys(dictionary).length === expectedCount &&
-        names.every((n, i) => dictionary[n] === i),
-        `${mesh.name}: ${count} morph targets named as targetNames (mien wrote ${expectedCount})`);
-}
+const { names, meshes } = checkMorphTargets(gltf, expectedCount);
 check(names.every((n) => /^AU\d\d(_L|_R)?$/.test(n)), 'every target is named AUnn, AUnn_L or AUnn_R');
 
 // mien's own frames.
@@ -92,4 +75,4 @@ const shown = names.filter((n) => mienWeight(n, rows[busiest]) > 0.05).slice(0, 
   .map((n) => `${n} ${mesh.morphTargetInfluences[mesh.morphTargetDictionary[n]].toFixed(3)}`);
 console.log(`     at ${(busiest / fps).toFixed(3)} s: ${shown.join(', ')}, ...`);
 check(activity[busiest] >= 3, `the busiest frame moves ${activity[busiest]} targets (a weight test that can fail)`);
-process.exit(failures ? 1 : 0);
+process.exit(outcome.failures ? 1 : 0);

@@ -13,39 +13,19 @@
 // usage: node load_own_shapes_in_three.mjs GLB FACE_GLB ARKIT_CSV AU_CSV FPS TARGET_COUNT OWN_COUNT
 import { readFile } from 'node:fs/promises';
 import * as THREE from 'three';
-import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { check, checkMorphTargets, loadGlb, outcome } from './three_checks.mjs';
 
 const [glbPath, facePath, arkitPath, auPath, fpsText, countText, ownText] = process.argv.slice(2);
 const fps = Number(fpsText);
 const expectedCount = Number(countText);
 const expectedOwn = Number(ownText);
 const tolerance = 1e-4;  // the CSVs' six decimals, and float weights
-let failures = 0;
-function check(ok, what) {
-  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
-  if (!ok) failures++;
-}
 
-async function load(path) {
-  const bytes = await readFile(path);
-  const buffer = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength);
-  return new Promise((resolve, reject) => new GLTFLoader().parse(buffer, '', resolve, reject));
-}
-const gltf = await load(glbPath);
-const face = await load(facePath);
+const gltf = await loadGlb(glbPath);
+const face = await loadGlb(facePath);
 
 // The morph targets.
-const meshes = [];
-gltf.scene.traverse((o) => { if (o.isMesh) meshes.push(o); });
-check(meshes.length > 0, `${meshes.length} meshes (one per part)`);
-const names = gltf.parser.json.meshes[0].extras.targetNames;
-for (const mesh of meshes) {
-  const count = mesh.geometry.morphAttributes.position?.length ?? 0;
-  const dictionary = mesh.morphTargetDictionary ?? {};
-  check(count === expectedCount && Object.keys(dictionary).length === expectedCount &&
-        names.every((n, i) => dictionary[n] === i),
-        `${mesh.name}: ${count} morph targets named as targetNames (mien wrote ${expectedCount})`);
-}
+const { names, meshes } = checkMorphTargets(gltf, expectedCount);
 const isRig = (n) => /^AU\d\d(_L|_R)?$/.test(n);
 const own = names.filter((n) => !isRig(n));
 const faceNames = new Set(face.parser.json.meshes.flatMap((m) => m.extras?.targetNames ?? []));
@@ -122,4 +102,4 @@ check(worst <= tolerance,
       `${aus.rows.length} frames x ${names.length} targets: every influence the mixer plays is within ` +
       `${tolerance.toExponential(1)} of mien's ARKit or AU frame (worst ${worst.toExponential(2)}: ${worstWhat})`);
 check(moving > 1000, `${moving} (frame, target) pairs above 0.05 (a weight test that can fail)`);
-process.exit(failures ? 1 : 0);
+process.exit(outcome.failures ? 1 : 0);
