@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # What `mien batch` gains over one `mien pose` per still (docs/performance.md, "Batch"), measured
 # where the machine is shared: ROUNDS rounds, each rendering the same STILLS stills (512x512, the
-# default head, --supersample 1 for both, so the pictures are the same) first with one
-# `mien batch` and then with one `mien pose` per still. The two alternate so that a change of
+# default head, --supersample 1 for both and the eyes ahead, so that the pictures are the same)
+# first with one `mien batch` and then with one `mien pose` per still. The two alternate so that a change of
 # load falls on both; the ratio of their times is the figure, the absolute times are the load's.
 # Usage: bench/batch_vs_pose.sh [MIEN] [STILLS] [ROUNDS]   (default build/mien 10 3)
 set -euo pipefail
@@ -37,7 +37,8 @@ for ((r = 1; r <= rounds; ++r)); do
   cpu=0
   for ((i = 0; i < stills; ++i)); do
     /usr/bin/time -f '%U %S' -o "$work/cpu" "$mien" pose "${expressions[i % ${#expressions[@]}]}" \
-      --view "${views[i % ${#views[@]}]}" --size 512x512 --supersample 1 -o "$work/out/$i.png" \
+      --view "${views[i % ${#views[@]}]}" --size 512x512 --supersample 1 --gaze ahead \
+      -o "$work/out/$i.png" \
       >/dev/null
     cpu=$(echo "$cpu + $(cpu_of "$work/cpu")" | bc -l)
   done

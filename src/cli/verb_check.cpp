@@ -1,4 +1,3 @@
-#include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
@@ -14,6 +13,7 @@
 #include "cli/verb_list.h"
 #include "lexicon/lexicon.h"
 #include "perform/source_check.h"
+#include "perform/source_kinds.h"
 #include "script/ast_dump.h"
 #include "script/check_directives.h"
 #include "script/check_script.h"
@@ -170,14 +170,7 @@ class CheckRun {
         std::optional<BmlRealisation> realised;
         if (bml) {
             // With the recording beside it, as the performing verbs realise it.
-            BmlOptions bml_options;
-            const BmlRecording recording = bml_recording_beside(path, [](const std::string& p) {
-                std::error_code error;
-                return std::filesystem::is_regular_file(p, error);
-            });
-            bml_options.audio = recording.audio;
-            bml_options.timing = recording.timing;
-            realised = realise_bml(file, *dictionary, bml_options);
+            realised = realise_bml(file, *dictionary, bml_options_for(file, request_));
             parse = realised->parse;
         }
         CheckOptions options;
