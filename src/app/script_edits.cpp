@@ -202,9 +202,7 @@ bool ghost_rejected(const PlayerState& state, const SuggestedBlock& ghost) {
 }
 
 void accept_ghost(PlayerState& state, const SuggestedBlock& ghost) {
-    // Copied: the edit's reload makes the ghosts again.
-    const EditOutcome accepted = ghost.accepted;
-    apply_edit(state, accepted, "accepted " + ghost.suggestion.emblem);
+    apply_edit(state, ghost.accepted, "accepted " + ghost.suggestion.emblem);
 }
 
 void reject_ghost(PlayerState& state, const SuggestedBlock& ghost) {

@@ -573,7 +573,7 @@ class ScriptChecker {
             if (it->paragraph != paragraph_)
                 break;
             const int allowed = std::max(1, static_cast<int>(head.size()) / 3);
-            if (edit_distance(it->head, head) <= allowed)
+            if (bounded_edit_distance(it->head, head, allowed) <= allowed)
                 return true;
         }
         return false;
