@@ -12,6 +12,7 @@
 
 #include "source/closest_names.h"
 #include "source/json_string.h"
+#include "source/limits.h"
 
 namespace mien {
 namespace {
@@ -447,6 +448,16 @@ class TakeReader {
         table_.has_eyes =
             has("LeftEyeYaw") && has("LeftEyePitch") && has("RightEyeYaw") && has("RightEyePitch");
     }
+    // A frame's time from the take's start: within the longest performance mien makes (the
+    // rate and the times come from the file).
+    bool within_a_day(double time, Span frame) {
+        if (time <= kLongestPerformanceSeconds)
+            return true;
+        error({frame.begin, frame.begin + 1},
+              "this frame is " + number_text(time) + " s into the take, past 24 hours",
+              "a take is at most 24 hours long: check the rate and the frames' times");
+        return false;
+    }
     void count_check(const Json& object, std::string_view key, std::size_t found,
                      const char* what) {
         const Json* count = object.member(key);
@@ -474,8 +485,11 @@ class TakeReader {
         }
         for (std::size_t i = 0; i < rows->items.size() && !failed_; ++i) {
             ArkitFrame frame;
+            const double time = static_cast<double>(i) / *fps;
+            if (!within_a_day(time, rows->items[i].span))
+                return;
             if (row_into(rows->items[i], shapes, false, frame, "a row of \"weightMat\"")) {
-                table_.times.push_back(static_cast<double>(i) / *fps);
+                table_.times.push_back(time);
                 table_.frames.push_back(frame);
             }
         }
@@ -552,6 +566,8 @@ class TakeReader {
                     return;
                 }
             }
+            if (!within_a_day(time, object.span))
+                return;
             table_.times.push_back(time);
             table_.frames.push_back(frame);
         }

@@ -138,6 +138,11 @@ TEST(ArkitJsonTake, EveryBrokenTakeIsALocatedError) {
          "take.json:1:1: error: an ARKit take in JSON is an object, not an array"},
         {R"({"hello": "world"})",
          "take.json:1:1: error: a JSON object of no ARKit take layout mien reads"},
+        {R"({"format": "mien-arkit 1", "fps": 60, "shapes": ["JawOpen"],
+ "frames": [{"time": -1e300, "shapes": [0]}, {"time": 1e300, "shapes": [0]}]})",
+         "take.json:2:46: error: this frame is 2e+300 s into the take, past 24 hours"},
+        {R"({"exportFps": 0.0000078125, "facsNames": ["jawOpen"], "weightMat": [[0.1], [0.2]]})",
+         "take.json:1:76: error: this frame is 128000 s into the take, past 24 hours"},
         {"{\"exportFps\": 60, \"facsNames\": [\"jaw\nOpen\"]}",
          "take.json:1:37: error: malformed JSON: a control character inside a string"},
     };
